@@ -1,0 +1,1 @@
+//! TODO: accumulator (being written).

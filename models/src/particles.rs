@@ -1,0 +1,1 @@
+//! TODO: particles (being written).

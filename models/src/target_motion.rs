@@ -1,0 +1,1 @@
+//! TODO: target_motion (being written).
