@@ -15,7 +15,11 @@ pub struct SettingsError {
 
 impl SettingsError {
     /// A new error for `field` holding `value`.
-    pub fn new(field: &'static str, value: impl std::fmt::Display, reason: impl Into<String>) -> Self {
+    pub fn new(
+        field: &'static str,
+        value: impl std::fmt::Display,
+        reason: impl Into<String>,
+    ) -> Self {
         Self { field, value: value.to_string(), reason: reason.into() }
     }
 }

@@ -205,16 +205,25 @@ pub fn expm(a: &DMatrix<f64>) -> DMatrix<f64> {
     ];
     const THETA_13: f64 = 5.371920351148152;
     let n = a.nrows();
-    let norm1 = (0..n).map(|j| a.column(j).iter().map(|v| v.abs()).sum::<f64>()).fold(0.0, f64::max);
+    let norm1 =
+        (0..n).map(|j| a.column(j).iter().map(|v| v.abs()).sum::<f64>()).fold(0.0, f64::max);
     let s = if norm1 > THETA_13 { (norm1 / THETA_13).log2().ceil() as i32 } else { 0 };
     let a = a * 2f64.powi(-s);
     let id = DMatrix::<f64>::identity(n, n);
     let a2 = &a * &a;
     let a4 = &a2 * &a2;
     let a6 = &a4 * &a2;
-    let u_inner = &a6 * (&a6 * B[13] + &a4 * B[11] + &a2 * B[9]) + &a6 * B[7] + &a4 * B[5] + &a2 * B[3] + &id * B[1];
+    let u_inner = &a6 * (&a6 * B[13] + &a4 * B[11] + &a2 * B[9])
+        + &a6 * B[7]
+        + &a4 * B[5]
+        + &a2 * B[3]
+        + &id * B[1];
     let u = &a * u_inner;
-    let v = &a6 * (&a6 * B[12] + &a4 * B[10] + &a2 * B[8]) + &a6 * B[6] + &a4 * B[4] + &a2 * B[2] + &id * B[0];
+    let v = &a6 * (&a6 * B[12] + &a4 * B[10] + &a2 * B[8])
+        + &a6 * B[6]
+        + &a4 * B[4]
+        + &a2 * B[2]
+        + &id * B[0];
     let p = &v + &u;
     let q = &v - &u;
     let mut r = q.lu().solve(&p).expect("Padé denominator is nonsingular for scaled matrices");
@@ -238,15 +247,18 @@ impl AltitudeBands {
     pub fn new(z_min_m: f64, z_max_m: f64, count: usize) -> Result<Self, SettingsError> {
         positive("z_min_m", z_min_m)?;
         if !(z_max_m.is_finite() && z_max_m > z_min_m) {
-            return Err(SettingsError::new("z_ceiling_m", z_max_m, "must be finite and above z_min_m"));
+            return Err(SettingsError::new(
+                "z_ceiling_m",
+                z_max_m,
+                "must be finite and above z_min_m",
+            ));
         }
         if count == 0 {
             return Err(SettingsError::new("altitude_bands", count, "must be at least 1"));
         }
         let ratio = (z_max_m / z_min_m).ln();
-        let edges_m = (0..=count)
-            .map(|i| z_min_m * (ratio * i as f64 / count as f64).exp())
-            .collect();
+        let edges_m =
+            (0..=count).map(|i| z_min_m * (ratio * i as f64 / count as f64).exp()).collect();
         Ok(Self { edges_m })
     }
 
@@ -295,8 +307,18 @@ mod tests {
         let b = DMatrix::from_row_slice(2, 1, &[0.0, 1.0]);
         for h in [0.01, 0.2, 1.0, 7.5] {
             let d = zoh(&a, &b, h);
-            assert_relative_eq!(d.a, DMatrix::from_row_slice(2, 2, &[1.0, h, 0.0, 1.0]), epsilon = 1e-14, max_relative = 1e-14);
-            assert_relative_eq!(d.b, DMatrix::from_row_slice(2, 1, &[h * h / 2.0, h]), epsilon = 1e-14, max_relative = 1e-13);
+            assert_relative_eq!(
+                d.a,
+                DMatrix::from_row_slice(2, 2, &[1.0, h, 0.0, 1.0]),
+                epsilon = 1e-14,
+                max_relative = 1e-14
+            );
+            assert_relative_eq!(
+                d.b,
+                DMatrix::from_row_slice(2, 1, &[h * h / 2.0, h]),
+                epsilon = 1e-14,
+                max_relative = 1e-13
+            );
         }
     }
 
@@ -318,7 +340,8 @@ mod tests {
     fn zoh_of_the_tracking_model_matches_the_reference_case() {
         // The discrete matrices of ../shared/data/mpc/qp_case_gimbaled.json were
         // computed independently (scipy) for the default parameters; 1e-12 absolute.
-        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data/mpc/qp_case_gimbaled.json");
+        let path =
+            concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data/mpc/qp_case_gimbaled.json");
         let text = std::fs::read_to_string(path).expect("shared data present");
         let case: serde_json::Value = serde_json::from_str(&text).unwrap();
         let p = LinearParams::default();

@@ -83,10 +83,18 @@ impl PlantParams {
         in_range("tilt_max_rad", self.tilt_max_rad, 1e-3, 1.5)?;
         in_range("thrust_min", self.thrust_min, 0.0, 1.0)?;
         if !(self.thrust_max.is_finite() && self.thrust_max > 1.0) {
-            return Err(SettingsError::new("thrust_max", self.thrust_max, "must be finite and > 1 (hover)"));
+            return Err(SettingsError::new(
+                "thrust_max",
+                self.thrust_max,
+                "must be finite and > 1 (hover)",
+            ));
         }
         if self.thrust_min >= 1.0 {
-            return Err(SettingsError::new("thrust_min", self.thrust_min, "must be < 1 (hover) and < thrust_max"));
+            return Err(SettingsError::new(
+                "thrust_min",
+                self.thrust_min,
+                "must be < 1 (hover) and < thrust_max",
+            ));
         }
         in_range("max_step_s", self.max_step_s, 1e-6, 1.0)
     }
@@ -145,7 +153,13 @@ impl PlantState {
     }
 
     fn from_array(a: [f64; 9]) -> Self {
-        Self { pos_m: [a[0], a[1], a[2]], vel_m_s: [a[3], a[4], a[5]], roll_rad: a[6], pitch_rad: a[7], thrust: a[8] }
+        Self {
+            pos_m: [a[0], a[1], a[2]],
+            vel_m_s: [a[3], a[4], a[5]],
+            roll_rad: a[6],
+            pitch_rad: a[7],
+            thrust: a[8],
+        }
     }
 
     /// True when every component is finite.
@@ -185,7 +199,12 @@ fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
 
 /// Time derivative of the state for a (saturated) command and wind `wind_m_s` in I.
 #[must_use]
-pub fn derivative(p: &PlantParams, s: &PlantState, c: &PlantCommand, wind_m_s: [f64; 3]) -> [f64; 9] {
+pub fn derivative(
+    p: &PlantParams,
+    s: &PlantState,
+    c: &PlantCommand,
+    wind_m_s: [f64; 3],
+) -> [f64; 9] {
     let [ib, jb, kb] = body_axes(s.roll_rad, s.pitch_rad);
     let g = p.g_m_s2;
     let vw = [s.vel_m_s[0] - wind_m_s[0], s.vel_m_s[1] - wind_m_s[1], s.vel_m_s[2] - wind_m_s[2]];
@@ -212,7 +231,13 @@ pub fn derivative(p: &PlantParams, s: &PlantState, c: &PlantCommand, wind_m_s: [
 
 /// One classical RK4 step of length `h_s` with the command held.
 #[must_use]
-pub fn rk4_step(p: &PlantParams, s: &PlantState, c: &PlantCommand, wind_m_s: [f64; 3], h_s: f64) -> PlantState {
+pub fn rk4_step(
+    p: &PlantParams,
+    s: &PlantState,
+    c: &PlantCommand,
+    wind_m_s: [f64; 3],
+    h_s: f64,
+) -> PlantState {
     let x = s.to_array();
     let add = |k: &[f64; 9], f: f64| -> PlantState {
         let mut y = x;
@@ -235,7 +260,13 @@ pub fn rk4_step(p: &PlantParams, s: &PlantState, c: &PlantCommand, wind_m_s: [f6
 /// Advances the state by `dt_s` (any length ≥ 0) with the command saturated and held
 /// and the wind constant: ⌈dt/max_step⌉ equal RK4 sub-steps.
 #[must_use]
-pub fn advance(p: &PlantParams, s: &PlantState, command: &PlantCommand, wind_m_s: [f64; 3], dt_s: f64) -> PlantState {
+pub fn advance(
+    p: &PlantParams,
+    s: &PlantState,
+    command: &PlantCommand,
+    wind_m_s: [f64; 3],
+    dt_s: f64,
+) -> PlantState {
     if dt_s <= 0.0 {
         return *s;
     }
@@ -305,7 +336,13 @@ mod tests {
         assert_relative_eq!(s2.vel_m_s[0], 3.0 * k, max_relative = 1e-9);
         assert_relative_eq!(s2.vel_m_s[1], -2.0 * k, max_relative = 1e-9);
         // Steady wind: the vehicle drifts toward the wind speed.
-        let s3 = advance(&p, &PlantState::hover_at([0.0; 3]), &PlantCommand::HOVER, [4.0, 0.0, 0.0], 60.0);
+        let s3 = advance(
+            &p,
+            &PlantState::hover_at([0.0; 3]),
+            &PlantCommand::HOVER,
+            [4.0, 0.0, 0.0],
+            60.0,
+        );
         assert_relative_eq!(s3.vel_m_s[0], 4.0, max_relative = 1e-6);
     }
 
@@ -321,7 +358,11 @@ mod tests {
         let e = |tau: f64| 1.0 - (-0.3 / tau).exp();
         assert_relative_eq!(s2.roll_rad, p.tilt_max_rad * e(p.tau_roll_s), max_relative = 1e-6);
         assert_relative_eq!(s2.pitch_rad, -0.1 * e(p.tau_pitch_s), max_relative = 1e-6);
-        assert_relative_eq!(s2.thrust, 1.0 + (p.thrust_max - 1.0) * e(p.tau_thrust_s), max_relative = 1e-6);
+        assert_relative_eq!(
+            s2.thrust,
+            1.0 + (p.thrust_max - 1.0) * e(p.tau_thrust_s),
+            max_relative = 1e-6
+        );
     }
 
     #[test]
