@@ -1,1 +1,454 @@
-//! TODO: tracker (being written).
+//! The multi-target tracking controller: accumulator → particle prediction →
+//! rejection → minimum-altitude reference → condensed MPC (tracking.md §3–§6).
+//!
+//! [`Tracker::step`] runs once per control period (default 0.2 s, the MPC's Δt). It
+//! takes the vehicle state and the target measurements that arrived since the last
+//! step and returns the attitude/thrust command for the plant plus diagnostics.
+//!
+//! The controller integrates its own commanded angles: the MPC's controls are the
+//! rates φ̇_c, θ̇_c (states 8–9 of the linear model are φ_c, θ_c), so after each
+//! solve φ_c ← φ_c + Δt·φ̇_c, θ_c ← θ_c + Δt·θ̇_c, and T̃_c = 1 + u₂ is sent with them.
+
+use std::collections::BTreeMap;
+
+use nalgebra::{DMatrix, DVector};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+use crate::SettingsError;
+use crate::accumulator::{AccumulatorSettings, TargetHistory};
+use crate::camera::{CameraModel, CameraPose};
+use crate::error::{in_range, positive};
+use crate::linear::{AltitudeBands, NX, ix, output_count, output_matrix, zoh};
+use crate::mpc::{CondensedMpc, MpcLimits, MpcSettings, MpcStatus, MpcWeights};
+use crate::particles::{ParticlePredictor, ParticleSettings, TargetPrediction};
+use crate::plant::{PlantCommand, PlantParams, PlantState};
+use crate::reference::{ReferencePoint, ReferenceSettings, reference_point, write_output_reference};
+use crate::rejection::{Candidate, Geometry, RejectionEvent, RejectionSettings, Rejector};
+use crate::targets::Measurement;
+
+/// Output weights Q (diagonal) and control weights R of the MPC cost.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrackerWeights {
+    /// Weight on horizontal position error (x and y), 1/m² (default 1.0).
+    pub q_xy: f64,
+    /// Weight on altitude error, 1/m² (default 0.5).
+    pub q_z: f64,
+    /// Weight on roll and pitch (regulated to zero), 1/rad² (default 5.0).
+    pub q_attitude: f64,
+    /// Fixed camera only: weight on the footprint-center error, 1/m² (default 1.0).
+    pub q_footprint: f64,
+    /// Weight on commanded roll/pitch rates, s²/rad² (default 20.0).
+    pub r_rate: f64,
+    /// Weight on the thrust command deviation from hover (default 1.0).
+    pub r_thrust: f64,
+}
+
+impl Default for TrackerWeights {
+    fn default() -> Self {
+        Self { q_xy: 1.0, q_z: 0.5, q_attitude: 5.0, q_footprint: 1.0, r_rate: 20.0, r_thrust: 1.0 }
+    }
+}
+
+impl TrackerWeights {
+    /// Checks every field.
+    pub fn validate(&self) -> Result<(), SettingsError> {
+        crate::error::non_negative("q_xy", self.q_xy)?;
+        crate::error::non_negative("q_z", self.q_z)?;
+        crate::error::non_negative("q_attitude", self.q_attitude)?;
+        crate::error::non_negative("q_footprint", self.q_footprint)?;
+        positive("r_rate", self.r_rate)?;
+        positive("r_thrust", self.r_thrust)
+    }
+
+    /// The MPC weights for a camera with `ny` outputs (5 gimbaled, 7 fixed).
+    #[must_use]
+    pub fn mpc_weights(&self, ny: usize) -> MpcWeights {
+        let mut q = vec![self.q_xy, self.q_xy, self.q_z, self.q_attitude, self.q_attitude];
+        if ny == 7 {
+            q.extend([self.q_footprint, self.q_footprint]);
+        }
+        MpcWeights { q, r: [self.r_rate, self.r_rate, self.r_thrust] }
+    }
+}
+
+/// Everything the tracker needs, with documented defaults.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrackerSettings {
+    /// Control period = MPC sample time = particle step, s (default 0.2).
+    pub control_period_s: f64,
+    /// Planning horizon in steps K (default 25, i.e. 5 s).
+    pub horizon_steps: usize,
+    /// Particles per target N_p (default 200).
+    pub n_particles: usize,
+    /// The vehicle model the controller plans with (linearized) and its limits.
+    pub plant: PlantParams,
+    /// The camera: mount and field of view.
+    pub camera: CameraModel,
+    /// Reference generator: buffer, z_min, ceiling.
+    pub reference: ReferenceSettings,
+    /// Target rejection.
+    pub rejection: RejectionSettings,
+    /// Target-motion estimation from the measurement history.
+    pub accumulator: AccumulatorSettings,
+    /// MPC cost weights.
+    pub weights: TrackerWeights,
+    /// Rate limit of the commanded roll and pitch, rad/s (default 1.0).
+    pub rate_max_rad_s: f64,
+    /// Solver settings of the MPC.
+    pub mpc: MpcSettings,
+    /// Number of log-spaced altitude bands between z_min and the ceiling (default 10).
+    pub altitude_bands: usize,
+    /// A target not measured for this long is dropped from the set, s (default 1.0).
+    pub target_timeout_s: f64,
+    /// Seed of the particle generator (default 1).
+    pub seed: u64,
+}
+
+impl Default for TrackerSettings {
+    fn default() -> Self {
+        Self {
+            control_period_s: 0.2,
+            horizon_steps: 25,
+            n_particles: 200,
+            plant: PlantParams::default(),
+            camera: CameraModel::default(),
+            reference: ReferenceSettings::default(),
+            rejection: RejectionSettings::default(),
+            accumulator: AccumulatorSettings::default(),
+            weights: TrackerWeights::default(),
+            rate_max_rad_s: 1.0,
+            mpc: MpcSettings::default(),
+            altitude_bands: 10,
+            target_timeout_s: 1.0,
+            seed: 1,
+        }
+    }
+}
+
+impl TrackerSettings {
+    /// Checks every field and the sub-settings.
+    pub fn validate(&self) -> Result<(), SettingsError> {
+        in_range("control_period_s", self.control_period_s, 1e-3, 10.0)?;
+        if !(1..=200).contains(&self.horizon_steps) {
+            return Err(SettingsError::new("horizon_steps", self.horizon_steps, "must be in 1..=200"));
+        }
+        if !(1..=100_000).contains(&self.n_particles) {
+            return Err(SettingsError::new("n_particles", self.n_particles, "must be in 1..=100000"));
+        }
+        if !(1..=100).contains(&self.altitude_bands) {
+            return Err(SettingsError::new("altitude_bands", self.altitude_bands, "must be in 1..=100"));
+        }
+        self.plant.validate()?;
+        self.camera.validate()?;
+        self.reference.validate()?;
+        self.rejection.validate()?;
+        self.accumulator.validate()?;
+        self.weights.validate()?;
+        in_range("rate_max_rad_s", self.rate_max_rad_s, 1e-3, 100.0)?;
+        self.mpc.validate()?;
+        positive("target_timeout_s", self.target_timeout_s)?;
+        self.particle_settings().validate()?;
+        self.mpc_limits().validate()
+    }
+
+    fn particle_settings(&self) -> ParticleSettings {
+        ParticleSettings {
+            n_particles: self.n_particles,
+            horizon_steps: self.horizon_steps,
+            dt_s: self.control_period_s,
+        }
+    }
+
+    fn mpc_limits(&self) -> MpcLimits {
+        MpcLimits {
+            tilt_max_rad: self.plant.tilt_max_rad,
+            thrust_min: self.plant.thrust_min,
+            thrust_max: self.plant.thrust_max,
+            rate_max_rad_s: self.rate_max_rad_s,
+        }
+    }
+}
+
+/// Errors building a tracker.
+#[derive(Debug, thiserror::Error)]
+pub enum TrackerError {
+    /// A setting is out of range.
+    #[error(transparent)]
+    Settings(#[from] SettingsError),
+    /// The MPC could not be set up for these settings.
+    #[error("MPC setup failed: {0}")]
+    Mpc(String),
+}
+
+/// What the tracker reports about one target it knows of.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TargetStatus {
+    /// Target id.
+    pub id: u32,
+    /// In the set the reference is built from.
+    pub tracked: bool,
+    /// Removed by target rejection.
+    pub rejected: bool,
+    /// The estimated position is inside the camera's field of view at the current pose.
+    pub predicted_in_view: bool,
+    /// Estimated position now, m.
+    pub pos_m: [f64; 2],
+    /// Expected position at the end of the horizon, m.
+    pub end_mean_m: [f64; 2],
+    /// Predicted position spread (√trace of the covariance) at the end of the horizon, m.
+    pub end_spread_m: f64,
+}
+
+/// The result of one tracker step.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrackerOutput {
+    /// Time of the step, s.
+    pub t_s: f64,
+    /// Command for the plant.
+    pub command: PlantCommand,
+    /// How the MPC solved (fast path, QP, or fallback with its reason).
+    pub status: MpcStatus,
+    /// Active inequality constraints at the solution.
+    pub active_constraints: usize,
+    /// Solver iterations (0 on the fast path).
+    pub iterations: u32,
+    /// Altitude band used for the MPC matrices.
+    pub band: usize,
+    /// Reference at the first horizon step (None when no target is tracked: the
+    /// vehicle then holds its position).
+    pub reference: Option<ReferencePoint>,
+    /// Largest unclamped required altitude of the tracked set over the horizon, m.
+    pub z_required_m: f64,
+    /// One entry per known target, by increasing id.
+    pub targets: Vec<TargetStatus>,
+    /// Rejection events of this step.
+    pub events: Vec<RejectionEvent>,
+}
+
+struct Known {
+    history: TargetHistory,
+    last_seen_s: f64,
+    prediction: TargetPrediction,
+    /// Estimated position at the last step; `None` while too few samples exist.
+    estimate_pos_m: Option<[f64; 2]>,
+}
+
+/// The controller. Owns its settings and all state; deterministic for a given seed.
+pub struct Tracker {
+    settings: TrackerSettings,
+    bands: AltitudeBands,
+    mpcs: Vec<CondensedMpc>,
+    ny: usize,
+    predictor: ParticlePredictor,
+    rejector: Rejector,
+    rng: ChaCha8Rng,
+    known: BTreeMap<u32, Known>,
+    commanded: [f64; 2],
+    plan: Option<DVector<f64>>,
+    y_ref: DVector<f64>,
+    x0: DVector<f64>,
+}
+
+impl Tracker {
+    /// Validates the settings and precomputes the MPC matrices of every band.
+    pub fn new(settings: TrackerSettings) -> Result<Self, TrackerError> {
+        settings.validate()?;
+        let r = &settings.reference;
+        let bands = AltitudeBands::new(r.z_min_m, r.z_ceiling_m, settings.altitude_bands)?;
+        let lin = settings.plant.linear();
+        let a = DMatrix::from_fn(NX, NX, |i, j| lin.a()[(i, j)]);
+        let b = DMatrix::from_fn(NX, 3, |i, j| lin.b()[(i, j)]);
+        let discrete = zoh(&a, &b, settings.control_period_s);
+        let mount = settings.camera.mount;
+        let ny = output_count(&mount);
+        let weights = settings.weights.mpc_weights(ny);
+        let limits = settings.mpc_limits();
+        let mut mpc_settings = settings.mpc.clone();
+        mpc_settings.horizon_steps = settings.horizon_steps;
+        // The gimbaled output matrix does not depend on altitude: one MPC serves all bands.
+        let n_mpc = if mount.is_gimbaled() { 1 } else { bands.len() };
+        let mpcs = (0..n_mpc)
+            .map(|i| {
+                let c = output_matrix(&mount, bands.center_m(i));
+                CondensedMpc::new(&discrete, &c, &weights, &limits, &mpc_settings)
+                    .map_err(|e| TrackerError::Mpc(e.to_string()))
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let predictor = ParticlePredictor::new(settings.particle_settings())?;
+        let k = settings.horizon_steps;
+        Ok(Self {
+            rng: ChaCha8Rng::seed_from_u64(settings.seed),
+            bands,
+            mpcs,
+            ny,
+            predictor,
+            rejector: Rejector::new(),
+            known: BTreeMap::new(),
+            commanded: [0.0; 2],
+            plan: None,
+            y_ref: DVector::zeros(ny * k),
+            x0: DVector::zeros(NX),
+            settings,
+        })
+    }
+
+    /// The settings in use.
+    #[must_use]
+    pub fn settings(&self) -> &TrackerSettings {
+        &self.settings
+    }
+
+    /// Back to the state right after [`Tracker::new`] (same seed).
+    pub fn reset(&mut self) {
+        self.rng = ChaCha8Rng::seed_from_u64(self.settings.seed);
+        self.rejector.clear();
+        self.known.clear();
+        self.commanded = [0.0; 2];
+        self.plan = None;
+    }
+
+    /// The altitude bands.
+    #[must_use]
+    pub fn bands(&self) -> &AltitudeBands {
+        &self.bands
+    }
+
+    /// One control step at time `t_s` with the vehicle state and the measurements
+    /// received since the previous step (non-finite measurements are ignored).
+    pub fn step(&mut self, t_s: f64, vehicle: &PlantState, measurements: &[Measurement]) -> TrackerOutput {
+        let s = &self.settings;
+        // 1. Measurement history; forget targets not seen for a while.
+        for m in measurements {
+            if !(m.t_s.is_finite() && m.pos_m.iter().all(|v| v.is_finite())) {
+                continue;
+            }
+            let acc = s.accumulator;
+            let k = self.known.entry(m.id).or_insert_with(|| Known {
+                history: TargetHistory::new(acc),
+                last_seen_s: m.t_s,
+                prediction: TargetPrediction::default(),
+                estimate_pos_m: None,
+            });
+            k.history.push(m.t_s, m.pos_m);
+            k.last_seen_s = k.last_seen_s.max(m.t_s);
+        }
+        let timeout = s.target_timeout_s;
+        self.known.retain(|_, k| t_s - k.last_seen_s <= timeout);
+
+        // 2. Particle prediction, in id order from one generator (deterministic).
+        for k in self.known.values_mut() {
+            k.estimate_pos_m = k.history.estimate(t_s).map(|est| {
+                self.predictor.predict(&est, &mut self.rng, &mut k.prediction);
+                est.pos_m
+            });
+        }
+
+        // 3. Rejection over the targets with a prediction.
+        let geom = Geometry {
+            buffer_m: s.reference.buffer_m,
+            fov_x_rad: s.camera.fov_x_rad,
+            fov_y_rad: s.camera.fov_y_rad,
+            z_ceiling_m: s.reference.z_ceiling_m,
+        };
+        let predicted: Vec<(u32, &TargetPrediction)> =
+            self.known.iter().filter(|(_, k)| k.estimate_pos_m.is_some()).map(|(id, k)| (*id, &k.prediction)).collect();
+        let cands: Vec<Candidate<'_>> = predicted
+            .iter()
+            .map(|(id, p)| Candidate { id: *id, mean_m: &p.mean_m, spread_end_m: p.spread_m(p.mean_m.len() - 1) })
+            .collect();
+        let mut tracked = Vec::with_capacity(cands.len());
+        let mut events = Vec::new();
+        self.rejector.update(&s.rejection, &geom, t_s, &cands, &mut tracked, &mut events);
+        let z_required_m = crate::rejection::set_required_altitude(&geom, &cands, &tracked);
+
+        // 4. Reference over the horizon.
+        let kh = s.horizon_steps;
+        let ny = self.ny;
+        let mut first_ref = None;
+        let any_tracked = tracked.iter().any(|t| *t);
+        for k in 0..kh {
+            let point = if any_tracked {
+                let pts = cands.iter().zip(&tracked).filter(|(_, t)| **t).map(|(c, _)| c.mean_m[k]);
+                reference_point(&s.reference, s.camera.fov_x_rad, s.camera.fov_y_rad, pts)
+            } else {
+                None
+            };
+            let point = point.unwrap_or(ReferencePoint {
+                // Nothing to track: hold the current position (altitude within limits).
+                center_m: [vehicle.pos_m[0], vehicle.pos_m[1]],
+                z_m: vehicle.pos_m[2].clamp(s.reference.z_min_m, s.reference.z_ceiling_m),
+                z_required_m: 0.0,
+            });
+            if k == 0 && any_tracked {
+                first_ref = Some(point);
+            }
+            let seg = &mut self.y_ref.as_mut_slice()[k * ny..(k + 1) * ny];
+            write_output_reference(&point, seg);
+        }
+
+        // 5. MPC in the band of the current altitude.
+        let band = self.bands.band_of(vehicle.pos_m[2]);
+        let x0 = self.x0.as_mut_slice();
+        x0[ix::X] = vehicle.pos_m[0];
+        x0[ix::Y] = vehicle.pos_m[1];
+        x0[ix::Z] = vehicle.pos_m[2];
+        x0[ix::PHI] = vehicle.roll_rad;
+        x0[ix::THETA] = vehicle.pitch_rad;
+        x0[ix::VX] = vehicle.vel_m_s[0];
+        x0[ix::VY] = vehicle.vel_m_s[1];
+        x0[ix::VZ] = vehicle.vel_m_s[2];
+        x0[ix::PHI_C] = self.commanded[0];
+        x0[ix::THETA_C] = self.commanded[1];
+        x0[ix::THRUST] = vehicle.thrust - 1.0;
+        let mpc = &mut self.mpcs[band.min(self.mpcs.len() - 1)];
+        let sol = mpc.solve(&self.x0, &self.y_ref, self.plan.as_ref());
+        let dt = s.control_period_s;
+        let tilt = s.plant.tilt_max_rad;
+        self.commanded[0] = (self.commanded[0] + dt * sol.u[0]).clamp(-tilt, tilt);
+        self.commanded[1] = (self.commanded[1] + dt * sol.u[1]).clamp(-tilt, tilt);
+        let command = PlantCommand {
+            roll_rad: self.commanded[0],
+            pitch_rad: self.commanded[1],
+            thrust: (1.0 + sol.u[2]).clamp(s.plant.thrust_min, s.plant.thrust_max),
+        };
+
+        // 6. Diagnostics.
+        let pose = CameraPose { pos_m: vehicle.pos_m, roll_rad: vehicle.roll_rad, pitch_rad: vehicle.pitch_rad };
+        let mut targets = Vec::with_capacity(self.known.len());
+        let mut ci = 0;
+        for (id, k) in &self.known {
+            let pos = k.estimate_pos_m.unwrap_or([f64::NAN; 2]);
+            let (is_tracked, end_mean_m, end_spread_m) = if k.estimate_pos_m.is_some() {
+                let p = &k.prediction;
+                let r = (tracked[ci], *p.mean_m.last().expect("K >= 1"), p.spread_m(kh - 1));
+                ci += 1;
+                r
+            } else {
+                (false, pos, f64::NAN)
+            };
+            targets.push(TargetStatus {
+                id: *id,
+                tracked: is_tracked,
+                rejected: self.rejector.is_rejected(*id),
+                predicted_in_view: pos[0].is_finite() && s.camera.in_view(&pose, [pos[0], pos[1], 0.0]),
+                pos_m: pos,
+                end_mean_m,
+                end_spread_m,
+            });
+        }
+        self.plan = Some(sol.u.clone());
+        TrackerOutput {
+            t_s,
+            command,
+            status: sol.status,
+            active_constraints: sol.active_constraints,
+            iterations: sol.iterations,
+            band,
+            reference: first_ref,
+            z_required_m,
+            targets,
+            events,
+        }
+    }
+}

@@ -1,0 +1,46 @@
+//! The demo: closed-loop tracking of synthetic targets with the pure-Rust models,
+//! gimbaled and fixed camera, walkers / bikers / cars, and the scores.
+//!
+//! `cargo run --release -p uavtrack-models --example closed_loop [duration_s]`
+
+use uavtrack_models::camera::CameraMount;
+use uavtrack_models::sim::{ClosedLoopSettings, ScoreOptions, run, score};
+use uavtrack_models::targets::{SyntheticKind, SyntheticSettings, SyntheticTargets};
+
+fn main() {
+    let duration_s: f64 = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(120.0);
+    println!(
+        "{:<10} {:<8} {:>4} {:>12} {:>13} {:>10} {:>10} {:>8} {:>8}",
+        "camera", "targets", "n", "all-in-view", "min retention", "mean z m", "min z m", "ratio", "wall s"
+    );
+    for (mount, name) in [(CameraMount::Gimbaled, "gimbaled"), (CameraMount::FIXED_NADIR, "fixed")] {
+        for kind in [SyntheticKind::Walk, SyntheticKind::Bike, SyntheticKind::Car] {
+            let mut s = ClosedLoopSettings { duration_s, ..ClosedLoopSettings::default() };
+            s.tracker.camera.mount = mount;
+            let targets = SyntheticSettings { count: 5, kind, ..SyntheticSettings::default() };
+            let mut src = SyntheticTargets::new(targets, 42).expect("valid target settings");
+            let t0 = std::time::Instant::now();
+            let result = match run(&s, &mut src) {
+                Ok(r) => r,
+                Err(e) => {
+                    eprintln!("{name} {kind:?}: {e}");
+                    continue;
+                }
+            };
+            let wall = t0.elapsed().as_secs_f64();
+            let sc = score(&result, &ScoreOptions { from_s: 10.0, z_floor_m: s.tracker.reference.z_min_m, ..ScoreOptions::default() });
+            println!(
+                "{:<10} {:<8} {:>4} {:>11.1}% {:>12.1}% {:>10.1} {:>10.1} {:>8.2} {:>8.2}",
+                name,
+                format!("{kind:?}").to_lowercase(),
+                5,
+                100.0 * sc.all_in_view_frac,
+                100.0 * sc.min_retention,
+                sc.mean_altitude_m,
+                sc.mean_min_altitude_m,
+                sc.altitude_ratio,
+                wall
+            );
+        }
+    }
+}

@@ -1,0 +1,6 @@
+#!/usr/bin/env bash
+# The main job: a closed-loop tracking run (gimbaled and fixed camera) with the
+# pure-Rust models, printing the scores. Usage: scripts/demo.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cargo run --release --locked -p uavtrack-models --example closed_loop
