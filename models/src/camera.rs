@@ -203,11 +203,8 @@ impl CameraModel {
     /// Coordinates in the camera frame C of the inertial point `point_m`, m.
     #[must_use]
     pub fn point_in_camera(&self, pose: &CameraPose, point_m: [f64; 3]) -> [f64; 3] {
-        let d = [
-            point_m[0] - pose.pos_m[0],
-            point_m[1] - pose.pos_m[1],
-            point_m[2] - pose.pos_m[2],
-        ];
+        let d =
+            [point_m[0] - pose.pos_m[0], point_m[1] - pose.pos_m[1], point_m[2] - pose.pos_m[2]];
         mat_t_vec(&self.rotation_inertial_from_camera(pose), d)
     }
 
@@ -501,20 +498,20 @@ mod tests {
         // Fixed nadir camera, 60° FOV, pitched 1.2 rad: the boresight is 1.2 rad from
         // nadir and the image x edges are ±30° (0.524 rad) around it in the pitch plane,
         // so one edge is at 1.2 + 0.524 = 1.72 rad > π/2 from nadir: above the horizon.
+        let c = CameraModel { mount: CameraMount::FIXED_NADIR, ..CameraModel::default() };
         let pose = CameraPose { pos_m: [0.0, 0.0, 20.0], roll_rad: 0.0, pitch_rad: 1.2 };
-        // Boresight 1.2 rad from nadir, image x spans ±30° around it along the pitch
-        // plane: the edge at 1.2 + 0.52 = 1.72 rad > π/2 is above the horizon.
         assert!(c.boresight_ground_point(&pose).is_some());
         assert_eq!(c.ground_footprint(&pose), None);
     }
 
     fn pose_strategy() -> impl Strategy<Value = CameraPose> {
-        (-100.0..100.0f64, -100.0..100.0f64, 1.0..100.0f64, -0.6..0.6f64, -0.6..0.6f64)
-            .prop_map(|(x, y, z, roll, pitch)| CameraPose {
+        (-100.0..100.0f64, -100.0..100.0f64, 1.0..100.0f64, -0.6..0.6f64, -0.6..0.6f64).prop_map(
+            |(x, y, z, roll, pitch)| CameraPose {
                 pos_m: [x, y, z],
                 roll_rad: roll,
                 pitch_rad: pitch,
-            })
+            },
+        )
     }
 
     fn model_strategy() -> impl Strategy<Value = CameraModel> {
