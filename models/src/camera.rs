@@ -317,14 +317,10 @@ mod tests {
     #[test]
     fn validate_names_the_field() {
         let bad = |c: CameraModel| c.validate().unwrap_err().field;
-        let mut c = CameraModel::default();
-        c.fov_x_rad = 0.0;
-        assert_eq!(bad(c), "fov_x_rad");
-        c.fov_x_rad = std::f64::consts::PI;
-        assert_eq!(bad(c), "fov_x_rad");
-        let mut c = CameraModel::default();
-        c.fov_y_rad = f64::NAN;
-        assert_eq!(bad(c), "fov_y_rad");
+        let d = CameraModel::default();
+        assert_eq!(bad(CameraModel { fov_x_rad: 0.0, ..d }), "fov_x_rad");
+        assert_eq!(bad(CameraModel { fov_x_rad: std::f64::consts::PI, ..d }), "fov_x_rad");
+        assert_eq!(bad(CameraModel { fov_y_rad: f64::NAN, ..d }), "fov_y_rad");
         assert_eq!(bad(fixed(std::f64::consts::FRAC_PI_2, 0.0)), "tilt_pitch_rad");
         assert_eq!(bad(fixed(0.0, -1.6)), "tilt_roll_rad");
         assert_eq!(bad(fixed(0.0, f64::INFINITY)), "tilt_roll_rad");
