@@ -127,3 +127,128 @@ impl MeasurementModel {
         true
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::TargetKind;
+    use super::*;
+    use rand::SeedableRng;
+    use rand_chacha::ChaCha8Rng;
+
+    fn target(id: u32, x: f64, valid: bool) -> TargetTruth {
+        TargetTruth { id, kind: TargetKind::Walk, pos_m: [x, -x], vel_m_s: [0.0; 2], valid }
+    }
+
+    #[test]
+    fn samples_at_k_over_rate_only_valid_targets() {
+        // Called every 0.01 s for 10 s at 5 Hz: batches at k/5, k = 0..=50, stamped
+        // exactly k/5 even though n · 0.01 is not; exact positions with σ = 0.
+        let mut m = MeasurementModel::new(MeasurementSettings::default()).unwrap();
+        let truth = [target(1, 1.0, true), target(2, 2.0, false), target(3, 3.0, true)];
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        let mut out = Vec::new();
+        let mut stamps = Vec::new();
+        for n in 0..=1000 {
+            let t = n as f64 * 0.01;
+            if m.measure(t, &truth, &mut rng, &mut out) {
+                assert_eq!(out.len(), 2);
+                assert_eq!((out[0].id, out[1].id), (1, 3));
+                assert_eq!(out[1].pos_m, [3.0, -3.0]);
+                stamps.push(out[0].t_s);
+            } else {
+                assert!(out.is_empty());
+            }
+        }
+        let want: Vec<f64> = (0..=50).map(|k| k as f64 / 5.0).collect();
+        assert_eq!(stamps, want);
+        assert_eq!(m.next_sample_s(), 51.0 / 5.0);
+        m.reset();
+        assert_eq!(m.next_sample_s(), 0.0);
+    }
+
+    #[test]
+    fn off_grid_calls_get_one_batch_per_sample_interval() {
+        // Calls every 0.37 s at 5 Hz (period 0.2 s): each call after a sample time
+        // emits one batch stamped with its own time; skipped sample times are dropped.
+        let mut m = MeasurementModel::new(MeasurementSettings::default()).unwrap();
+        let truth = [target(1, 0.0, true)];
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        let mut out = Vec::new();
+        let mut n_batches = 0;
+        for n in 0..100 {
+            let t = n as f64 * 0.37;
+            if m.measure(t, &truth, &mut rng, &mut out) {
+                n_batches += 1;
+                assert_eq!(out[0].t_s, t);
+            }
+        }
+        // Every call crosses at least one sample time (0.37 > 0.2).
+        assert_eq!(n_batches, 100);
+        assert!(!m.measure(36.63 + 0.01, &truth, &mut rng, &mut out));
+    }
+
+    #[test]
+    fn noise_statistics_match_sigma() {
+        // σ = 0.5 m, 40 000 samples per axis: the sample std has relative standard error
+        // 1/√(2n) ≈ 0.35 %, so 5 % is a > 10σ bound; the mean is within 4σ/√n.
+        let s = MeasurementSettings { noise_sigma_m: 0.5, ..Default::default() };
+        let mut m = MeasurementModel::new(s).unwrap();
+        let truth = [target(9, 10.0, true)];
+        let mut rng = ChaCha8Rng::seed_from_u64(2);
+        let mut out = Vec::new();
+        let (mut ex, mut ey) = (Vec::new(), Vec::new());
+        for k in 0..40_000u32 {
+            assert!(m.measure(f64::from(k) / 5.0, &truth, &mut rng, &mut out));
+            ex.push(out[0].pos_m[0] - 10.0);
+            ey.push(out[0].pos_m[1] + 10.0);
+        }
+        for e in [ex, ey] {
+            let n = e.len() as f64;
+            let mean = e.iter().sum::<f64>() / n;
+            let sd = (e.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
+            assert!((sd - 0.5).abs() < 0.05 * 0.5, "sd {sd}");
+            assert!(mean.abs() < 4.0 * 0.5 / n.sqrt(), "mean {mean}");
+        }
+    }
+
+    #[test]
+    fn dropouts_are_independent_with_the_given_probability() {
+        // p = 0.3, 10 targets × 5000 samples: the fraction has std 0.002; bound 0.01.
+        // Both extremes: p = 1 drops everything (batches are still reported).
+        let s = MeasurementSettings { dropout_prob: 0.3, ..Default::default() };
+        let mut m = MeasurementModel::new(s).unwrap();
+        let truth: Vec<TargetTruth> = (0..10).map(|i| target(i, 0.0, true)).collect();
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let mut out = Vec::new();
+        let mut kept = 0usize;
+        let mut per_target = [0usize; 10];
+        for k in 0..5000u32 {
+            assert!(m.measure(f64::from(k) * 0.2, &truth, &mut rng, &mut out));
+            kept += out.len();
+            for x in &out {
+                per_target[x.id as usize] += 1;
+            }
+        }
+        let dropped = 1.0 - kept as f64 / 50_000.0;
+        assert!((dropped - 0.3).abs() < 0.01, "dropped {dropped}");
+        // Each target separately (std 0.0065): within 0.04.
+        for c in per_target {
+            assert!((c as f64 / 5000.0 - 0.7).abs() < 0.04);
+        }
+        let s = MeasurementSettings { dropout_prob: 1.0, ..Default::default() };
+        let mut m = MeasurementModel::new(s).unwrap();
+        assert!(m.measure(0.0, &truth, &mut rng, &mut out));
+        assert!(out.is_empty());
+    }
+
+    #[test]
+    fn validate_names_the_field() {
+        let bad = |s: MeasurementSettings| MeasurementModel::new(s).unwrap_err().field;
+        let d = MeasurementSettings::default();
+        assert_eq!(bad(MeasurementSettings { rate_hz: 0.0, ..d }), "rate_hz");
+        assert_eq!(bad(MeasurementSettings { rate_hz: f64::INFINITY, ..d }), "rate_hz");
+        assert_eq!(bad(MeasurementSettings { noise_sigma_m: -0.1, ..d }), "noise_sigma_m");
+        assert_eq!(bad(MeasurementSettings { dropout_prob: 1.5, ..d }), "dropout_prob");
+        assert!(d.validate().is_ok());
+    }
+}

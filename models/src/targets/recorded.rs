@@ -414,3 +414,241 @@ impl TargetSource for RecordedTargets {
         out.extend(self.slots.iter().map(|&i| self.tracks[i].truth(t_s, self.max_gap_s)));
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn data(name: &str) -> String {
+        let path = format!("{}/../../shared/data/targets/{name}", env!("CARGO_MANIFEST_DIR"));
+        std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
+    }
+
+    fn truth(rec: &mut RecordedTargets, t: f64) -> Vec<TargetTruth> {
+        let mut out = Vec::new();
+        rec.truth_at(t, &mut out);
+        out
+    }
+
+    #[test]
+    fn dut_roundabout_matches_its_readme() {
+        // README: 47 pedestrians + 4 cars (ids 1000–1003), up to 24 at once, mean 18.3,
+        // 25.9 s at dt = 0.125 s (≈ 8 Hz).
+        let mut rec = RecordedTargets::parse_csv(&data("dut_roundabout_07_peds_cars.csv")).unwrap();
+        let ids = rec.all_ids();
+        assert_eq!(ids.len(), 51);
+        let cars: Vec<u32> =
+            ids.iter().copied().filter(|&i| rec.kind(i) == Some(TargetKind::Car)).collect();
+        assert_eq!(cars, [1000, 1001, 1002, 1003]);
+        assert_eq!(ids.iter().filter(|&&i| rec.kind(i) == Some(TargetKind::Walk)).count(), 47);
+        let (t0, t1) = rec.time_span().unwrap();
+        assert_eq!(t0, 0.0);
+        assert!((t1 - 25.9).abs() < 0.05, "end {t1}");
+        // Median interval 0.125 s → default max gap 0.3125 s (tolerance 1e-9 s).
+        assert!((rec.max_gap_s() - 0.3125).abs() < 1e-9);
+        // Count valid targets at every sample time of the file.
+        let mut times: Vec<f64> = data("dut_roundabout_07_peds_cars.csv")
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').next().unwrap().parse().unwrap())
+            .collect();
+        times.dedup();
+        let counts: Vec<usize> =
+            times.iter().map(|&t| truth(&mut rec, t).iter().filter(|x| x.valid).count()).collect();
+        assert_eq!(counts.iter().max(), Some(&24));
+        let mean = counts.iter().sum::<usize>() as f64 / counts.len() as f64;
+        assert!((mean - 18.3).abs() < 0.05, "mean {mean}");
+        // Units are meters: walkers below 4 m/s, cars below 10 m/s everywhere.
+        for k in 0..=259 {
+            for x in truth(&mut rec, k as f64 * 0.1).iter().filter(|x| x.valid) {
+                let speed = x.vel_m_s[0].hypot(x.vel_m_s[1]);
+                let cap = if x.kind == TargetKind::Car { 10.0 } else { 4.0 };
+                assert!(speed < cap, "{} at {k}: {speed} m/s", x.id);
+            }
+        }
+    }
+
+    #[test]
+    fn dut_auto_subset_picks_the_longest_present() {
+        let rec = RecordedTargets::parse_csv(&data("dut_roundabout_07_peds_cars.csv")).unwrap();
+        let sub = rec.auto_subset(8, 0.0);
+        assert_eq!(sub.len(), 8);
+        assert!(sub.windows(2).all(|w| w[0] < w[1]));
+        let worst_in = sub.iter().map(|&i| rec.presence_s(i, 0.0)).fold(f64::MAX, f64::min);
+        for id in rec.all_ids().into_iter().filter(|i| !sub.contains(i)) {
+            assert!(rec.presence_s(id, 0.0) <= worst_in);
+        }
+        assert_eq!(sub, rec.auto_subset(8, 0.0));
+        // From 20 s on only targets still present then count.
+        let late = rec.auto_subset(100, 20.0);
+        assert!(late.len() <= 24 && !late.is_empty());
+        let mut r2 = rec.clone();
+        let mut out = Vec::new();
+        r2.select_ids(&late).unwrap();
+        r2.truth_at(20.5, &mut out);
+        assert!(out.iter().filter(|x| x.valid).count() >= out.len() / 2);
+    }
+
+    #[test]
+    fn gps_walk_has_its_nine_long_gaps() {
+        // README: one target, 19 min (last fix 1139 s), 1 Hz typical, 9 gaps of
+        // 20–204 s. Default max gap 2.5 × 1 s; with 19.5 s exactly the 9 long gaps are
+        // invalid stretches.
+        let mut rec = RecordedTargets::parse_csv(&data("gps_walk_geolife010.csv")).unwrap();
+        assert_eq!(rec.ids(), &[1]);
+        assert_eq!(rec.kind(1), Some(TargetKind::Walk));
+        assert_eq!(rec.time_span(), Some((0.0, 1139.0)));
+        assert!((rec.max_gap_s() - 2.5).abs() < 1e-12);
+        rec.set_max_gap_s(19.5).unwrap();
+        let mut stretches = 0;
+        let mut was_valid = true;
+        for k in 0..=2278 {
+            let v = truth(&mut rec, k as f64 * 0.5)[0].valid;
+            if was_valid && !v {
+                stretches += 1;
+            }
+            was_valid = v;
+        }
+        assert_eq!(stretches, 9);
+        assert!(!truth(&mut rec, 1139.5)[0].valid);
+        assert!(truth(&mut rec, 1139.0)[0].valid);
+        assert!(rec.set_max_gap_s(-1.0).is_err());
+    }
+
+    #[test]
+    fn gps_car_and_bike_parse() {
+        for (name, kind) in [
+            ("gps_car_bus304_limerick.csv", TargetKind::Car),
+            ("gps_car_geolife010_taxi.csv", TargetKind::Car),
+            ("gps_bike_geolife020.csv", TargetKind::Bike),
+            ("gps_bike_fit_edge810.csv", TargetKind::Bike),
+        ] {
+            let text = data(name);
+            let rec = RecordedTargets::parse_csv(&text).unwrap();
+            assert_eq!(rec.all_ids(), [1], "{name}");
+            assert_eq!(rec.kind(1), Some(kind));
+            assert_eq!(rec.sample_count(1), Some(text.lines().count() - 1), "{name}");
+        }
+    }
+
+    #[test]
+    fn interpolation_is_exact_on_linear_motion() {
+        // Target 3: x = 1 + 2t, y = 3 − 0.5t at irregular times; target 5 only on
+        // [0.5, 1.5]. Tolerance 1e-12 m, 1e-12 m/s.
+        let mut text = String::from("t_s,target_id,x_m,y_m,kind\n");
+        for t in [0.0, 0.4, 0.5, 1.0, 1.1, 1.5, 2.0] {
+            text += &format!("{t},3,{},{},car\n", 1.0 + 2.0 * t, 3.0 - 0.5 * t);
+            if (0.5..=1.5).contains(&t) {
+                text += &format!("{t},5,{},0,walk\n", -t);
+            }
+        }
+        let mut rec = RecordedTargets::parse_csv(&text).unwrap();
+        assert_eq!(rec.ids(), &[3, 5]);
+        for t in [0.0, 0.1, 0.4, 0.77, 1.05, 1.9999, 2.0] {
+            let x = truth(&mut rec, t)[0];
+            assert!(x.valid);
+            assert!((x.pos_m[0] - (1.0 + 2.0 * t)).abs() < 1e-12);
+            assert!((x.pos_m[1] - (3.0 - 0.5 * t)).abs() < 1e-12);
+            assert!((x.vel_m_s[0] - 2.0).abs() < 1e-12 && (x.vel_m_s[1] + 0.5).abs() < 1e-12);
+        }
+        for (t, valid) in
+            [(-0.1, false), (0.49, false), (0.5, true), (1.2, true), (1.5, true), (1.51, false)]
+        {
+            let x = truth(&mut rec, t)[1];
+            assert_eq!(x.valid, valid, "t = {t}");
+            if valid {
+                assert!((x.pos_m[0] + t).abs() < 1e-12 && (x.vel_m_s[0] + 1.0).abs() < 1e-12);
+            } else {
+                assert_eq!((x.pos_m, x.vel_m_s), ([0.0; 2], [0.0; 2]));
+            }
+        }
+        assert!(!truth(&mut rec, 2.01)[0].valid);
+        // Selection reorders the slots.
+        rec.select_ids(&[5, 3]).unwrap();
+        assert_eq!(rec.ids(), &[5, 3]);
+        assert_eq!(truth(&mut rec, 1.0)[0].id, 5);
+        assert_eq!(rec.time_span(), Some((0.0, 2.0)));
+        assert_eq!(rec.select_ids(&[3, 4]), Err(TargetsError::UnknownId(4)));
+        assert_eq!(rec.select_ids(&[3, 3]), Err(TargetsError::DuplicateId(3)));
+        assert_eq!(rec.ids(), &[5, 3]);
+        rec.select_ids(&[]).unwrap();
+        assert_eq!(rec.time_span(), None);
+        rec.select_all();
+        assert_eq!(rec.ids(), &[3, 5]);
+    }
+
+    #[test]
+    fn gaps_longer_than_the_limit_are_not_interpolated() {
+        // Samples at 0, 1, 2, 10, 11 (x = t): median interval 1 s → max gap 2.5 s, so
+        // (2, 10) is a gap. Its border samples stay valid with the neighbor segment's
+        // velocity (1 m/s) and the exact position.
+        let text = "target_id,t_s,kind,x_m,y_m,extra\n\
+                    7,0,bike,0,0,a\n7,1,bike,1,0,b\n7,2,bike,2,0,c\n\n7,10,bike,10,0,d\n7,11,bike,11,0,e\n";
+        let mut rec = RecordedTargets::parse_csv(text).unwrap();
+        assert!((rec.max_gap_s() - 2.5).abs() < 1e-12);
+        let at = |rec: &mut RecordedTargets, t| truth(rec, t)[0];
+        assert!(!at(&mut rec, 5.0).valid);
+        let x = at(&mut rec, 2.0);
+        assert!(x.valid && x.pos_m == [2.0, 0.0] && x.vel_m_s == [1.0, 0.0]);
+        let x = at(&mut rec, 10.0);
+        assert!(x.valid && x.pos_m == [10.0, 0.0] && x.vel_m_s == [1.0, 0.0]);
+        assert!((rec.presence_s(7, 0.0) - 3.0).abs() < 1e-12);
+        rec.set_max_gap_s(8.0).unwrap();
+        let x = at(&mut rec, 5.0);
+        assert!(x.valid && (x.pos_m[0] - 5.0).abs() < 1e-12);
+        assert!((rec.presence_s(7, 0.0) - 11.0).abs() < 1e-12);
+        assert!((rec.presence_s(7, 10.5) - 0.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn broken_csv_errors_name_line_and_column() {
+        let h = "t_s,target_id,x_m,y_m,kind\n";
+        let err = |body: &str| RecordedTargets::parse_csv(&format!("{h}{body}")).unwrap_err();
+        let e = err("0,1,0,0,walk\n0.5,1,abc,0,walk\n");
+        assert_eq!(
+            e,
+            TargetsError::BadValue {
+                line: 3,
+                column: 3,
+                name: "x_m",
+                value: "abc".into(),
+                reason: "not a number"
+            }
+        );
+        assert_eq!(e.to_string(), "line 3, column 3 (`x_m`): not a number: `abc`");
+        let e = err("0,1,0,0,walk\n0.5,1,0,0,truck\n");
+        assert!(e.to_string().starts_with("line 3, column 5 (`kind`): unknown kind"), "{e}");
+        let e = err("1,1,0,0,walk\n0.5,2,0,0,walk\n");
+        assert_eq!(e, TargetsError::Unsorted { line: 3, column: 1, t_s: 0.5, previous_s: 1.0 });
+        assert!(e.to_string().starts_with("line 3, column 1 (`t_s`)"), "{e}");
+        let e = err("0,1,0,0,walk\n1,1,0\n");
+        assert_eq!(e, TargetsError::MissingField { line: 3, column: 4, name: "y_m" });
+        assert_eq!(e.to_string(), "line 3, column 4 (`y_m`): missing value");
+        let e = err("0,-1,0,0,walk\n");
+        assert!(e.to_string().starts_with("line 2, column 2 (`target_id`)"), "{e}");
+        let e = err("0,1,0,inf,walk\n");
+        assert!(e.to_string().starts_with("line 2, column 4 (`y_m`): not a finite number"), "{e}");
+        let e = err("0,1,0,0,walk\n0,1,1,0,walk\n");
+        assert_eq!(e, TargetsError::DuplicateSample { line: 3, column: 2, id: 1, t_s: 0.0 });
+        let e = err("0,1,0,0,walk\n1,1,1,0,car\n");
+        assert!(
+            e.to_string()
+                .contains("line 3, column 5 (`kind`): target 1 changes kind from walk to car")
+        );
+        assert_eq!(err(""), TargetsError::Empty);
+        assert_eq!(RecordedTargets::parse_csv(""), Err(TargetsError::Empty));
+        // Header problems: line 1 (or the first non-blank line).
+        let e = RecordedTargets::parse_csv("t_s,target_id,x_m,kind\n0,1,0,walk\n").unwrap_err();
+        assert_eq!(e, TargetsError::MissingColumn { line: 1, column: "y_m" });
+        assert!(e.to_string().starts_with("line 1: the header has no column `y_m`"));
+        let e = RecordedTargets::parse_csv("\n0,1,0,0,walk\n").unwrap_err();
+        assert_eq!(e, TargetsError::MissingColumn { line: 2, column: "t_s" });
+        let e = RecordedTargets::parse_csv("t_s,target_id,x_m,y_m,kind,x_m\n").unwrap_err();
+        assert_eq!(e, TargetsError::DuplicateColumn { line: 1, column: 6, name: "x_m" });
+        // Windows line ends and spaces are accepted.
+        let rec =
+            RecordedTargets::parse_csv("t_s, target_id,x_m,y_m,kind\r\n0, 4 ,1.5,2,other\r\n")
+                .unwrap();
+        assert_eq!(rec.kind(4), Some(TargetKind::Other));
+    }
+}
