@@ -651,4 +651,39 @@ mod tests {
                 .unwrap();
         assert_eq!(rec.kind(4), Some(TargetKind::Other));
     }
+
+    proptest::proptest! {
+        #[test]
+        fn replay_is_the_piecewise_linear_interpolant(
+            steps in proptest::collection::vec((0.05..1.0f64, -5.0..5.0f64, -5.0..5.0f64), 2..20),
+            f in 0.0..1.0f64,
+        ) {
+            // Samples (t_k, x_k, y_k) with increasing t; at t = t_k + f (t_{k+1} − t_k)
+            // the replay is x_k + f (x_{k+1} − x_k) to 1e-9 m (the CSV text carries the
+            // values through `{}` formatting, which round-trips f64 exactly), with the
+            // segment's velocity. max_gap is set above every interval.
+            let mut t = 0.0;
+            let mut samples = Vec::new();
+            for (dt, x, y) in &steps {
+                samples.push((t, *x, *y));
+                t += dt;
+            }
+            let mut text = String::from("t_s,target_id,x_m,y_m,kind\n");
+            for (t, x, y) in &samples {
+                text += &format!("{t},1,{x},{y},walk\n");
+            }
+            let mut rec = RecordedTargets::parse_csv(&text).unwrap();
+            rec.set_max_gap_s(2.0).unwrap();
+            for w in samples.windows(2) {
+                let ((t0, x0, y0), (t1, x1, y1)) = (w[0], w[1]);
+                let tq = t0 + f * (t1 - t0);
+                let x = truth(&mut rec, tq)[0];
+                proptest::prop_assert!(x.valid);
+                let g = (tq - t0) / (t1 - t0);
+                proptest::prop_assert!((x.pos_m[0] - (x0 + g * (x1 - x0))).abs() < 1e-9);
+                proptest::prop_assert!((x.pos_m[1] - (y0 + g * (y1 - y0))).abs() < 1e-9);
+                proptest::prop_assert!((x.vel_m_s[0] - (x1 - x0) / (t1 - t0)).abs() < 1e-9);
+            }
+        }
+    }
 }
