@@ -1,0 +1,153 @@
+//! Closed-loop acceptance tests of the tracking core (plant 0.01 s, tracker 0.2 s,
+//! wind with gusts, default settings unless stated). Scores are recomputed from
+//! truth by `sim::score`; every test prints its numbers (`--nocapture` shows them).
+
+use uavtrack_models::camera::CameraMount;
+use uavtrack_models::rejection::RejectionEvent;
+use uavtrack_models::sim::{ClosedLoopResult, ClosedLoopSettings, ScoreOptions, Scores, run, score};
+use uavtrack_models::targets::{
+    RecordedTargets, RogueSettings, SyntheticKind, SyntheticSettings, SyntheticTargets, TargetSource,
+};
+
+fn synthetic(kind: SyntheticKind, count: usize, seed: u64) -> SyntheticTargets {
+    let s = SyntheticSettings { count, kind, spread_m: 40.0, ..SyntheticSettings::default() };
+    SyntheticTargets::new(s, seed).unwrap()
+}
+
+fn settings(mount: CameraMount, duration_s: f64) -> ClosedLoopSettings {
+    let mut s = ClosedLoopSettings { duration_s, ..ClosedLoopSettings::default() };
+    s.tracker.camera.mount = mount;
+    s
+}
+
+fn scores(r: &ClosedLoopResult, s: &ClosedLoopSettings, from_s: f64, grace_s: f64, exclude: Vec<u32>) -> Scores {
+    score(r, &ScoreOptions { from_s, grace_s, exclude, z_floor_m: s.tracker.reference.z_min_m })
+}
+
+fn report(name: &str, r: &ClosedLoopResult, sc: &Scores) {
+    let fallbacks = r.tracker.iter().filter(|o| matches!(o.status, uavtrack_models::mpc::MpcStatus::Fallback { .. })).count();
+    println!(
+        "{name}: all-in-view {:.2} %, mean retention {:.2} %, min retention {:.2} %, mean z {:.2} m, geometric min {:.2} m, ratio {:.3}, max z {:.1} m, fallbacks {fallbacks}",
+        100.0 * sc.all_in_view_frac,
+        100.0 * sc.mean_retention,
+        100.0 * sc.min_retention,
+        sc.mean_altitude_m,
+        sc.mean_min_altitude_m,
+        sc.altitude_ratio,
+        sc.max_altitude_m,
+    );
+}
+
+#[test]
+fn gimbaled_five_walkers_all_in_view_at_low_altitude() {
+    let s = settings(CameraMount::Gimbaled, 120.0);
+    let r = run(&s, &mut synthetic(SyntheticKind::Walk, 5, 42)).unwrap();
+    let sc = scores(&r, &s, 10.0, 0.0, vec![]);
+    report("gimbaled walkers", &r, &sc);
+    assert!(sc.all_in_view_frac >= 0.98, "all in view {}", sc.all_in_view_frac);
+    assert!(sc.altitude_ratio <= 1.35, "altitude ratio {}", sc.altitude_ratio);
+}
+
+#[test]
+fn fixed_camera_five_walkers_all_in_view() {
+    let s = settings(CameraMount::FIXED_NADIR, 120.0);
+    let r = run(&s, &mut synthetic(SyntheticKind::Walk, 5, 42)).unwrap();
+    let sc = scores(&r, &s, 10.0, 0.0, vec![]);
+    report("fixed walkers", &r, &sc);
+    assert!(sc.all_in_view_frac >= 0.90, "all in view {}", sc.all_in_view_frac);
+    assert!(sc.altitude_ratio <= 1.5, "altitude ratio {}", sc.altitude_ratio);
+}
+
+#[test]
+fn bikers_and_cars_are_reported() {
+    // Faster targets: reported, with only sanity bounds asserted (the paper's point is
+    // that the fixed camera degrades when the targets are as fast as the vehicle).
+    // The targets roam within 60 m of the start so the group stays trackable.
+    for kind in [SyntheticKind::Bike, SyntheticKind::Car] {
+        for (mount, name) in [(CameraMount::Gimbaled, "gimbaled"), (CameraMount::FIXED_NADIR, "fixed")] {
+            let s = settings(mount, 60.0);
+            let ts = SyntheticSettings { count: 5, kind, roam_radius_m: Some(60.0), ..SyntheticSettings::default() };
+            let r = run(&s, &mut SyntheticTargets::new(ts, 42).unwrap()).unwrap();
+            let sc = scores(&r, &s, 10.0, 0.0, vec![]);
+            report(&format!("{name} {kind:?}"), &r, &sc);
+            assert!(sc.mean_retention > 0.5, "{name} {kind:?}: mean retention {}", sc.mean_retention);
+            assert!(sc.max_altitude_m <= s.tracker.reference.z_ceiling_m + 5.0);
+        }
+    }
+}
+
+#[test]
+fn recorded_roundabout_gimbaled_per_target_retention() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data/targets/dut_roundabout_07_peds_cars.csv");
+    let text = std::fs::read_to_string(path).expect("shared data beside the checkout");
+    let mut rec = RecordedTargets::parse_csv(&text).unwrap();
+    let ids = rec.auto_subset(16, 0.0);
+    assert_eq!(ids.len(), 16);
+    rec.select_ids(&ids).unwrap();
+    let (t0, t1) = rec.time_span().unwrap();
+    assert!(t0 <= 0.0 + 1e-9);
+    let s = settings(CameraMount::Gimbaled, (t1 - 0.5).floor());
+    let r = run(&s, &mut rec).unwrap();
+    let sc = scores(&r, &s, 0.0, 2.0, vec![]);
+    report("roundabout 16 targets", &r, &sc);
+    for (id, ret) in &sc.retention {
+        println!("  target {id}: retention {:.3}", ret);
+    }
+    assert!(sc.min_retention >= 0.95, "per-target retention {:?}", sc.retention);
+    assert!(sc.max_altitude_m <= s.tracker.reference.z_ceiling_m);
+}
+
+#[test]
+fn rogue_target_is_rejected_and_the_rest_stay_in_view() {
+    let mut s = settings(CameraMount::Gimbaled, 90.0);
+    s.tracker.reference.z_ceiling_m = 70.0;
+    let rogue = RogueSettings { index: 2, start_s: 15.0, speed_m_s: 5.0, heading_rad: 1.0 };
+    let ts = SyntheticSettings { count: 5, rogue: Some(rogue), ..SyntheticSettings::default() };
+    let mut src = SyntheticTargets::new(ts, 42).unwrap();
+    let rogue_id = src.ids()[2];
+    let r = run(&s, &mut src).unwrap();
+    let rejected_at = r
+        .tracker
+        .iter()
+        .flat_map(|o| o.events.iter())
+        .find_map(|e| match e {
+            RejectionEvent::Rejected { id, t_s, .. } if *id == rogue_id => Some(*t_s),
+            _ => None,
+        })
+        .expect("the rogue target is rejected");
+    println!("rogue rejected at {rejected_at:.1} s");
+    assert!(rejected_at > 15.0);
+    // Nobody else is ever rejected.
+    for o in &r.tracker {
+        for e in &o.events {
+            if let RejectionEvent::Rejected { id, .. } = e {
+                assert_eq!(*id, rogue_id, "a well-behaved target was rejected at {}", o.t_s);
+            }
+        }
+    }
+    let sc = scores(&r, &s, 10.0, 0.0, vec![rogue_id]);
+    report("rogue (others)", &r, &sc);
+    assert!(sc.all_in_view_frac >= 0.95, "others all in view {}", sc.all_in_view_frac);
+    assert!(sc.max_altitude_m <= s.tracker.reference.z_ceiling_m + 2.0, "max z {}", sc.max_altitude_m);
+}
+
+#[test]
+fn same_seed_bit_identical_trajectories() {
+    let s = settings(CameraMount::FIXED_NADIR, 15.0);
+    let a = run(&s, &mut synthetic(SyntheticKind::Mixed, 4, 3)).unwrap();
+    let b = run(&s, &mut synthetic(SyntheticKind::Mixed, 4, 3)).unwrap();
+    assert_eq!(a.samples.len(), b.samples.len());
+    for (x, y) in a.samples.iter().zip(&b.samples) {
+        // Bit-identical: compare the IEEE bit patterns (so NaN would also have to match).
+        let bits = |v: &uavtrack_models::plant::PlantState| {
+            [v.pos_m, v.vel_m_s, [v.roll_rad, v.pitch_rad, v.thrust]].concat().iter().map(|f| f.to_bits()).collect::<Vec<_>>()
+        };
+        assert_eq!(bits(&x.vehicle), bits(&y.vehicle), "t = {}", x.t_s);
+    }
+    assert_eq!(a.tracker, b.tracker);
+    // A different particle seed changes the trajectory.
+    let mut s2 = s.clone();
+    s2.tracker.seed += 1;
+    let c = run(&s2, &mut synthetic(SyntheticKind::Mixed, 4, 3)).unwrap();
+    assert_ne!(a.samples.last().unwrap().vehicle, c.samples.last().unwrap().vehicle);
+}
