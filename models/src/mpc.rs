@@ -1,1 +1,1324 @@
-//! TODO: mpc (being written).
+//! The condensed linear MPC (tracking.md §5, paper Sec. II.E) with box limits on the
+//! commanded attitude, the thrust and the command rates, solved as a dense QP.
+//!
+//! Over a horizon of K steps the stacked controls U = [u₀; …; u_{K−1}] (3K) predict
+//! the outputs at steps 1..K as
+//!
+//! ```text
+//! Y = K_ca x₀ + K_cab U,   K_ca = [C A; C A²; …; C A^K],
+//! K_cab[j, l] = C A^(j−l) B  for l ≤ j (block lower-triangular, zero-based blocks)
+//! ```
+//!
+//! and the cost J = (Y − Y_R)ᵀ Q̄ (Y − Y_R) + Uᵀ R̄ U (Q̄, R̄ diagonal, repeating the
+//! per-output weights q and per-control weights r) becomes the QP
+//!
+//! ```text
+//! minimize ½ Uᵀ H U + fᵀ U   subject to   A_in U ≤ b_in
+//! H = 2 (K_cabᵀ Q̄ K_cab + R̄),   f = 2 K_cabᵀ Q̄ (K_ca x₀ − Y_R)
+//! ```
+//!
+//! The constraint rows (10K of them) are, in this order: the upper bounds of
+//! [φ_c, θ_c, T̃] (states 8, 9, 10) at steps 1..K (3 per step; tilt_max, tilt_max,
+//! thrust_max − 1), the same lower bounds negated, the upper bounds of [φ̇_c, θ̇_c]
+//! (controls 0, 1) at steps 0..K−1 (rate_max), and those lower bounds negated. The
+//! state rows come from the same condensed prediction with the selection S of states
+//! 8–10 in place of C: X_S = S_ca x₀ + S_cab U. T̃ is the deviation of the normalized
+//! thrust from hover, so the total thrust is 1 + T̃.
+//!
+//! Solving. Everything that depends only on the altitude band is computed once in
+//! [`CondensedMpc::new`]: H and its Cholesky factor, the maps from x₀ and Y_R to f, the
+//! distinct constraint rows D (each row of A_in is ± a row of D), H⁻¹ Dᵀ and the Gram
+//! matrix G = D H⁻¹ Dᵀ. A step then
+//!
+//! 1. computes the unconstrained optimum U* = −H⁻¹ f with the cached factor; if it
+//!    satisfies every row it is the constrained optimum too ([`MpcStatus::Unconstrained`]);
+//! 2. otherwise runs a dense dual active-set method (Goldfarb–Idnani in the dual,
+//!    working only with G and an LDLᵀ factor of the active block, updated as rows
+//!    enter and leave), started from U* or warm-started from the rows active in the
+//!    shifted previous plan; its result is an exact solve of the KKT system of the
+//!    final active set, refined once and verified (feasibility, multiplier signs);
+//! 3. if that fails, solves the QP with Clarabel (interior point) and polishes the
+//!    result: the rows with multiplier above slack are taken as the active set, whose
+//!    equality-constrained KKT system is solved exactly and verified;
+//! 4. if Clarabel fails too, returns a [`MpcStatus::Fallback`] command: the previous
+//!    plan shifted by one step (last step repeated), else hover (all zeros).
+//!
+//! Nothing here panics on bad numbers: non-finite inputs give a fallback with
+//! [`FallbackReason::InvalidInput`].
+
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{
+    DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT::NonnegativeConeT,
+};
+use nalgebra::{Cholesky, DMatrix, DVector, Dyn};
+
+use crate::SettingsError;
+use crate::error::{non_negative, positive};
+use crate::linear::{Discrete, NU, NX, ix};
+
+/// Number of state rows constrained per step (φ_c, θ_c, T̃).
+const NS: usize = 3;
+/// Number of rate rows constrained per step (φ̇_c, θ̇_c).
+const NR: usize = 2;
+/// The constrained states, in row order.
+const STATE_ROWS: [usize; NS] = [ix::PHI_C, ix::THETA_C, ix::THRUST];
+/// A candidate row whose Schur complement is below this fraction of its Gram diagonal
+/// is treated as linearly dependent on the active rows.
+const DEPENDENCE_TOL: f64 = 1e-11;
+
+/// Diagonal cost weights.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MpcWeights {
+    /// Weight of each output (length ny; default, gimbaled: [1, 1, 0.5, 5, 5]).
+    pub q: Vec<f64>,
+    /// Weight of each control [φ̇_c, θ̇_c, T̃_c] (default [20, 20, 1]).
+    pub r: [f64; NU],
+}
+
+impl Default for MpcWeights {
+    fn default() -> Self {
+        Self { q: vec![1.0, 1.0, 0.5, 5.0, 5.0], r: [20.0, 20.0, 1.0] }
+    }
+}
+
+impl MpcWeights {
+    /// Checks every weight: output weights finite and ≥ 0, control weights finite
+    /// and > 0 (which keeps H positive definite).
+    pub fn validate(&self) -> Result<(), SettingsError> {
+        for &q in &self.q {
+            non_negative("q", q)?;
+        }
+        for &r in &self.r {
+            positive("r", r)?;
+        }
+        Ok(())
+    }
+}
+
+/// Limits enforced at every step of the horizon.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MpcLimits {
+    /// Bound on |φ_c| and |θ_c|, rad (default 30° = 0.5236).
+    pub tilt_max_rad: f64,
+    /// Minimum total normalized thrust, hover = 1 (default 0.3).
+    pub thrust_min: f64,
+    /// Maximum total normalized thrust, hover = 1 (default 2.0).
+    pub thrust_max: f64,
+    /// Bound on |φ̇_c| and |θ̇_c|, rad/s (default 1.0).
+    pub rate_max_rad_s: f64,
+}
+
+impl Default for MpcLimits {
+    fn default() -> Self {
+        Self {
+            tilt_max_rad: 30f64.to_radians(),
+            thrust_min: 0.3,
+            thrust_max: 2.0,
+            rate_max_rad_s: 1.0,
+        }
+    }
+}
+
+impl MpcLimits {
+    /// Checks every field: 0 < tilt_max < π/2, 0 ≤ thrust_min < 1 < thrust_max
+    /// (hover must be allowed), rate_max > 0.
+    pub fn validate(&self) -> Result<(), SettingsError> {
+        positive("tilt_max_rad", self.tilt_max_rad)?;
+        if self.tilt_max_rad >= std::f64::consts::FRAC_PI_2 {
+            return Err(SettingsError::new("tilt_max_rad", self.tilt_max_rad, "must be < π/2"));
+        }
+        non_negative("thrust_min", self.thrust_min)?;
+        if self.thrust_min >= 1.0 {
+            return Err(SettingsError::new(
+                "thrust_min",
+                self.thrust_min,
+                "must be < 1 (hover thrust)",
+            ));
+        }
+        if !(self.thrust_max.is_finite() && self.thrust_max > 1.0) {
+            return Err(SettingsError::new(
+                "thrust_max",
+                self.thrust_max,
+                "must be finite and > 1 (hover thrust)",
+            ));
+        }
+        positive("rate_max_rad_s", self.rate_max_rad_s)
+    }
+}
+
+/// Horizon and solver settings.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MpcSettings {
+    /// Horizon length K, steps (default 25).
+    pub horizon_steps: usize,
+    /// Tolerance on every constraint row, in the row's unit (rad, normalized thrust, rad/s) (default 1e-9).
+    pub feasibility_tol: f64,
+    /// Accepted negative multiplier, relative to the largest multiplier (default 1e-9).
+    pub multiplier_tol: f64,
+    /// Solve with the dense dual active-set method first, Clarabel only if it fails (default true).
+    pub active_set_enable: bool,
+    /// Iteration limit of the active-set method, rows added plus rows dropped (default 1000).
+    pub active_set_max_iter: u32,
+    /// Rows with at most this slack under the shifted previous plan form the warm-start set (default 1e-3).
+    pub warm_start_slack_tol: f64,
+    /// Clarabel's gap and feasibility tolerances (default 1e-10).
+    pub clarabel_tol: f64,
+    /// Clarabel's iteration limit (default 200).
+    pub clarabel_max_iter: u32,
+}
+
+impl Default for MpcSettings {
+    fn default() -> Self {
+        Self {
+            horizon_steps: 25,
+            feasibility_tol: 1e-9,
+            multiplier_tol: 1e-9,
+            active_set_enable: true,
+            active_set_max_iter: 1000,
+            warm_start_slack_tol: 1e-3,
+            clarabel_tol: 1e-10,
+            clarabel_max_iter: 200,
+        }
+    }
+}
+
+impl MpcSettings {
+    /// Checks every field.
+    pub fn validate(&self) -> Result<(), SettingsError> {
+        if self.horizon_steps == 0 {
+            return Err(SettingsError::new("horizon_steps", 0, "must be at least 1"));
+        }
+        positive("feasibility_tol", self.feasibility_tol)?;
+        non_negative("multiplier_tol", self.multiplier_tol)?;
+        if self.active_set_max_iter == 0 {
+            return Err(SettingsError::new("active_set_max_iter", 0, "must be at least 1"));
+        }
+        non_negative("warm_start_slack_tol", self.warm_start_slack_tol)?;
+        positive("clarabel_tol", self.clarabel_tol)?;
+        if self.clarabel_max_iter == 0 {
+            return Err(SettingsError::new("clarabel_max_iter", 0, "must be at least 1"));
+        }
+        Ok(())
+    }
+}
+
+/// Why [`CondensedMpc::new`] refused its inputs.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum MpcError {
+    /// A weight, limit or setting is out of range.
+    #[error(transparent)]
+    Settings(#[from] SettingsError),
+    /// A matrix or vector has the wrong size.
+    #[error("{what} has shape {got}, expected {expected}")]
+    Shape {
+        /// Which input.
+        what: &'static str,
+        /// The size required.
+        expected: String,
+        /// The size given.
+        got: String,
+    },
+    /// A model matrix holds NaN or infinity.
+    #[error("{what} is not finite")]
+    NonFinite {
+        /// Which input.
+        what: &'static str,
+    },
+    /// H is not numerically positive definite (Cholesky failed).
+    #[error("the QP Hessian is not positive definite")]
+    NotPositiveDefinite,
+}
+
+/// Why a step fell back to the safe command.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FallbackReason {
+    /// x₀, Y_R or the previous plan had the wrong length or non-finite values.
+    InvalidInput,
+    /// The constraints cannot all be met (e.g. the current commanded tilt is
+    /// beyond what the rate limit can bring back inside tilt_max in one step).
+    Infeasible,
+    /// The solver hit its iteration limit.
+    IterationLimit,
+    /// The solver reported a numerical failure or returned non-finite values.
+    Numerical,
+}
+
+/// How a step ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MpcStatus {
+    /// The unconstrained optimum satisfies every constraint (fast path).
+    Unconstrained,
+    /// A constraint is active and the QP was solved.
+    Constrained,
+    /// Both solvers failed; `u` is the shifted previous plan, or hover (zeros).
+    Fallback {
+        /// What went wrong.
+        reason: FallbackReason,
+    },
+}
+
+/// Which method produced a solution.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum QpMethod {
+    /// The unconstrained closed form (cached Cholesky factor).
+    Unconstrained,
+    /// The dense dual active-set method.
+    ActiveSet,
+    /// Clarabel, with its active set polished to an exact KKT solve.
+    ClarabelPolished,
+    /// Clarabel's own solution (the polish did not verify).
+    Clarabel,
+    /// No solution: a fallback command.
+    None,
+}
+
+/// The result of one MPC step.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MpcSolution {
+    /// The plan U = [u₀; …; u_{K−1}] (3K), u = [φ̇_c, θ̇_c, T̃_c].
+    pub u: DVector<f64>,
+    /// How the step ended.
+    pub status: MpcStatus,
+    /// Which method produced `u`.
+    pub method: QpMethod,
+    /// Number of constraint rows active at the solution.
+    pub active_constraints: usize,
+    /// Solver iterations (active-set rows added and dropped, or Clarabel iterations).
+    pub iterations: u32,
+    /// The full cost J = (Y − Y_R)ᵀ Q̄ (Y − Y_R) + Uᵀ R̄ U of `u` (the QP objective
+    /// ½UᵀHU + fᵀU plus its constant term).
+    pub objective: f64,
+    /// Multipliers of the 10K constraint rows (zeros for inactive rows and on fallback).
+    pub multipliers: DVector<f64>,
+}
+
+impl MpcSolution {
+    /// The first control u₀ = [φ̇_c, θ̇_c, T̃_c], the one to apply.
+    #[must_use]
+    pub fn first_control(&self) -> [f64; NU] {
+        [self.u[0], self.u[1], self.u[2]]
+    }
+}
+
+/// The QP of one step, for tests and diagnostics: minimize ½UᵀHU + fᵀU subject to
+/// A_in U ≤ b_in.
+#[derive(Debug, Clone, PartialEq)]
+pub struct QpData {
+    /// Hessian H (3K × 3K).
+    pub h: DMatrix<f64>,
+    /// Linear term f (3K).
+    pub f: DVector<f64>,
+    /// Constraint matrix A_in (10K × 3K).
+    pub a_ineq: DMatrix<f64>,
+    /// Constraint bounds b_in (10K).
+    pub b_ineq: DVector<f64>,
+}
+
+/// Reasons the QP solvers stop without a solution (internal).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum QpFailure {
+    Infeasible,
+    IterationLimit,
+    Numerical,
+}
+
+impl From<QpFailure> for FallbackReason {
+    fn from(f: QpFailure) -> Self {
+        match f {
+            QpFailure::Infeasible => Self::Infeasible,
+            QpFailure::IterationLimit => Self::IterationLimit,
+            QpFailure::Numerical => Self::Numerical,
+        }
+    }
+}
+
+/// The LDLᵀ factor of the Gram block of the active rows, and the rows themselves.
+#[derive(Debug, Clone)]
+struct ActiveSet {
+    /// Row stride of `l` (maximum number of active rows).
+    cap: usize,
+    /// Unit lower-triangular L, row-major (`l[i * cap + j]`, j < i).
+    l: Vec<f64>,
+    /// Diagonal D.
+    d: Vec<f64>,
+    /// Constraint rows in factor order.
+    rows: Vec<usize>,
+    /// Their multipliers.
+    lam: Vec<f64>,
+    /// Whether a distinct row (either sign) is active.
+    base_active: Vec<bool>,
+}
+
+impl ActiveSet {
+    fn new(cap: usize, n_base: usize) -> Self {
+        Self {
+            cap,
+            l: vec![0.0; cap * cap],
+            d: Vec::with_capacity(cap),
+            rows: Vec::with_capacity(cap),
+            lam: Vec::with_capacity(cap),
+            base_active: vec![false; n_base],
+        }
+    }
+
+    fn len(&self) -> usize {
+        self.rows.len()
+    }
+
+    fn clear(&mut self) {
+        self.d.clear();
+        self.rows.clear();
+        self.lam.clear();
+        self.base_active.fill(false);
+    }
+
+    /// x ← L⁻¹ x (first `len` entries).
+    fn forward(&self, x: &mut [f64]) {
+        for i in 1..self.len() {
+            let (done, rest) = x.split_at_mut(i);
+            rest[0] -= dot(&self.l[i * self.cap..i * self.cap + i], done);
+        }
+    }
+
+    /// x ← L⁻ᵀ x (first `len` entries).
+    fn backward(&self, x: &mut [f64]) {
+        for r in (1..self.len()).rev() {
+            let xr = x[r];
+            if xr != 0.0 {
+                axpy(-xr, &self.l[r * self.cap..r * self.cap + r], &mut x[..r]);
+            }
+        }
+    }
+
+    /// x ← (L D Lᵀ)⁻¹ x.
+    fn solve(&self, x: &mut [f64]) {
+        self.forward(x);
+        for (xi, di) in x.iter_mut().zip(&self.d) {
+            *xi /= di;
+        }
+        self.backward(x);
+    }
+
+    /// Appends `row` with L row `l_row` (= D⁻¹L⁻¹ m), pivot `d_new` and multiplier `lam`.
+    fn push(&mut self, row: usize, base: usize, l_row: &[f64], d_new: f64, lam: f64) {
+        let q = self.len();
+        self.l[q * self.cap..q * self.cap + q].copy_from_slice(&l_row[..q]);
+        self.d.push(d_new);
+        self.rows.push(row);
+        self.lam.push(lam);
+        self.base_active[base] = true;
+    }
+
+    /// Removes the active row at position `k`, updating the factor (a rank-one
+    /// LDLᵀ update of the trailing block, Gill–Golub–Murray–Saunders method C1).
+    fn remove(&mut self, k: usize, base: usize, w: &mut Vec<f64>) {
+        let q = self.len();
+        let cap = self.cap;
+        w.clear();
+        w.extend((k + 1..q).map(|i| self.l[i * cap + k]));
+        let mut alpha = self.d[k];
+        for i in k + 1..q {
+            let src = i * cap;
+            let dst = (i - 1) * cap;
+            self.l.copy_within(src..src + k, dst);
+            self.l.copy_within(src + k + 1..src + i, dst + k);
+        }
+        self.d.remove(k);
+        self.rows.remove(k);
+        self.lam.remove(k);
+        self.base_active[base] = false;
+        let q = q - 1;
+        for j in k..q {
+            let p = w[j - k];
+            if p == 0.0 {
+                continue;
+            }
+            let dj = self.d[j];
+            let dn = dj + alpha * p * p;
+            let beta = p * alpha / dn;
+            alpha = dj * alpha / dn;
+            self.d[j] = dn;
+            for r in j + 1..q {
+                let lr = &mut self.l[r * cap + j];
+                w[r - k] -= p * *lr;
+                *lr += beta * w[r - k];
+            }
+        }
+    }
+}
+
+/// Dot product with four accumulators (lets the compiler vectorize).
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut acc = [0.0; 4];
+    let ca = a.chunks_exact(4);
+    let cb = b.chunks_exact(4);
+    let tail: f64 = ca.remainder().iter().zip(cb.remainder()).map(|(x, y)| x * y).sum();
+    for (x, y) in ca.zip(cb) {
+        for t in 0..4 {
+            acc[t] += x[t] * y[t];
+        }
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+}
+
+/// y ← y + a x.
+fn axpy(a: f64, x: &[f64], y: &mut [f64]) {
+    for (yi, xi) in y.iter_mut().zip(x) {
+        *yi += a * xi;
+    }
+}
+
+/// Solve-time scratch space, allocated once per instance.
+#[derive(Debug, Clone)]
+struct Workspace {
+    act: ActiveSet,
+    /// Unconstrained optimum U*.
+    u_star: DVector<f64>,
+    /// f of the current step.
+    f: DVector<f64>,
+    /// b_in of the current step.
+    b: Vec<f64>,
+    /// D U* (distinct rows).
+    d_star: Vec<f64>,
+    /// D U for the current multipliers.
+    du: Vec<f64>,
+    /// Scratch vectors.
+    y: Vec<f64>,
+    z: Vec<f64>,
+    w: Vec<f64>,
+    /// S_ca x₀ (predicted free response of the constrained states).
+    sx: DVector<f64>,
+    /// K_ca x₀ − Y_R.
+    e0: DVector<f64>,
+}
+
+/// The condensed MPC of one altitude band: all matrices precomputed.
+#[derive(Debug, Clone)]
+pub struct CondensedMpc {
+    k: usize,
+    ny: usize,
+    limits: MpcLimits,
+    settings: MpcSettings,
+    q_bar: DVector<f64>,
+    k_ca: DMatrix<f64>,
+    k_cab: DMatrix<f64>,
+    s_ca: DMatrix<f64>,
+    s_cab: DMatrix<f64>,
+    h: DMatrix<f64>,
+    chol: Cholesky<f64, Dyn>,
+    /// f = f_x x₀ + f_y Y_R.
+    f_x: DMatrix<f64>,
+    f_y: DMatrix<f64>,
+    /// The distinct constraint rows D (5K × 3K: S_cab, then the rate selections) in compressed-row form (exact zeros dropped) for exact row evaluation.
+    d_ptr: Vec<usize>,
+    d_col: Vec<usize>,
+    d_val: Vec<f64>,
+    /// H⁻¹ Dᵀ (3K × 5K).
+    hinv_dt: DMatrix<f64>,
+    /// G = D H⁻¹ Dᵀ (5K × 5K).
+    gram: DMatrix<f64>,
+    /// A_in, dense and as Clarabel's CSC.
+    a_ineq: DMatrix<f64>,
+    a_csc: CscMatrix<f64>,
+    /// The upper triangle of H as CSC.
+    p_csc: CscMatrix<f64>,
+    ws: Workspace,
+}
+
+impl CondensedMpc {
+    /// Precomputes the condensed prediction, the QP Hessian and its factor, and the
+    /// constraint structure for the band whose model is `discrete` with output
+    /// matrix `c` (ny × 11).
+    pub fn new(
+        discrete: &Discrete,
+        c: &DMatrix<f64>,
+        weights: &MpcWeights,
+        limits: &MpcLimits,
+        settings: &MpcSettings,
+    ) -> Result<Self, MpcError> {
+        settings.validate()?;
+        limits.validate()?;
+        weights.validate()?;
+        let shape = |m: &DMatrix<f64>| format!("{}×{}", m.nrows(), m.ncols());
+        if discrete.a.shape() != (NX, NX) {
+            return Err(MpcError::Shape {
+                what: "discrete.a",
+                expected: format!("{NX}×{NX}"),
+                got: shape(&discrete.a),
+            });
+        }
+        if discrete.b.shape() != (NX, NU) {
+            return Err(MpcError::Shape {
+                what: "discrete.b",
+                expected: format!("{NX}×{NU}"),
+                got: shape(&discrete.b),
+            });
+        }
+        let ny = c.nrows();
+        if c.ncols() != NX || ny == 0 {
+            return Err(MpcError::Shape {
+                what: "c",
+                expected: format!("ny×{NX} with ny ≥ 1"),
+                got: shape(c),
+            });
+        }
+        if weights.q.len() != ny {
+            return Err(MpcError::Shape {
+                what: "weights.q",
+                expected: format!("{ny} entries"),
+                got: format!("{} entries", weights.q.len()),
+            });
+        }
+        for (what, m) in [("discrete.a", &discrete.a), ("discrete.b", &discrete.b), ("c", c)] {
+            if m.iter().any(|v| !v.is_finite()) {
+                return Err(MpcError::NonFinite { what });
+            }
+        }
+
+        let k = settings.horizon_steps;
+        let n = NU * k;
+        let a = &discrete.a;
+        let b = &discrete.b;
+        let mut sel = DMatrix::zeros(NS, NX);
+        for (i, &s) in STATE_ROWS.iter().enumerate() {
+            sel[(i, s)] = 1.0;
+        }
+
+        // A^(j+1) and A^j B for j = 0..K−1.
+        let mut a_pow = Vec::with_capacity(k);
+        let mut ab = Vec::with_capacity(k);
+        let mut p = a.clone();
+        let mut m = b.clone();
+        for _ in 0..k {
+            a_pow.push(p.clone());
+            ab.push(m.clone());
+            p = a * &p;
+            m = a * &m;
+        }
+        let condense = |out: &DMatrix<f64>| {
+            let no = out.nrows();
+            let mut free = DMatrix::zeros(no * k, NX);
+            let mut forced = DMatrix::zeros(no * k, n);
+            let blocks: Vec<DMatrix<f64>> = ab.iter().map(|m| out * m).collect();
+            for j in 0..k {
+                free.view_mut((no * j, 0), (no, NX)).copy_from(&(out * &a_pow[j]));
+                for l in 0..=j {
+                    forced.view_mut((no * j, NU * l), (no, NU)).copy_from(&blocks[j - l]);
+                }
+            }
+            (free, forced)
+        };
+        let (k_ca, k_cab) = condense(c);
+        let (s_ca, s_cab) = condense(&sel);
+
+        let q_bar = DVector::from_fn(ny * k, |i, _| weights.q[i % ny]);
+        let r_bar = DVector::from_fn(n, |i, _| weights.r[i % NU]);
+        // Q̄ K_cab, then H = 2 (K_cabᵀ Q̄ K_cab + R̄).
+        let mut qk = k_cab.clone();
+        for (i, mut row) in qk.row_iter_mut().enumerate() {
+            row *= q_bar[i];
+        }
+        let mut h = k_cab.transpose() * &qk * 2.0;
+        for i in 0..n {
+            h[(i, i)] += 2.0 * r_bar[i];
+        }
+        let h = (&h + h.transpose()) * 0.5;
+        let chol = Cholesky::new(h.clone()).ok_or(MpcError::NotPositiveDefinite)?;
+        let qk_t = qk.transpose();
+        let f_x = &qk_t * &k_ca * 2.0;
+        let f_y = qk_t * -2.0;
+
+        // Distinct rows: the state selections, then the rate selections.
+        let n_base = (NS + NR) * k;
+        let mut d_rows = DMatrix::zeros(n_base, n);
+        d_rows.view_mut((0, 0), (NS * k, n)).copy_from(&s_cab);
+        for step in 0..k {
+            for c in 0..NR {
+                d_rows[(NS * k + NR * step + c, NU * step + c)] = 1.0;
+            }
+        }
+        let mut d_ptr = Vec::with_capacity(n_base + 1);
+        let mut d_col = Vec::new();
+        let mut d_val = Vec::new();
+        d_ptr.push(0);
+        for r in 0..n_base {
+            for j in 0..n {
+                let v = d_rows[(r, j)];
+                if v != 0.0 {
+                    d_col.push(j);
+                    d_val.push(v);
+                }
+            }
+            d_ptr.push(d_col.len());
+        }
+        // V = L⁻¹ Dᵀ, G = Vᵀ V, H⁻¹ Dᵀ = L⁻ᵀ V.
+        let l_fac = chol.l();
+        let v = l_fac
+            .solve_lower_triangular(&d_rows.transpose())
+            .ok_or(MpcError::NotPositiveDefinite)?;
+        let gram = v.transpose() * &v;
+        let gram = (&gram + gram.transpose()) * 0.5;
+        let hinv_dt =
+            l_fac.transpose().solve_upper_triangular(&v).ok_or(MpcError::NotPositiveDefinite)?;
+
+        let n_rows = 2 * n_base;
+        let mut a_ineq = DMatrix::zeros(n_rows, n);
+        for i in 0..n_rows {
+            let (r, sg) = row_map(k, i);
+            for j in 0..n {
+                a_ineq[(i, j)] = sg * d_rows[(r, j)];
+            }
+        }
+        let a_csc = dense_to_csc(&a_ineq, false);
+        let p_csc = dense_to_csc(&h, true);
+
+        let ws = Workspace {
+            act: ActiveSet::new(n.min(n_base), n_base),
+            u_star: DVector::zeros(n),
+            f: DVector::zeros(n),
+            b: vec![0.0; n_rows],
+            d_star: vec![0.0; n_base],
+            du: vec![0.0; n_base],
+            y: vec![0.0; n],
+            z: vec![0.0; n],
+            w: Vec::with_capacity(n),
+            sx: DVector::zeros(NS * k),
+            e0: DVector::zeros(ny * k),
+        };
+        Ok(Self {
+            k,
+            ny,
+            limits: *limits,
+            settings: *settings,
+            q_bar,
+            k_ca,
+            k_cab,
+            s_ca,
+            s_cab,
+            h,
+            chol,
+            f_x,
+            f_y,
+            d_ptr,
+            d_col,
+            d_val,
+            hinv_dt,
+            gram,
+            a_ineq,
+            a_csc,
+            p_csc,
+            ws,
+        })
+    }
+
+    /// Horizon length K.
+    #[must_use]
+    pub fn horizon_steps(&self) -> usize {
+        self.k
+    }
+
+    /// Number of outputs ny.
+    #[must_use]
+    pub fn output_count(&self) -> usize {
+        self.ny
+    }
+
+    /// Number of decision variables, 3K.
+    #[must_use]
+    pub fn control_len(&self) -> usize {
+        NU * self.k
+    }
+
+    /// Number of constraint rows, 10K.
+    #[must_use]
+    pub fn constraint_count(&self) -> usize {
+        2 * (NS + NR) * self.k
+    }
+
+    /// The limits this instance enforces.
+    #[must_use]
+    pub fn limits(&self) -> &MpcLimits {
+        &self.limits
+    }
+
+    /// The settings of this instance.
+    #[must_use]
+    pub fn settings(&self) -> &MpcSettings {
+        &self.settings
+    }
+
+    /// K_ca (ny K × 11): the free response of the outputs at steps 1..K.
+    #[must_use]
+    pub fn k_ca(&self) -> &DMatrix<f64> {
+        &self.k_ca
+    }
+
+    /// K_cab (ny K × 3K): the forced response of the outputs at steps 1..K.
+    #[must_use]
+    pub fn k_cab(&self) -> &DMatrix<f64> {
+        &self.k_cab
+    }
+
+    /// The predicted outputs Y = K_ca x₀ + K_cab U at steps 1..K.
+    #[must_use]
+    pub fn predict_outputs(&self, x0: &DVector<f64>, u: &DVector<f64>) -> DVector<f64> {
+        &self.k_ca * x0 + &self.k_cab * u
+    }
+
+    /// The predicted constrained states [φ_c, θ_c, T̃] at steps 1..K (3K).
+    #[must_use]
+    pub fn predict_constrained_states(&self, x0: &DVector<f64>, u: &DVector<f64>) -> DVector<f64> {
+        &self.s_ca * x0 + &self.s_cab * u
+    }
+
+    /// The QP of the step from `x0` toward `y_ref` (same conventions as [`Self::solve`];
+    /// the inputs must have the right lengths).
+    #[must_use]
+    pub fn qp(&self, x0: &DVector<f64>, y_ref: &DVector<f64>) -> QpData {
+        let f = &self.f_x * x0 + &self.f_y * y_ref;
+        let sx = &self.s_ca * x0;
+        let b = DVector::from_vec(self.bounds(&sx));
+        QpData { h: self.h.clone(), f, a_ineq: self.a_ineq.clone(), b_ineq: b }
+    }
+
+    /// b_in for the predicted free response `sx` = S_ca x₀.
+    fn bounds(&self, sx: &DVector<f64>) -> Vec<f64> {
+        let mut b = vec![0.0; self.constraint_count()];
+        fill_bounds(self.k, &self.limits, sx, &mut b);
+        b
+    }
+
+    /// One MPC step: the plan from state `x0` (11) toward the stacked reference
+    /// `y_ref` = [y_1; …; y_K] (ny K, outputs at steps 1..K). `previous` is the plan
+    /// returned at the previous step (3K), if any: shifted by one step it seeds the
+    /// active-set warm start and is the fallback command. Never panics; failures are
+    /// reported in the status.
+    pub fn solve(
+        &mut self,
+        x0: &DVector<f64>,
+        y_ref: &DVector<f64>,
+        previous: Option<&DVector<f64>>,
+    ) -> MpcSolution {
+        let n = self.control_len();
+        let previous_ok = previous.filter(|p| p.len() == n && p.iter().all(|v| v.is_finite()));
+        if x0.len() != NX
+            || y_ref.len() != self.ny * self.k
+            || x0.iter().chain(y_ref.iter()).any(|v| !v.is_finite())
+            || previous.is_some() && previous_ok.is_none()
+        {
+            return self.fallback(previous_ok, FallbackReason::InvalidInput);
+        }
+
+        // Linear term, bounds and the unconstrained optimum.
+        {
+            let ws = &mut self.ws;
+            ws.f.gemv(1.0, &self.f_x, x0, 0.0);
+            ws.f.gemv(1.0, &self.f_y, y_ref, 1.0);
+            ws.u_star.copy_from(&ws.f);
+            ws.u_star.neg_mut();
+            self.chol.solve_mut(&mut ws.u_star);
+            ws.sx.gemv(1.0, &self.s_ca, x0, 0.0);
+            fill_bounds(self.k, &self.limits, &ws.sx, &mut ws.b);
+            ws.e0.gemv(1.0, &self.k_ca, x0, 0.0);
+            ws.e0 -= y_ref;
+        }
+        if self.ws.u_star.iter().any(|v| !v.is_finite()) {
+            return self.fallback(previous_ok, FallbackReason::Numerical);
+        }
+        let mut d_star = std::mem::take(&mut self.ws.d_star);
+        self.eval_rows(self.ws.u_star.as_slice(), &mut d_star);
+        self.ws.d_star = d_star;
+        let tol = self.settings.feasibility_tol;
+        let feasible = (0..self.constraint_count()).all(|i| {
+            let (r, sg) = row_map(self.k, i);
+            self.ws.b[i] - sg * self.ws.d_star[r] >= -tol
+        });
+        if feasible {
+            let u = self.ws.u_star.clone();
+            // At U*, ½UᵀHU + fᵀU = ½ fᵀU*.
+            let objective = 0.5 * self.ws.f.dot(&u) + self.constant_cost();
+            return MpcSolution {
+                u,
+                status: MpcStatus::Unconstrained,
+                method: QpMethod::Unconstrained,
+                active_constraints: 0,
+                iterations: 0,
+                objective,
+                multipliers: DVector::zeros(self.constraint_count()),
+            };
+        }
+
+        if self.settings.active_set_enable {
+            let warm = previous_ok.map(|p| self.warm_rows(&shift_plan(p)));
+            if let Ok(iterations) = self.dual_active_set(warm.as_deref()) {
+                if let Some((u, lam)) = self.finish_active_set() {
+                    return self.solution(u, lam, QpMethod::ActiveSet, iterations);
+                }
+            }
+        }
+
+        match self.solve_clarabel() {
+            Ok((u, z, s, iterations)) => {
+                if let Some((u_p, lam_p)) = self.polish(&z, &s) {
+                    self.solution(u_p, lam_p, QpMethod::ClarabelPolished, iterations)
+                } else {
+                    let lam = DVector::from_vec(z);
+                    let active = lam.iter().zip(&s).filter(|(z, s)| **z > **s).count();
+                    let mut sol = self.solution(u, lam, QpMethod::Clarabel, iterations);
+                    sol.active_constraints = active;
+                    sol
+                }
+            }
+            Err(reason) => self.fallback(previous_ok, reason.into()),
+        }
+    }
+
+    /// The fallback solution: the shifted previous plan, else hover.
+    fn fallback(&self, previous: Option<&DVector<f64>>, reason: FallbackReason) -> MpcSolution {
+        let u = previous.map_or_else(|| DVector::zeros(self.control_len()), shift_plan);
+        MpcSolution {
+            u,
+            status: MpcStatus::Fallback { reason },
+            method: QpMethod::None,
+            active_constraints: 0,
+            iterations: 0,
+            objective: f64::NAN,
+            multipliers: DVector::zeros(self.constraint_count()),
+        }
+    }
+
+    /// A constrained solution with its multipliers (one per row).
+    fn solution(
+        &self,
+        u: DVector<f64>,
+        multipliers: DVector<f64>,
+        method: QpMethod,
+        iterations: u32,
+    ) -> MpcSolution {
+        let hu = &self.h * &u;
+        let objective = 0.5 * u.dot(&hu) + self.ws.f.dot(&u) + self.constant_cost();
+        let active_constraints = multipliers.iter().filter(|&&l| l > 0.0).count();
+        MpcSolution {
+            u,
+            status: MpcStatus::Constrained,
+            method,
+            active_constraints,
+            iterations,
+            objective,
+            multipliers,
+        }
+    }
+
+    /// (K_ca x₀ − Y_R)ᵀ Q̄ (K_ca x₀ − Y_R).
+    fn constant_cost(&self) -> f64 {
+        self.ws.e0.iter().zip(self.q_bar.iter()).map(|(e, q)| q * e * e).sum()
+    }
+
+    /// out ← D u (all distinct rows, exact sparse evaluation).
+    fn eval_rows(&self, u: &[f64], out: &mut [f64]) {
+        for (r, o) in out.iter_mut().enumerate() {
+            *o = self.eval_row(r, u);
+        }
+    }
+
+    fn eval_row(&self, r: usize, u: &[f64]) -> f64 {
+        let (lo, hi) = (self.d_ptr[r], self.d_ptr[r + 1]);
+        self.d_col[lo..hi].iter().zip(&self.d_val[lo..hi]).map(|(&j, v)| v * u[j]).sum()
+    }
+
+    /// Slack b_i − A_i U of row i given D U.
+    fn slack(&self, i: usize, du: &[f64]) -> f64 {
+        let (r, sg) = row_map(self.k, i);
+        self.ws.b[i] - sg * du[r]
+    }
+
+    /// The rows nearly active (or violated) under the plan `u` for the current bounds.
+    fn warm_rows(&self, u: &DVector<f64>) -> Vec<usize> {
+        let n_base = self.d_ptr.len() - 1;
+        let mut du = vec![0.0; n_base];
+        self.eval_rows(u.as_slice(), &mut du);
+        let tol = self.settings.warm_start_slack_tol;
+        (0..self.constraint_count()).filter(|&i| self.slack(i, &du) <= tol).collect()
+    }
+
+    /// M_ij = σ_i σ_j G[r_i, r_j] for every active row i, into `ws.y`; returns M_pp.
+    fn gram_column(&mut self, p: usize) -> f64 {
+        let (rp, sp) = row_map(self.k, p);
+        let nb = self.gram.nrows();
+        let col = &self.gram.as_slice()[rp * nb..(rp + 1) * nb];
+        for (j, &row) in self.ws.act.rows.iter().enumerate() {
+            let (rj, sj) = row_map(self.k, row);
+            self.ws.y[j] = sj * sp * col[rj];
+        }
+        col[rp]
+    }
+
+    /// Computes the factor row of candidate `p` into `ws.z` (L row, D⁻¹L⁻¹m) and returns
+    /// its pivot (the Schur complement, Δs_p per unit λ_p) and M_pp.
+    fn candidate(&mut self, p: usize) -> (f64, f64) {
+        let mpp = self.gram_column(p);
+        let q = self.ws.act.len();
+        let ws = &mut self.ws;
+        ws.act.forward(&mut ws.y[..q]);
+        let mut d_new = mpp;
+        for j in 0..q {
+            ws.z[j] = ws.y[j] / ws.act.d[j];
+            d_new -= ws.y[j] * ws.z[j];
+        }
+        (d_new, mpp)
+    }
+
+    /// du ← D U* − Σ σ_j λ_j G[:, r_j] over the active rows and `extra`.
+    fn recompute_du(&mut self, extra: Option<(usize, f64)>) {
+        let nb = self.gram.nrows();
+        let g = self.gram.as_slice();
+        let ws = &mut self.ws;
+        ws.du.copy_from_slice(&ws.d_star);
+        let terms = ws.act.rows.iter().zip(&ws.act.lam).map(|(&r, &l)| (r, l)).chain(extra);
+        for (row, lam) in terms {
+            let (r, sg) = row_map(self.k, row);
+            let c = sg * lam;
+            if c != 0.0 {
+                axpy(-c, &g[r * nb..(r + 1) * nb], &mut ws.du);
+            }
+        }
+    }
+
+    /// The dual active-set method from U* (λ = 0) or from the warm-start rows.
+    /// Returns the number of iterations; on success `ws.act` holds the active rows,
+    /// multipliers and factor.
+    fn dual_active_set(&mut self, warm: Option<&[usize]>) -> Result<u32, QpFailure> {
+        self.ws.act.clear();
+        if let Some(rows) = warm {
+            self.warm_start(rows);
+        }
+        self.recompute_du(None);
+        let tol = self.settings.feasibility_tol;
+        let max_iter = self.settings.active_set_max_iter;
+        let m = self.constraint_count();
+        let mut iterations = 0u32;
+        loop {
+            // The most violated row not already active (its twin cannot be violated
+            // while the row itself has zero slack, since the bounds are separated).
+            let mut best: Option<usize> = None;
+            let mut best_s = -tol;
+            for i in 0..m {
+                let (r, _) = row_map(self.k, i);
+                if self.ws.act.base_active[r] {
+                    continue;
+                }
+                let s = self.slack(i, &self.ws.du);
+                if s < best_s {
+                    best_s = s;
+                    best = Some(i);
+                }
+            }
+            let Some(p) = best else {
+                return Ok(iterations);
+            };
+            let (rp, sp) = row_map(self.k, p);
+            let mut lam_p = 0.0;
+            loop {
+                iterations += 1;
+                if iterations > max_iter {
+                    return Err(QpFailure::IterationLimit);
+                }
+                let (d_new, mpp) = self.candidate(p);
+                let q = self.ws.act.len();
+                // Δλ_W = −L⁻ᵀ (D⁻¹L⁻¹ m): keeps the active slacks at zero.
+                {
+                    let ws = &mut self.ws;
+                    ws.y[..q].copy_from_slice(&ws.z[..q]);
+                    ws.act.backward(&mut ws.y[..q]);
+                }
+                let s_p = self.ws.b[p] - sp * self.ws.du[rp];
+                if !(d_new.is_finite() && s_p.is_finite()) {
+                    return Err(QpFailure::Numerical);
+                }
+                let t_full = if d_new > DEPENDENCE_TOL * mpp {
+                    (-s_p / d_new).max(0.0)
+                } else {
+                    f64::INFINITY
+                };
+                let mut t_part = f64::INFINITY;
+                let mut block = 0;
+                for j in 0..q {
+                    let dl = -self.ws.y[j];
+                    if dl < 0.0 {
+                        let t = -self.ws.act.lam[j] / dl;
+                        if t < t_part {
+                            t_part = t;
+                            block = j;
+                        }
+                    }
+                }
+                if t_full.is_infinite() && t_part.is_infinite() {
+                    return Err(QpFailure::Infeasible);
+                }
+                let t = t_full.min(t_part);
+                for j in 0..q {
+                    self.ws.act.lam[j] -= t * self.ws.y[j];
+                }
+                lam_p += t;
+                if t_full <= t_part {
+                    let z = std::mem::take(&mut self.ws.z);
+                    self.ws.act.push(p, rp, &z, d_new, lam_p);
+                    self.ws.z = z;
+                    self.recompute_du(None);
+                    break;
+                }
+                let (rb, _) = row_map(self.k, self.ws.act.rows[block]);
+                let mut w = std::mem::take(&mut self.ws.w);
+                self.ws.act.remove(block, rb, &mut w);
+                self.ws.w = w;
+                self.recompute_du(Some((p, lam_p)));
+            }
+        }
+    }
+
+    /// Factors the warm-start rows (skipping dependent ones), then drops rows with
+    /// negative multipliers until the set is dual feasible.
+    fn warm_start(&mut self, rows: &[usize]) {
+        for &row in rows {
+            let (r, _) = row_map(self.k, row);
+            if self.ws.act.base_active[r] || self.ws.act.len() == self.ws.act.cap {
+                continue;
+            }
+            let (d_new, mpp) = self.candidate(row);
+            if d_new > DEPENDENCE_TOL * mpp && d_new.is_finite() {
+                let z = std::mem::take(&mut self.ws.z);
+                self.ws.act.push(row, r, &z, d_new, 0.0);
+                self.ws.z = z;
+            }
+        }
+        loop {
+            let q = self.ws.act.len();
+            if q == 0 {
+                return;
+            }
+            // λ_W = −M_WW⁻¹ s*_W.
+            for j in 0..q {
+                let row = self.ws.act.rows[j];
+                self.ws.y[j] = -self.slack(row, &self.ws.d_star);
+            }
+            let ws = &mut self.ws;
+            ws.act.solve(&mut ws.y[..q]);
+            let (mut worst, mut worst_l) = (0, 0.0);
+            for j in 0..q {
+                if !ws.y[j].is_finite() {
+                    ws.act.clear();
+                    return;
+                }
+                if ws.y[j] < worst_l {
+                    worst_l = ws.y[j];
+                    worst = j;
+                }
+            }
+            if worst_l >= 0.0 {
+                ws.act.lam.copy_from_slice(&ws.y[..q]);
+                return;
+            }
+            let (rb, _) = row_map(self.k, ws.act.rows[worst]);
+            ws.act.remove(worst, rb, &mut ws.w);
+        }
+    }
+
+    /// U = U* − Σ σ_j λ_j H⁻¹ D_{r_j}ᵀ over the active rows.
+    fn primal_from_active(&self) -> DVector<f64> {
+        let n = self.control_len();
+        let hd = self.hinv_dt.as_slice();
+        let mut u = self.ws.u_star.clone();
+        for (&row, &lam) in self.ws.act.rows.iter().zip(&self.ws.act.lam) {
+            let (r, sg) = row_map(self.k, row);
+            axpy(-sg * lam, &hd[r * n..(r + 1) * n], u.as_mut_slice());
+        }
+        u
+    }
+
+    /// From the final active set: U, one refinement of λ against the exact active
+    /// slacks, and verification. Returns (U, λ per row) or None if it does not verify.
+    fn finish_active_set(&mut self) -> Option<(DVector<f64>, DVector<f64>)> {
+        let mut u = self.primal_from_active();
+        let q = self.ws.act.len();
+        if q > 0 {
+            // Refinement: δλ = −M_WW⁻¹ s_W(U).
+            for j in 0..q {
+                let row = self.ws.act.rows[j];
+                let (r, sg) = row_map(self.k, row);
+                self.ws.y[j] = -(self.ws.b[row] - sg * self.eval_row(r, u.as_slice()));
+            }
+            let ws = &mut self.ws;
+            ws.act.solve(&mut ws.y[..q]);
+            let mut refined = ws.act.lam.clone();
+            for (l, d) in refined.iter_mut().zip(&ws.y[..q]) {
+                *l += d;
+            }
+            let old = std::mem::replace(&mut ws.act.lam, refined);
+            let u_ref = self.primal_from_active();
+            if self.verify(&u_ref) {
+                u = u_ref;
+            } else {
+                self.ws.act.lam = old;
+            }
+        }
+        if !self.verify(&u) {
+            return None;
+        }
+        let mut lam = DVector::zeros(self.constraint_count());
+        for (&row, &l) in self.ws.act.rows.iter().zip(&self.ws.act.lam) {
+            lam[row] = l;
+        }
+        Some((u, lam))
+    }
+
+    /// Primal feasibility of U on every row and the signs of the active multipliers.
+    fn verify(&self, u: &DVector<f64>) -> bool {
+        if u.iter().any(|v| !v.is_finite()) {
+            return false;
+        }
+        let tol = self.settings.feasibility_tol;
+        let lam_max = self.ws.act.lam.iter().fold(1.0f64, |a, &l| a.max(l.abs()));
+        if self.ws.act.lam.iter().any(|&l| !(l >= -self.settings.multiplier_tol * lam_max)) {
+            return false;
+        }
+        let us = u.as_slice();
+        (0..self.constraint_count()).all(|i| {
+            let (r, sg) = row_map(self.k, i);
+            self.ws.b[i] - sg * self.eval_row(r, us) >= -tol
+        })
+    }
+
+    /// Clarabel on the full QP. Returns (U, z, s, iterations).
+    #[allow(clippy::type_complexity)]
+    fn solve_clarabel(&self) -> Result<(DVector<f64>, Vec<f64>, Vec<f64>, u32), QpFailure> {
+        let tol = self.settings.clarabel_tol;
+        let settings = DefaultSettings {
+            verbose: false,
+            max_iter: self.settings.clarabel_max_iter,
+            tol_gap_abs: tol,
+            tol_gap_rel: tol,
+            tol_feas: tol,
+            tol_ktratio: tol.sqrt().min(1e-6),
+            ..DefaultSettings::default()
+        };
+        let cones = [NonnegativeConeT(self.constraint_count())];
+        let mut solver = DefaultSolver::new(
+            &self.p_csc,
+            self.ws.f.as_slice(),
+            &self.a_csc,
+            &self.ws.b,
+            &cones,
+            settings,
+        )
+        .map_err(|_| QpFailure::Numerical)?;
+        solver.solve();
+        let sol = &solver.solution;
+        match sol.status {
+            SolverStatus::Solved | SolverStatus::AlmostSolved => {}
+            SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {
+                return Err(QpFailure::Infeasible);
+            }
+            SolverStatus::MaxIterations | SolverStatus::MaxTime => {
+                return Err(QpFailure::IterationLimit);
+            }
+            _ => return Err(QpFailure::Numerical),
+        }
+        if sol.x.iter().chain(&sol.z).chain(&sol.s).any(|v| !v.is_finite()) {
+            return Err(QpFailure::Numerical);
+        }
+        Ok((DVector::from_column_slice(&sol.x), sol.z.clone(), sol.s.clone(), sol.iterations))
+    }
+
+    /// Exact polish of an interior-point solution: rows with multiplier above slack
+    /// form the active set, whose KKT system is solved exactly and verified.
+    fn polish(&mut self, z: &[f64], s: &[f64]) -> Option<(DVector<f64>, DVector<f64>)> {
+        self.ws.act.clear();
+        for i in 0..self.constraint_count() {
+            if z[i] > s[i] {
+                let (r, _) = row_map(self.k, i);
+                if self.ws.act.base_active[r] || self.ws.act.len() == self.ws.act.cap {
+                    return None;
+                }
+                let (d_new, mpp) = self.candidate(i);
+                if !(d_new > DEPENDENCE_TOL * mpp) {
+                    return None;
+                }
+                let zz = std::mem::take(&mut self.ws.z);
+                self.ws.act.push(i, r, &zz, d_new, 0.0);
+                self.ws.z = zz;
+            }
+        }
+        let q = self.ws.act.len();
+        for j in 0..q {
+            let row = self.ws.act.rows[j];
+            self.ws.y[j] = -self.slack(row, &self.ws.d_star);
+        }
+        let ws = &mut self.ws;
+        ws.act.solve(&mut ws.y[..q]);
+        ws.act.lam.copy_from_slice(&ws.y[..q]);
+        self.finish_active_set()
+    }
+}
+
+/// Row i of A_in as (distinct row, sign).
+fn row_map(k: usize, i: usize) -> (usize, f64) {
+    let ns = NS * k;
+    let nr = NR * k;
+    if i < ns {
+        (i, 1.0)
+    } else if i < 2 * ns {
+        (i - ns, -1.0)
+    } else if i < 2 * ns + nr {
+        (i - ns, 1.0)
+    } else {
+        (i - ns - nr, -1.0)
+    }
+}
+
+/// b_in for the free response `sx` = S_ca x₀ of the constrained states.
+fn fill_bounds(k: usize, limits: &MpcLimits, sx: &DVector<f64>, b: &mut [f64]) {
+    let upper = [limits.tilt_max_rad, limits.tilt_max_rad, limits.thrust_max - 1.0];
+    let lower = [-limits.tilt_max_rad, -limits.tilt_max_rad, limits.thrust_min - 1.0];
+    let ns = NS * k;
+    for i in 0..ns {
+        b[i] = upper[i % NS] - sx[i];
+        b[ns + i] = sx[i] - lower[i % NS];
+    }
+    for v in &mut b[2 * ns..] {
+        *v = limits.rate_max_rad_s;
+    }
+}
+
+/// The plan shifted by one step, last step repeated.
+#[must_use]
+pub fn shift_plan(u: &DVector<f64>) -> DVector<f64> {
+    let n = u.len();
+    let mut out = u.clone();
+    if n >= 2 * NU {
+        out.as_mut_slice().copy_within(NU.., 0);
+        let (head, tail) = out.as_mut_slice().split_at_mut(n - NU);
+        tail.copy_from_slice(&head[n - 2 * NU..]);
+    }
+    out
+}
+
+/// A dense matrix as CSC (exact zeros dropped), optionally only its upper triangle.
+fn dense_to_csc(m: &DMatrix<f64>, upper: bool) -> CscMatrix<f64> {
+    let (nr, nc) = m.shape();
+    let mut colptr = Vec::with_capacity(nc + 1);
+    let mut rowval = Vec::new();
+    let mut nzval = Vec::new();
+    colptr.push(0);
+    for j in 0..nc {
+        let end = if upper { (j + 1).min(nr) } else { nr };
+        for i in 0..end {
+            let v = m[(i, j)];
+            if v != 0.0 {
+                rowval.push(i);
+                nzval.push(v);
+            }
+        }
+        colptr.push(rowval.len());
+    }
+    CscMatrix::new(nr, nc, colptr, rowval, nzval)
+}
