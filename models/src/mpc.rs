@@ -341,12 +341,14 @@ struct ActiveSet {
     l: Vec<f64>,
     /// Diagonal D.
     d: Vec<f64>,
-    /// Constraint rows in factor order.
-    rows: Vec<usize>,
+    /// Active distinct rows (local index), in factor order.
+    base: Vec<usize>,
+    /// Their signs: +1 for the upper bound, −1 for the lower bound.
+    sign: Vec<f64>,
     /// Their multipliers.
     lam: Vec<f64>,
-    /// Whether a distinct row (either sign) is active.
-    base_active: Vec<bool>,
+    /// Whether a distinct row (either bound) is active.
+    is_active: Vec<bool>,
 }
 
 impl ActiveSet {
@@ -355,21 +357,23 @@ impl ActiveSet {
             cap,
             l: vec![0.0; cap * cap],
             d: Vec::with_capacity(cap),
-            rows: Vec::with_capacity(cap),
+            base: Vec::with_capacity(cap),
+            sign: Vec::with_capacity(cap),
             lam: Vec::with_capacity(cap),
-            base_active: vec![false; n_base],
+            is_active: vec![false; n_base],
         }
     }
 
     fn len(&self) -> usize {
-        self.rows.len()
+        self.base.len()
     }
 
     fn clear(&mut self) {
         self.d.clear();
-        self.rows.clear();
+        self.base.clear();
+        self.sign.clear();
         self.lam.clear();
-        self.base_active.fill(false);
+        self.is_active.fill(false);
     }
 
     /// x ← L⁻¹ x (first `len` entries).
@@ -399,19 +403,21 @@ impl ActiveSet {
         self.backward(x);
     }
 
-    /// Appends `row` with L row `l_row` (= D⁻¹L⁻¹ m), pivot `d_new` and multiplier `lam`.
-    fn push(&mut self, row: usize, base: usize, l_row: &[f64], d_new: f64, lam: f64) {
+    /// Appends distinct row `r` with sign `sign`, L row `l_row` (= D⁻¹L⁻¹m), pivot
+    /// `d_new` and multiplier `lam`.
+    fn push(&mut self, r: usize, sign: f64, l_row: &[f64], d_new: f64, lam: f64) {
         let q = self.len();
         self.l[q * self.cap..q * self.cap + q].copy_from_slice(&l_row[..q]);
         self.d.push(d_new);
-        self.rows.push(row);
+        self.base.push(r);
+        self.sign.push(sign);
         self.lam.push(lam);
-        self.base_active[base] = true;
+        self.is_active[r] = true;
     }
 
     /// Removes the active row at position `k`, updating the factor (a rank-one
     /// LDLᵀ update of the trailing block, Gill–Golub–Murray–Saunders method C1).
-    fn remove(&mut self, k: usize, base: usize, w: &mut Vec<f64>) {
+    fn remove(&mut self, k: usize, w: &mut Vec<f64>) {
         let q = self.len();
         let cap = self.cap;
         w.clear();
@@ -423,10 +429,11 @@ impl ActiveSet {
             self.l.copy_within(src..src + k, dst);
             self.l.copy_within(src + k + 1..src + i, dst + k);
         }
+        self.is_active[self.base[k]] = false;
         self.d.remove(k);
-        self.rows.remove(k);
+        self.base.remove(k);
+        self.sign.remove(k);
         self.lam.remove(k);
-        self.base_active[base] = false;
         let q = q - 1;
         for j in k..q {
             let p = w[j - k];
@@ -468,28 +475,396 @@ fn axpy(a: f64, x: &[f64], y: &mut [f64]) {
     }
 }
 
-/// Solve-time scratch space, allocated once per instance.
+/// A sparse matrix in compressed-row form holding the nonzero entries of a dense
+/// one (exact zeros dropped; products with it equal the dense products up to the
+/// order of summation).
 #[derive(Debug, Clone)]
-struct Workspace {
+struct Csr {
+    ptr: Vec<usize>,
+    col: Vec<usize>,
+    val: Vec<f64>,
+}
+
+impl Csr {
+    fn from_dense(m: &DMatrix<f64>) -> Self {
+        let mut ptr = Vec::with_capacity(m.nrows() + 1);
+        let mut col = Vec::new();
+        let mut val = Vec::new();
+        ptr.push(0);
+        for i in 0..m.nrows() {
+            for j in 0..m.ncols() {
+                let v = m[(i, j)];
+                if v != 0.0 {
+                    col.push(j);
+                    val.push(v);
+                }
+            }
+            ptr.push(col.len());
+        }
+        Self { ptr, col, val }
+    }
+
+    fn row_dot(&self, r: usize, x: &[f64]) -> f64 {
+        let (lo, hi) = (self.ptr[r], self.ptr[r + 1]);
+        self.col[lo..hi].iter().zip(&self.val[lo..hi]).map(|(&j, v)| v * x[j]).sum()
+    }
+
+    /// out ← beta·out + M x.
+    fn mul(&self, x: &[f64], out: &mut [f64], beta: f64) {
+        for (r, o) in out.iter_mut().enumerate() {
+            *o = beta * *o + self.row_dot(r, x);
+        }
+    }
+}
+
+/// One independent block of the QP: the variables coupled (through H or a shared
+/// constraint row) to each other and to no one else, with the distinct constraint
+/// rows that involve them. For the hover model the roll, pitch and thrust channels
+/// are three such blocks.
+#[derive(Debug, Clone)]
+struct Part {
+    /// Global indices of the variables.
+    vars: Vec<usize>,
+    /// Global indices of the distinct rows.
+    base: Vec<usize>,
+    /// The distinct rows over the local variables.
+    d: Csr,
+    /// Cholesky factor of the block of H.
+    chol: Cholesky<f64, Dyn>,
+    /// H⁻¹ Dᵀ (nv × nb, column-major so a row's column is contiguous).
+    hinv_dt: DMatrix<f64>,
+    /// G = D H⁻¹ Dᵀ (nb × nb).
+    gram: DMatrix<f64>,
     act: ActiveSet,
-    /// Unconstrained optimum U*.
+    /// Per step: the unconstrained optimum, D U*, D U at the current multipliers,
+    /// the bounds lo ≤ D U ≤ hi, and the solution.
     u_star: DVector<f64>,
-    /// f of the current step.
-    f: DVector<f64>,
-    /// b_in of the current step.
-    b: Vec<f64>,
-    /// D U* (distinct rows).
     d_star: Vec<f64>,
-    /// D U for the current multipliers.
     du: Vec<f64>,
-    /// Scratch vectors.
+    hi: Vec<f64>,
+    lo: Vec<f64>,
+    u: Vec<f64>,
+    /// Scratch.
     y: Vec<f64>,
     z: Vec<f64>,
     w: Vec<f64>,
-    /// S_ca x₀ (predicted free response of the constrained states).
-    sx: DVector<f64>,
+    coef: Vec<(usize, f64)>,
+}
+
+impl Part {
+    fn new(h: &DMatrix<f64>, d: &DMatrix<f64>, vars: Vec<usize>, base: Vec<usize>) -> Option<Self> {
+        let nv = vars.len();
+        let nb = base.len();
+        let h_cc = DMatrix::from_fn(nv, nv, |i, j| h[(vars[i], vars[j])]);
+        let chol = Cholesky::new(h_cc)?;
+        let d_c = DMatrix::from_fn(nb, nv, |i, j| d[(base[i], vars[j])]);
+        // V = L⁻¹ Dᵀ, G = Vᵀ V, H⁻¹ Dᵀ = L⁻ᵀ V.
+        let l = chol.l();
+        let v = l.solve_lower_triangular(&d_c.transpose())?;
+        let gram = v.transpose() * &v;
+        let gram = (&gram + gram.transpose()) * 0.5;
+        let hinv_dt = l.transpose().solve_upper_triangular(&v)?;
+        let cap = nv.min(nb);
+        Some(Self {
+            d: Csr::from_dense(&d_c),
+            chol,
+            hinv_dt,
+            gram,
+            act: ActiveSet::new(cap, nb),
+            u_star: DVector::zeros(nv),
+            d_star: vec![0.0; nb],
+            du: vec![0.0; nb],
+            hi: vec![0.0; nb],
+            lo: vec![0.0; nb],
+            u: vec![0.0; nv],
+            y: vec![0.0; nv.max(1)],
+            z: vec![0.0; nv.max(1)],
+            w: Vec::with_capacity(nv),
+            coef: Vec::with_capacity(cap + 1),
+            vars,
+            base,
+        })
+    }
+
+    /// Slack of the bound `sign` of distinct row `r` given D U = `du`.
+    fn slack(&self, r: usize, sign: f64, du: &[f64]) -> f64 {
+        if sign > 0.0 { self.hi[r] - du[r] } else { du[r] - self.lo[r] }
+    }
+
+    /// M_jp = σ_j σ_p G[r_j, r_p] for every active row j, into `y`; returns G[r_p, r_p].
+    fn gram_column(&mut self, rp: usize, sp: f64) -> f64 {
+        let nb = self.gram.nrows();
+        let col = &self.gram.as_slice()[rp * nb..(rp + 1) * nb];
+        for (j, (&rj, &sj)) in self.act.base.iter().zip(&self.act.sign).enumerate() {
+            self.y[j] = sj * sp * col[rj];
+        }
+        col[rp]
+    }
+
+    /// The factor row of candidate (r_p, σ_p) into `z` (D⁻¹L⁻¹m) and its pivot (the
+    /// Schur complement: the slack gained per unit of λ_p); also returns M_pp.
+    fn candidate(&mut self, rp: usize, sp: f64) -> (f64, f64) {
+        let mpp = self.gram_column(rp, sp);
+        let q = self.act.len();
+        self.act.forward(&mut self.y[..q]);
+        let mut d_new = mpp;
+        for j in 0..q {
+            self.z[j] = self.y[j] / self.act.d[j];
+            d_new -= self.y[j] * self.z[j];
+        }
+        (d_new, mpp)
+    }
+
+    /// du ← D U* − Σ σ_j λ_j G[:, r_j] over the active rows and `extra`.
+    fn recompute_du(&mut self, extra: Option<(usize, f64, f64)>) {
+        let nb = self.gram.nrows();
+        let g = self.gram.as_slice();
+        self.coef.clear();
+        let terms = self.act.base.iter().zip(&self.act.sign).zip(&self.act.lam);
+        for ((&r, &s), &l) in terms {
+            if l != 0.0 {
+                self.coef.push((r, s * l));
+            }
+        }
+        if let Some((r, s, l)) = extra {
+            if l != 0.0 {
+                self.coef.push((r, s * l));
+            }
+        }
+        self.du.copy_from_slice(&self.d_star);
+        let col = |r: usize| &g[r * nb..(r + 1) * nb];
+        for chunk in self.coef.chunks(4) {
+            if let [(r0, c0), (r1, c1), (r2, c2), (r3, c3)] = *chunk {
+                let cols = col(r0).iter().zip(col(r1)).zip(col(r2)).zip(col(r3));
+                for (du, (((g0, g1), g2), g3)) in self.du.iter_mut().zip(cols) {
+                    *du -= (c0 * g0 + c1 * g1) + (c2 * g2 + c3 * g3);
+                }
+            } else {
+                for &(r, c) in chunk {
+                    axpy(-c, col(r), &mut self.du);
+                }
+            }
+        }
+    }
+
+    /// The dual active-set method from U* (λ = 0) or from the warm-start rows.
+    /// Returns the number of iterations (rows added plus rows dropped).
+    fn dual(&mut self, warm: &[(usize, f64)], tol: f64, max_iter: u32) -> Result<u32, QpFailure> {
+        self.act.clear();
+        let mut iterations = 0u32;
+        if !warm.is_empty() {
+            iterations += self.warm_start(warm);
+        }
+        self.recompute_du(None);
+        let nb = self.base.len();
+        loop {
+            // The most violated bound of a row not already active (the other bound of
+            // an active row cannot be violated: the bounds are separated).
+            let mut best: Option<(usize, f64)> = None;
+            let mut best_s = -tol;
+            for r in 0..nb {
+                if self.act.is_active[r] {
+                    continue;
+                }
+                let s_hi = self.hi[r] - self.du[r];
+                let s_lo = self.du[r] - self.lo[r];
+                if s_hi < best_s {
+                    best_s = s_hi;
+                    best = Some((r, 1.0));
+                }
+                if s_lo < best_s {
+                    best_s = s_lo;
+                    best = Some((r, -1.0));
+                }
+            }
+            let Some((rp, sp)) = best else {
+                return Ok(iterations);
+            };
+            let mut lam_p = 0.0;
+            loop {
+                iterations += 1;
+                if iterations > max_iter {
+                    return Err(QpFailure::IterationLimit);
+                }
+                let (d_new, mpp) = self.candidate(rp, sp);
+                let q = self.act.len();
+                // Δλ_W = −L⁻ᵀ (D⁻¹L⁻¹m) keeps the active slacks at zero; y ← −Δλ_W.
+                self.y[..q].copy_from_slice(&self.z[..q]);
+                self.act.backward(&mut self.y[..q]);
+                let s_p = self.slack(rp, sp, &self.du);
+                if !(d_new.is_finite() && s_p.is_finite()) {
+                    return Err(QpFailure::Numerical);
+                }
+                let t_full = if d_new > DEPENDENCE_TOL * mpp {
+                    (-s_p / d_new).max(0.0)
+                } else {
+                    f64::INFINITY
+                };
+                let mut t_part = f64::INFINITY;
+                let mut block = 0;
+                for j in 0..q {
+                    if self.y[j] > 0.0 {
+                        let t = self.act.lam[j] / self.y[j];
+                        if t < t_part {
+                            t_part = t;
+                            block = j;
+                        }
+                    }
+                }
+                if t_full.is_infinite() && t_part.is_infinite() {
+                    return Err(QpFailure::Infeasible);
+                }
+                let t = t_full.min(t_part);
+                for j in 0..q {
+                    self.act.lam[j] -= t * self.y[j];
+                }
+                lam_p += t;
+                if t_full <= t_part {
+                    let z = std::mem::take(&mut self.z);
+                    self.act.push(rp, sp, &z, d_new, lam_p);
+                    self.z = z;
+                    self.recompute_du(None);
+                    break;
+                }
+                self.act.remove(block, &mut self.w);
+                self.recompute_du(Some((rp, sp, lam_p)));
+            }
+        }
+    }
+
+    /// Appends (r, σ) to the factor unless it is dependent on the active rows;
+    /// returns whether it was added.
+    fn try_push(&mut self, r: usize, sign: f64) -> bool {
+        if self.act.is_active[r] || self.act.len() == self.act.cap {
+            return false;
+        }
+        let (d_new, mpp) = self.candidate(r, sign);
+        if d_new > DEPENDENCE_TOL * mpp && d_new.is_finite() {
+            let z = std::mem::take(&mut self.z);
+            self.act.push(r, sign, &z, d_new, 0.0);
+            self.z = z;
+            true
+        } else {
+            false
+        }
+    }
+
+    /// λ_W = −M_WW⁻¹ s*_W: the multipliers that zero the active slacks, into `y`.
+    /// Returns false if they are not finite.
+    fn active_multipliers(&mut self) -> bool {
+        let q = self.act.len();
+        for j in 0..q {
+            self.y[j] = -self.slack(self.act.base[j], self.act.sign[j], &self.d_star);
+        }
+        self.act.solve(&mut self.y[..q]);
+        self.y[..q].iter().all(|v| v.is_finite())
+    }
+
+    /// Factors the warm-start rows (skipping dependent ones), then drops rows with
+    /// negative multipliers until the set is dual feasible. Returns the drops.
+    fn warm_start(&mut self, rows: &[(usize, f64)]) -> u32 {
+        for &(r, sign) in rows {
+            self.try_push(r, sign);
+        }
+        let mut drops = 0;
+        while self.act.len() > 0 {
+            if !self.active_multipliers() {
+                self.act.clear();
+                return drops;
+            }
+            let q = self.act.len();
+            let (mut worst, mut worst_l) = (0, 0.0);
+            for j in 0..q {
+                if self.y[j] < worst_l {
+                    worst_l = self.y[j];
+                    worst = j;
+                }
+            }
+            if worst_l >= 0.0 {
+                self.act.lam.copy_from_slice(&self.y[..q]);
+                break;
+            }
+            self.act.remove(worst, &mut self.w);
+            drops += 1;
+        }
+        drops
+    }
+
+    /// u ← U* − Σ σ_j λ_j H⁻¹ D_{r_j}ᵀ over the active rows.
+    fn primal_from_active(&mut self) {
+        let nv = self.vars.len();
+        let hd = self.hinv_dt.as_slice();
+        self.u.copy_from_slice(self.u_star.as_slice());
+        let terms = self.act.base.iter().zip(&self.act.sign).zip(&self.act.lam);
+        for ((&r, &s), &l) in terms {
+            axpy(-s * l, &hd[r * nv..(r + 1) * nv], &mut self.u);
+        }
+    }
+
+    /// From the final active set: u, one refinement of λ against the exact active
+    /// slacks, and verification. Returns false if the result does not verify.
+    fn finish(&mut self, tol: f64, multiplier_tol: f64) -> bool {
+        self.primal_from_active();
+        let q = self.act.len();
+        if q > 0 {
+            // δλ = −M_WW⁻¹ s_W(u).
+            for j in 0..q {
+                let r = self.act.base[j];
+                let v = self.d.row_dot(r, &self.u);
+                self.y[j] = if self.act.sign[j] > 0.0 { v - self.hi[r] } else { self.lo[r] - v };
+            }
+            self.act.solve(&mut self.y[..q]);
+            if self.y[..q].iter().all(|v| v.is_finite()) {
+                let old_lam = self.act.lam.clone();
+                let old_u = self.u.clone();
+                for (l, d) in self.act.lam.iter_mut().zip(&self.y[..q]) {
+                    *l += d;
+                }
+                self.primal_from_active();
+                if !self.verify(tol, multiplier_tol) {
+                    self.act.lam = old_lam;
+                    self.u = old_u;
+                }
+            }
+        }
+        self.verify(tol, multiplier_tol)
+    }
+
+    /// Primal feasibility of `u` on every row of the part and the signs of the
+    /// active multipliers.
+    fn verify(&self, tol: f64, multiplier_tol: f64) -> bool {
+        if self.u.iter().any(|v| !v.is_finite()) {
+            return false;
+        }
+        let lam_max = self.act.lam.iter().fold(1.0f64, |a, &l| a.max(l.abs()));
+        if self.act.lam.iter().any(|&l| !(l >= -multiplier_tol * lam_max)) {
+            return false;
+        }
+        (0..self.base.len()).all(|r| {
+            let v = self.d.row_dot(r, &self.u);
+            self.hi[r] - v >= -tol && v - self.lo[r] >= -tol
+        })
+    }
+}
+
+/// Solve-time scratch space of the whole problem, allocated once per instance.
+#[derive(Debug, Clone)]
+struct Workspace {
+    /// f of the current step.
+    f: DVector<f64>,
+    /// Unconstrained optimum U*.
+    u_star: DVector<f64>,
+    /// b_in of the current step.
+    b: Vec<f64>,
+    /// D U* over all distinct rows.
+    d_star: Vec<f64>,
+    /// S_ca x₀ (free response of the constrained states).
+    sx: Vec<f64>,
     /// K_ca x₀ − Y_R.
-    e0: DVector<f64>,
+    e0: Vec<f64>,
+    /// D U for the warm-start plan.
+    d_warm: Vec<f64>,
+    warm: Vec<(usize, f64)>,
 }
 
 /// The condensed MPC of one altitude band: all matrices precomputed.
@@ -505,18 +880,21 @@ pub struct CondensedMpc {
     s_ca: DMatrix<f64>,
     s_cab: DMatrix<f64>,
     h: DMatrix<f64>,
-    chol: Cholesky<f64, Dyn>,
+    /// Sparse copies for the per-step products.
+    h_sp: Csr,
+    k_ca_sp: Csr,
+    s_ca_sp: Csr,
     /// f = f_x x₀ + f_y Y_R.
-    f_x: DMatrix<f64>,
-    f_y: DMatrix<f64>,
-    /// The distinct constraint rows D (5K × 3K: S_cab, then the rate selections) in compressed-row form (exact zeros dropped) for exact row evaluation.
-    d_ptr: Vec<usize>,
-    d_col: Vec<usize>,
-    d_val: Vec<f64>,
-    /// H⁻¹ Dᵀ (3K × 5K).
-    hinv_dt: DMatrix<f64>,
-    /// G = D H⁻¹ Dᵀ (5K × 5K).
-    gram: DMatrix<f64>,
+    f_x: Csr,
+    f_y: Csr,
+    /// The distinct constraint rows D (5K × 3K: S_cab, then the rate selections);
+    /// row i of A_in is ± a row of D.
+    d: Csr,
+    /// The independent blocks of the QP.
+    parts: Vec<Part>,
+    /// For each distinct row: (part, local index), or None for a row that involves
+    /// no variable.
+    base_part: Vec<Option<(usize, usize)>>,
     /// A_in, dense and as Clarabel's CSC.
     a_ineq: DMatrix<f64>,
     a_csc: CscMatrix<f64>,
@@ -623,67 +1001,84 @@ impl CondensedMpc {
             h[(i, i)] += 2.0 * r_bar[i];
         }
         let h = (&h + h.transpose()) * 0.5;
-        let chol = Cholesky::new(h.clone()).ok_or(MpcError::NotPositiveDefinite)?;
         let qk_t = qk.transpose();
         let f_x = &qk_t * &k_ca * 2.0;
         let f_y = qk_t * -2.0;
 
         // Distinct rows: the state selections, then the rate selections.
         let n_base = (NS + NR) * k;
-        let mut d_rows = DMatrix::zeros(n_base, n);
-        d_rows.view_mut((0, 0), (NS * k, n)).copy_from(&s_cab);
+        let mut d = DMatrix::zeros(n_base, n);
+        d.view_mut((0, 0), (NS * k, n)).copy_from(&s_cab);
         for step in 0..k {
             for c in 0..NR {
-                d_rows[(NS * k + NR * step + c, NU * step + c)] = 1.0;
+                d[(NS * k + NR * step + c, NU * step + c)] = 1.0;
             }
         }
-        let mut d_ptr = Vec::with_capacity(n_base + 1);
-        let mut d_col = Vec::new();
-        let mut d_val = Vec::new();
-        d_ptr.push(0);
-        for r in 0..n_base {
-            for j in 0..n {
-                let v = d_rows[(r, j)];
-                if v != 0.0 {
-                    d_col.push(j);
-                    d_val.push(v);
+
+        // Independent blocks: variables joined by H or by a shared row.
+        let mut uf = UnionFind::new(n);
+        for j in 0..n {
+            for i in 0..j {
+                if h[(i, j)] != 0.0 {
+                    uf.union(i, j);
                 }
             }
-            d_ptr.push(d_col.len());
         }
-        // V = L⁻¹ Dᵀ, G = Vᵀ V, H⁻¹ Dᵀ = L⁻ᵀ V.
-        let l_fac = chol.l();
-        let v = l_fac
-            .solve_lower_triangular(&d_rows.transpose())
+        for r in 0..n_base {
+            let cols: Vec<usize> = (0..n).filter(|&j| d[(r, j)] != 0.0).collect();
+            for w in cols.windows(2) {
+                uf.union(w[0], w[1]);
+            }
+        }
+        let mut roots: Vec<usize> = Vec::new();
+        let mut part_vars: Vec<Vec<usize>> = Vec::new();
+        let mut var_part = vec![0; n];
+        for j in 0..n {
+            let root = uf.find(j);
+            let idx = roots.iter().position(|&r| r == root).unwrap_or_else(|| {
+                roots.push(root);
+                part_vars.push(Vec::new());
+                roots.len() - 1
+            });
+            part_vars[idx].push(j);
+            var_part[j] = idx;
+        }
+        let mut part_base: Vec<Vec<usize>> = vec![Vec::new(); part_vars.len()];
+        let mut base_part = vec![None; n_base];
+        for r in 0..n_base {
+            if let Some(j) = (0..n).find(|&j| d[(r, j)] != 0.0) {
+                let pi = var_part[j];
+                base_part[r] = Some((pi, part_base[pi].len()));
+                part_base[pi].push(r);
+            }
+        }
+        let parts = part_vars
+            .into_iter()
+            .zip(part_base)
+            .map(|(vars, base)| Part::new(&h, &d, vars, base))
+            .collect::<Option<Vec<_>>>()
             .ok_or(MpcError::NotPositiveDefinite)?;
-        let gram = v.transpose() * &v;
-        let gram = (&gram + gram.transpose()) * 0.5;
-        let hinv_dt =
-            l_fac.transpose().solve_upper_triangular(&v).ok_or(MpcError::NotPositiveDefinite)?;
 
         let n_rows = 2 * n_base;
         let mut a_ineq = DMatrix::zeros(n_rows, n);
         for i in 0..n_rows {
             let (r, sg) = row_map(k, i);
             for j in 0..n {
-                a_ineq[(i, j)] = sg * d_rows[(r, j)];
+                a_ineq[(i, j)] = sg * d[(r, j)];
             }
         }
         let a_csc = dense_to_csc(&a_ineq, false);
         let p_csc = dense_to_csc(&h, true);
 
         let ws = Workspace {
-            act: ActiveSet::new(n.min(n_base), n_base),
-            u_star: DVector::zeros(n),
             f: DVector::zeros(n),
+            u_star: DVector::zeros(n),
             b: vec![0.0; n_rows],
             d_star: vec![0.0; n_base],
-            du: vec![0.0; n_base],
-            y: vec![0.0; n],
-            z: vec![0.0; n],
-            w: Vec::with_capacity(n),
-            sx: DVector::zeros(NS * k),
-            e0: DVector::zeros(ny * k),
+            sx: vec![0.0; NS * k],
+            e0: vec![0.0; ny * k],
+            d_warm: vec![0.0; n_base],
+            warm: Vec::with_capacity(n_rows),
         };
         Ok(Self {
             k,
@@ -691,19 +1086,19 @@ impl CondensedMpc {
             limits: *limits,
             settings: *settings,
             q_bar,
+            h_sp: Csr::from_dense(&h),
+            k_ca_sp: Csr::from_dense(&k_ca),
+            s_ca_sp: Csr::from_dense(&s_ca),
+            f_x: Csr::from_dense(&f_x),
+            f_y: Csr::from_dense(&f_y),
+            d: Csr::from_dense(&d),
             k_ca,
             k_cab,
             s_ca,
             s_cab,
             h,
-            chol,
-            f_x,
-            f_y,
-            d_ptr,
-            d_col,
-            d_val,
-            hinv_dt,
-            gram,
+            parts,
+            base_part,
             a_ineq,
             a_csc,
             p_csc,
@@ -733,6 +1128,13 @@ impl CondensedMpc {
     #[must_use]
     pub fn constraint_count(&self) -> usize {
         2 * (NS + NR) * self.k
+    }
+
+    /// Number of independent blocks the QP splits into (3 for the hover model: the
+    /// roll, pitch and thrust channels do not couple).
+    #[must_use]
+    pub fn block_count(&self) -> usize {
+        self.parts.len()
     }
 
     /// The limits this instance enforces.
@@ -775,17 +1177,11 @@ impl CondensedMpc {
     /// the inputs must have the right lengths).
     #[must_use]
     pub fn qp(&self, x0: &DVector<f64>, y_ref: &DVector<f64>) -> QpData {
-        let f = &self.f_x * x0 + &self.f_y * y_ref;
+        let f = -2.0 * self.k_cab.transpose() * self.q_bar.component_mul(&(y_ref - &self.k_ca * x0));
         let sx = &self.s_ca * x0;
-        let b = DVector::from_vec(self.bounds(&sx));
-        QpData { h: self.h.clone(), f, a_ineq: self.a_ineq.clone(), b_ineq: b }
-    }
-
-    /// b_in for the predicted free response `sx` = S_ca x₀.
-    fn bounds(&self, sx: &DVector<f64>) -> Vec<f64> {
         let mut b = vec![0.0; self.constraint_count()];
-        fill_bounds(self.k, &self.limits, sx, &mut b);
-        b
+        fill_bounds(self.k, &self.limits, sx.as_slice(), &mut b);
+        QpData { h: self.h.clone(), f, a_ineq: self.a_ineq.clone(), b_ineq: DVector::from_vec(b) }
     }
 
     /// One MPC step: the plan from state `x0` (11) toward the stacked reference
@@ -809,34 +1205,38 @@ impl CondensedMpc {
             return self.fallback(previous_ok, FallbackReason::InvalidInput);
         }
 
-        // Linear term, bounds and the unconstrained optimum.
-        {
-            let ws = &mut self.ws;
-            ws.f.gemv(1.0, &self.f_x, x0, 0.0);
-            ws.f.gemv(1.0, &self.f_y, y_ref, 1.0);
-            ws.u_star.copy_from(&ws.f);
-            ws.u_star.neg_mut();
-            self.chol.solve_mut(&mut ws.u_star);
-            ws.sx.gemv(1.0, &self.s_ca, x0, 0.0);
-            fill_bounds(self.k, &self.limits, &ws.sx, &mut ws.b);
-            ws.e0.gemv(1.0, &self.k_ca, x0, 0.0);
-            ws.e0 -= y_ref;
+        // Linear term, the unconstrained optimum (block by block), bounds.
+        let ws = &mut self.ws;
+        self.f_x.mul(x0.as_slice(), ws.f.as_mut_slice(), 0.0);
+        self.f_y.mul(y_ref.as_slice(), ws.f.as_mut_slice(), 1.0);
+        for part in &mut self.parts {
+            for (i, &j) in part.vars.iter().enumerate() {
+                part.u_star[i] = -ws.f[j];
+            }
+            part.chol.solve_mut(&mut part.u_star);
+            for (i, &j) in part.vars.iter().enumerate() {
+                ws.u_star[j] = part.u_star[i];
+            }
         }
-        if self.ws.u_star.iter().any(|v| !v.is_finite()) {
+        if ws.u_star.iter().any(|v| !v.is_finite()) {
             return self.fallback(previous_ok, FallbackReason::Numerical);
         }
-        let mut d_star = std::mem::take(&mut self.ws.d_star);
-        self.eval_rows(self.ws.u_star.as_slice(), &mut d_star);
-        self.ws.d_star = d_star;
+        self.s_ca_sp.mul(x0.as_slice(), &mut ws.sx, 0.0);
+        fill_bounds(self.k, &self.limits, &ws.sx, &mut ws.b);
+        self.k_ca_sp.mul(x0.as_slice(), &mut ws.e0, 0.0);
+        for (e, y) in ws.e0.iter_mut().zip(y_ref.iter()) {
+            *e -= y;
+        }
+        self.d.mul(ws.u_star.as_slice(), &mut ws.d_star, 0.0);
         let tol = self.settings.feasibility_tol;
-        let feasible = (0..self.constraint_count()).all(|i| {
+        let feasible = ws.b.iter().enumerate().all(|(i, &b)| {
             let (r, sg) = row_map(self.k, i);
-            self.ws.b[i] - sg * self.ws.d_star[r] >= -tol
+            b - sg * ws.d_star[r] >= -tol
         });
         if feasible {
-            let u = self.ws.u_star.clone();
+            let u = ws.u_star.clone();
             // At U*, ½UᵀHU + fᵀU = ½ fᵀU*.
-            let objective = 0.5 * self.ws.f.dot(&u) + self.constant_cost();
+            let objective = 0.5 * ws.f.dot(&u) + self.constant_cost();
             return MpcSolution {
                 u,
                 status: MpcStatus::Unconstrained,
@@ -848,18 +1248,34 @@ impl CondensedMpc {
             };
         }
 
-        if self.settings.active_set_enable {
-            let warm = previous_ok.map(|p| self.warm_rows(&shift_plan(p)));
-            if let Ok(iterations) = self.dual_active_set(warm.as_deref()) {
-                if let Some((u, lam)) = self.finish_active_set() {
-                    return self.solution(u, lam, QpMethod::ActiveSet, iterations);
-                }
+        // Hand each block its bounds and D U*.
+        let ns = NS * self.k;
+        let nr = NR * self.k;
+        for part in &mut self.parts {
+            for (l, &gb) in part.base.iter().enumerate() {
+                let (up, lo) = bound_rows(ns, nr, gb);
+                part.hi[l] = ws.b[up];
+                part.lo[l] = -ws.b[lo];
+                part.d_star[l] = ws.d_star[gb];
+            }
+        }
+        // A row on no variable cannot be changed by U.
+        let constant_ok = (0..ws.b.len()).all(|i| {
+            let (r, _) = row_map(self.k, i);
+            self.base_part[r].is_some() || ws.b[i] >= -tol
+        });
+
+        if self.settings.active_set_enable && constant_ok {
+            if let Some(iterations) = self.solve_active_set(previous_ok) {
+                let (u, lam) = self.assemble();
+                return self.solution(u, lam, QpMethod::ActiveSet, iterations);
             }
         }
 
         match self.solve_clarabel() {
             Ok((u, z, s, iterations)) => {
-                if let Some((u_p, lam_p)) = self.polish(&z, &s) {
+                if constant_ok && self.polish(&z, &s) {
+                    let (u_p, lam_p) = self.assemble();
                     self.solution(u_p, lam_p, QpMethod::ClarabelPolished, iterations)
                 } else {
                     let lam = DVector::from_vec(z);
@@ -871,6 +1287,58 @@ impl CondensedMpc {
             }
             Err(reason) => self.fallback(previous_ok, reason.into()),
         }
+    }
+
+    /// The dual active-set method on every block; returns the total iterations, or
+    /// None if a block failed.
+    fn solve_active_set(&mut self, previous: Option<&DVector<f64>>) -> Option<u32> {
+        let tol = self.settings.feasibility_tol;
+        let mtol = self.settings.multiplier_tol;
+        let warm_tol = self.settings.warm_start_slack_tol;
+        let max_iter = self.settings.active_set_max_iter;
+        if let Some(p) = previous {
+            self.d.mul(shift_plan(p).as_slice(), &mut self.ws.d_warm, 0.0);
+        }
+        let mut total = 0u32;
+        for part in &mut self.parts {
+            let warm = &mut self.ws.warm;
+            warm.clear();
+            if previous.is_some() {
+                for (l, &gb) in part.base.iter().enumerate() {
+                    let v = self.ws.d_warm[gb];
+                    if part.hi[l] - v <= warm_tol {
+                        warm.push((l, 1.0));
+                    } else if v - part.lo[l] <= warm_tol {
+                        warm.push((l, -1.0));
+                    }
+                }
+            }
+            let iterations = part.dual(warm, tol, max_iter.saturating_sub(total)).ok()?;
+            total += iterations;
+            if !part.finish(tol, mtol) {
+                return None;
+            }
+        }
+        Some(total)
+    }
+
+    /// The global plan and multipliers from the blocks' solutions.
+    fn assemble(&self) -> (DVector<f64>, DVector<f64>) {
+        let mut u = self.ws.u_star.clone();
+        let mut lam = DVector::zeros(self.constraint_count());
+        let ns = NS * self.k;
+        let nr = NR * self.k;
+        for part in &self.parts {
+            for (i, &j) in part.vars.iter().enumerate() {
+                u[j] = part.u[i];
+            }
+            let terms = part.act.base.iter().zip(&part.act.sign).zip(&part.act.lam);
+            for ((&r, &s), &l) in terms {
+                let (up, lo) = bound_rows(ns, nr, part.base[r]);
+                lam[if s > 0.0 { up } else { lo }] = l;
+            }
+        }
+        (u, lam)
     }
 
     /// The fallback solution: the shifted previous plan, else hover.
@@ -895,8 +1363,9 @@ impl CondensedMpc {
         method: QpMethod,
         iterations: u32,
     ) -> MpcSolution {
-        let hu = &self.h * &u;
-        let objective = 0.5 * u.dot(&hu) + self.ws.f.dot(&u) + self.constant_cost();
+        let us = u.as_slice();
+        let quad: f64 = (0..us.len()).map(|i| us[i] * self.h_sp.row_dot(i, us)).sum();
+        let objective = 0.5 * quad + self.ws.f.dot(&u) + self.constant_cost();
         let active_constraints = multipliers.iter().filter(|&&l| l > 0.0).count();
         MpcSolution {
             u,
@@ -912,280 +1381,6 @@ impl CondensedMpc {
     /// (K_ca x₀ − Y_R)ᵀ Q̄ (K_ca x₀ − Y_R).
     fn constant_cost(&self) -> f64 {
         self.ws.e0.iter().zip(self.q_bar.iter()).map(|(e, q)| q * e * e).sum()
-    }
-
-    /// out ← D u (all distinct rows, exact sparse evaluation).
-    fn eval_rows(&self, u: &[f64], out: &mut [f64]) {
-        for (r, o) in out.iter_mut().enumerate() {
-            *o = self.eval_row(r, u);
-        }
-    }
-
-    fn eval_row(&self, r: usize, u: &[f64]) -> f64 {
-        let (lo, hi) = (self.d_ptr[r], self.d_ptr[r + 1]);
-        self.d_col[lo..hi].iter().zip(&self.d_val[lo..hi]).map(|(&j, v)| v * u[j]).sum()
-    }
-
-    /// Slack b_i − A_i U of row i given D U.
-    fn slack(&self, i: usize, du: &[f64]) -> f64 {
-        let (r, sg) = row_map(self.k, i);
-        self.ws.b[i] - sg * du[r]
-    }
-
-    /// The rows nearly active (or violated) under the plan `u` for the current bounds.
-    fn warm_rows(&self, u: &DVector<f64>) -> Vec<usize> {
-        let n_base = self.d_ptr.len() - 1;
-        let mut du = vec![0.0; n_base];
-        self.eval_rows(u.as_slice(), &mut du);
-        let tol = self.settings.warm_start_slack_tol;
-        (0..self.constraint_count()).filter(|&i| self.slack(i, &du) <= tol).collect()
-    }
-
-    /// M_ij = σ_i σ_j G[r_i, r_j] for every active row i, into `ws.y`; returns M_pp.
-    fn gram_column(&mut self, p: usize) -> f64 {
-        let (rp, sp) = row_map(self.k, p);
-        let nb = self.gram.nrows();
-        let col = &self.gram.as_slice()[rp * nb..(rp + 1) * nb];
-        for (j, &row) in self.ws.act.rows.iter().enumerate() {
-            let (rj, sj) = row_map(self.k, row);
-            self.ws.y[j] = sj * sp * col[rj];
-        }
-        col[rp]
-    }
-
-    /// Computes the factor row of candidate `p` into `ws.z` (L row, D⁻¹L⁻¹m) and returns
-    /// its pivot (the Schur complement, Δs_p per unit λ_p) and M_pp.
-    fn candidate(&mut self, p: usize) -> (f64, f64) {
-        let mpp = self.gram_column(p);
-        let q = self.ws.act.len();
-        let ws = &mut self.ws;
-        ws.act.forward(&mut ws.y[..q]);
-        let mut d_new = mpp;
-        for j in 0..q {
-            ws.z[j] = ws.y[j] / ws.act.d[j];
-            d_new -= ws.y[j] * ws.z[j];
-        }
-        (d_new, mpp)
-    }
-
-    /// du ← D U* − Σ σ_j λ_j G[:, r_j] over the active rows and `extra`.
-    fn recompute_du(&mut self, extra: Option<(usize, f64)>) {
-        let nb = self.gram.nrows();
-        let g = self.gram.as_slice();
-        let ws = &mut self.ws;
-        ws.du.copy_from_slice(&ws.d_star);
-        let terms = ws.act.rows.iter().zip(&ws.act.lam).map(|(&r, &l)| (r, l)).chain(extra);
-        for (row, lam) in terms {
-            let (r, sg) = row_map(self.k, row);
-            let c = sg * lam;
-            if c != 0.0 {
-                axpy(-c, &g[r * nb..(r + 1) * nb], &mut ws.du);
-            }
-        }
-    }
-
-    /// The dual active-set method from U* (λ = 0) or from the warm-start rows.
-    /// Returns the number of iterations; on success `ws.act` holds the active rows,
-    /// multipliers and factor.
-    fn dual_active_set(&mut self, warm: Option<&[usize]>) -> Result<u32, QpFailure> {
-        self.ws.act.clear();
-        if let Some(rows) = warm {
-            self.warm_start(rows);
-        }
-        self.recompute_du(None);
-        let tol = self.settings.feasibility_tol;
-        let max_iter = self.settings.active_set_max_iter;
-        let m = self.constraint_count();
-        let mut iterations = 0u32;
-        loop {
-            // The most violated row not already active (its twin cannot be violated
-            // while the row itself has zero slack, since the bounds are separated).
-            let mut best: Option<usize> = None;
-            let mut best_s = -tol;
-            for i in 0..m {
-                let (r, _) = row_map(self.k, i);
-                if self.ws.act.base_active[r] {
-                    continue;
-                }
-                let s = self.slack(i, &self.ws.du);
-                if s < best_s {
-                    best_s = s;
-                    best = Some(i);
-                }
-            }
-            let Some(p) = best else {
-                return Ok(iterations);
-            };
-            let (rp, sp) = row_map(self.k, p);
-            let mut lam_p = 0.0;
-            loop {
-                iterations += 1;
-                if iterations > max_iter {
-                    return Err(QpFailure::IterationLimit);
-                }
-                let (d_new, mpp) = self.candidate(p);
-                let q = self.ws.act.len();
-                // Δλ_W = −L⁻ᵀ (D⁻¹L⁻¹ m): keeps the active slacks at zero.
-                {
-                    let ws = &mut self.ws;
-                    ws.y[..q].copy_from_slice(&ws.z[..q]);
-                    ws.act.backward(&mut ws.y[..q]);
-                }
-                let s_p = self.ws.b[p] - sp * self.ws.du[rp];
-                if !(d_new.is_finite() && s_p.is_finite()) {
-                    return Err(QpFailure::Numerical);
-                }
-                let t_full = if d_new > DEPENDENCE_TOL * mpp {
-                    (-s_p / d_new).max(0.0)
-                } else {
-                    f64::INFINITY
-                };
-                let mut t_part = f64::INFINITY;
-                let mut block = 0;
-                for j in 0..q {
-                    let dl = -self.ws.y[j];
-                    if dl < 0.0 {
-                        let t = -self.ws.act.lam[j] / dl;
-                        if t < t_part {
-                            t_part = t;
-                            block = j;
-                        }
-                    }
-                }
-                if t_full.is_infinite() && t_part.is_infinite() {
-                    return Err(QpFailure::Infeasible);
-                }
-                let t = t_full.min(t_part);
-                for j in 0..q {
-                    self.ws.act.lam[j] -= t * self.ws.y[j];
-                }
-                lam_p += t;
-                if t_full <= t_part {
-                    let z = std::mem::take(&mut self.ws.z);
-                    self.ws.act.push(p, rp, &z, d_new, lam_p);
-                    self.ws.z = z;
-                    self.recompute_du(None);
-                    break;
-                }
-                let (rb, _) = row_map(self.k, self.ws.act.rows[block]);
-                let mut w = std::mem::take(&mut self.ws.w);
-                self.ws.act.remove(block, rb, &mut w);
-                self.ws.w = w;
-                self.recompute_du(Some((p, lam_p)));
-            }
-        }
-    }
-
-    /// Factors the warm-start rows (skipping dependent ones), then drops rows with
-    /// negative multipliers until the set is dual feasible.
-    fn warm_start(&mut self, rows: &[usize]) {
-        for &row in rows {
-            let (r, _) = row_map(self.k, row);
-            if self.ws.act.base_active[r] || self.ws.act.len() == self.ws.act.cap {
-                continue;
-            }
-            let (d_new, mpp) = self.candidate(row);
-            if d_new > DEPENDENCE_TOL * mpp && d_new.is_finite() {
-                let z = std::mem::take(&mut self.ws.z);
-                self.ws.act.push(row, r, &z, d_new, 0.0);
-                self.ws.z = z;
-            }
-        }
-        loop {
-            let q = self.ws.act.len();
-            if q == 0 {
-                return;
-            }
-            // λ_W = −M_WW⁻¹ s*_W.
-            for j in 0..q {
-                let row = self.ws.act.rows[j];
-                self.ws.y[j] = -self.slack(row, &self.ws.d_star);
-            }
-            let ws = &mut self.ws;
-            ws.act.solve(&mut ws.y[..q]);
-            let (mut worst, mut worst_l) = (0, 0.0);
-            for j in 0..q {
-                if !ws.y[j].is_finite() {
-                    ws.act.clear();
-                    return;
-                }
-                if ws.y[j] < worst_l {
-                    worst_l = ws.y[j];
-                    worst = j;
-                }
-            }
-            if worst_l >= 0.0 {
-                ws.act.lam.copy_from_slice(&ws.y[..q]);
-                return;
-            }
-            let (rb, _) = row_map(self.k, ws.act.rows[worst]);
-            ws.act.remove(worst, rb, &mut ws.w);
-        }
-    }
-
-    /// U = U* − Σ σ_j λ_j H⁻¹ D_{r_j}ᵀ over the active rows.
-    fn primal_from_active(&self) -> DVector<f64> {
-        let n = self.control_len();
-        let hd = self.hinv_dt.as_slice();
-        let mut u = self.ws.u_star.clone();
-        for (&row, &lam) in self.ws.act.rows.iter().zip(&self.ws.act.lam) {
-            let (r, sg) = row_map(self.k, row);
-            axpy(-sg * lam, &hd[r * n..(r + 1) * n], u.as_mut_slice());
-        }
-        u
-    }
-
-    /// From the final active set: U, one refinement of λ against the exact active
-    /// slacks, and verification. Returns (U, λ per row) or None if it does not verify.
-    fn finish_active_set(&mut self) -> Option<(DVector<f64>, DVector<f64>)> {
-        let mut u = self.primal_from_active();
-        let q = self.ws.act.len();
-        if q > 0 {
-            // Refinement: δλ = −M_WW⁻¹ s_W(U).
-            for j in 0..q {
-                let row = self.ws.act.rows[j];
-                let (r, sg) = row_map(self.k, row);
-                self.ws.y[j] = -(self.ws.b[row] - sg * self.eval_row(r, u.as_slice()));
-            }
-            let ws = &mut self.ws;
-            ws.act.solve(&mut ws.y[..q]);
-            let mut refined = ws.act.lam.clone();
-            for (l, d) in refined.iter_mut().zip(&ws.y[..q]) {
-                *l += d;
-            }
-            let old = std::mem::replace(&mut ws.act.lam, refined);
-            let u_ref = self.primal_from_active();
-            if self.verify(&u_ref) {
-                u = u_ref;
-            } else {
-                self.ws.act.lam = old;
-            }
-        }
-        if !self.verify(&u) {
-            return None;
-        }
-        let mut lam = DVector::zeros(self.constraint_count());
-        for (&row, &l) in self.ws.act.rows.iter().zip(&self.ws.act.lam) {
-            lam[row] = l;
-        }
-        Some((u, lam))
-    }
-
-    /// Primal feasibility of U on every row and the signs of the active multipliers.
-    fn verify(&self, u: &DVector<f64>) -> bool {
-        if u.iter().any(|v| !v.is_finite()) {
-            return false;
-        }
-        let tol = self.settings.feasibility_tol;
-        let lam_max = self.ws.act.lam.iter().fold(1.0f64, |a, &l| a.max(l.abs()));
-        if self.ws.act.lam.iter().any(|&l| !(l >= -self.settings.multiplier_tol * lam_max)) {
-            return false;
-        }
-        let us = u.as_slice();
-        (0..self.constraint_count()).all(|i| {
-            let (r, sg) = row_map(self.k, i);
-            self.ws.b[i] - sg * self.eval_row(r, us) >= -tol
-        })
     }
 
     /// Clarabel on the full QP. Returns (U, z, s, iterations).
@@ -1229,34 +1424,62 @@ impl CondensedMpc {
         Ok((DVector::from_column_slice(&sol.x), sol.z.clone(), sol.s.clone(), sol.iterations))
     }
 
-    /// Exact polish of an interior-point solution: rows with multiplier above slack
-    /// form the active set, whose KKT system is solved exactly and verified.
-    fn polish(&mut self, z: &[f64], s: &[f64]) -> Option<(DVector<f64>, DVector<f64>)> {
-        self.ws.act.clear();
+    /// Exact polish of an interior-point solution: the rows with multiplier above
+    /// slack form the active set, whose KKT system is solved exactly and verified.
+    fn polish(&mut self, z: &[f64], s: &[f64]) -> bool {
+        for part in &mut self.parts {
+            part.act.clear();
+        }
         for i in 0..self.constraint_count() {
             if z[i] > s[i] {
-                let (r, _) = row_map(self.k, i);
-                if self.ws.act.base_active[r] || self.ws.act.len() == self.ws.act.cap {
-                    return None;
+                let (gb, sign) = row_map(self.k, i);
+                let Some((pi, l)) = self.base_part[gb] else {
+                    return false;
+                };
+                if !self.parts[pi].try_push(l, sign) {
+                    return false;
                 }
-                let (d_new, mpp) = self.candidate(i);
-                if !(d_new > DEPENDENCE_TOL * mpp) {
-                    return None;
-                }
-                let zz = std::mem::take(&mut self.ws.z);
-                self.ws.act.push(i, r, &zz, d_new, 0.0);
-                self.ws.z = zz;
             }
         }
-        let q = self.ws.act.len();
-        for j in 0..q {
-            let row = self.ws.act.rows[j];
-            self.ws.y[j] = -self.slack(row, &self.ws.d_star);
+        let tol = self.settings.feasibility_tol;
+        let mtol = self.settings.multiplier_tol;
+        for part in &mut self.parts {
+            if !part.active_multipliers() {
+                return false;
+            }
+            let q = part.act.len();
+            part.act.lam.copy_from_slice(&part.y[..q]);
+            if !part.finish(tol, mtol) {
+                return false;
+            }
         }
-        let ws = &mut self.ws;
-        ws.act.solve(&mut ws.y[..q]);
-        ws.act.lam.copy_from_slice(&ws.y[..q]);
-        self.finish_active_set()
+        true
+    }
+}
+
+/// Union–find over the variables, to split the QP into independent blocks.
+struct UnionFind {
+    parent: Vec<usize>,
+}
+
+impl UnionFind {
+    fn new(n: usize) -> Self {
+        Self { parent: (0..n).collect() }
+    }
+
+    fn find(&mut self, mut i: usize) -> usize {
+        while self.parent[i] != i {
+            self.parent[i] = self.parent[self.parent[i]];
+            i = self.parent[i];
+        }
+        i
+    }
+
+    fn union(&mut self, a: usize, b: usize) {
+        let (ra, rb) = (self.find(a), self.find(b));
+        if ra != rb {
+            self.parent[ra.max(rb)] = ra.min(rb);
+        }
     }
 }
 
@@ -1275,8 +1498,14 @@ fn row_map(k: usize, i: usize) -> (usize, f64) {
     }
 }
 
+/// The (upper, lower) rows of A_in of distinct row `r` (`ns` = 3K state rows, `nr` = 2K
+/// rate rows).
+fn bound_rows(ns: usize, nr: usize, r: usize) -> (usize, usize) {
+    if r < ns { (r, ns + r) } else { (ns + r, ns + nr + r) }
+}
+
 /// b_in for the free response `sx` = S_ca x₀ of the constrained states.
-fn fill_bounds(k: usize, limits: &MpcLimits, sx: &DVector<f64>, b: &mut [f64]) {
+fn fill_bounds(k: usize, limits: &MpcLimits, sx: &[f64], b: &mut [f64]) {
     let upper = [limits.tilt_max_rad, limits.tilt_max_rad, limits.thrust_max - 1.0];
     let lower = [-limits.tilt_max_rad, -limits.tilt_max_rad, limits.thrust_min - 1.0];
     let ns = NS * k;
