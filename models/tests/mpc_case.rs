@@ -106,7 +106,8 @@ fn check_solution(case: &Case, mpc: &mut CondensedMpc, previous: Option<&DVector
     let err = max_abs_diff(&sol.u, &u_opt);
     assert!(err <= 1e-8, "max |U − U_opt| = {err:e} ({:?})", sol.method);
     // The active rows are the file's 48.
-    let active: Vec<usize> = (0..sol.multipliers.len()).filter(|&i| sol.multipliers[i] > 0.0).collect();
+    let active: Vec<usize> =
+        (0..sol.multipliers.len()).filter(|&i| sol.multipliers[i] > 0.0).collect();
     let expected: Vec<usize> = case.json["active_rows"]
         .as_array()
         .unwrap()
