@@ -1,6 +1,9 @@
 //! Benchmarks of one condensed MPC step on the known-answer case
 //! `shared/data/mpc/qp_case_gimbaled.json` (K = 25, 75 variables, 250 rows, 48 active).
 
+// `criterion_group!` generates an undocumented public function.
+#![allow(missing_docs)]
+
 use criterion::{Criterion, black_box, criterion_group, criterion_main};
 use nalgebra::{DMatrix, DVector};
 use serde_json::Value;

@@ -26,9 +26,14 @@
 //! thrust from hover, so the total thrust is 1 + T̃.
 //!
 //! Solving. Everything that depends only on the altitude band is computed once in
-//! [`CondensedMpc::new`]: H and its Cholesky factor, the maps from x₀ and Y_R to f, the
-//! distinct constraint rows D (each row of A_in is ± a row of D), H⁻¹ Dᵀ and the Gram
-//! matrix G = D H⁻¹ Dᵀ. A step then
+//! [`CondensedMpc::new`]: H and its Cholesky factor, the map from the free-response
+//! output error K_ca x₀ − Y_R to f, the distinct constraint rows D (each row of A_in is
+//! ± a row of D), H⁻¹ Dᵀ and the Gram matrix G = D H⁻¹ Dᵀ. The QP is split into its
+//! independent blocks (variables coupled neither through H nor through a shared row;
+//! found exactly from the zero pattern): for the hover model the roll (φ̇_c), pitch
+//! (θ̇_c) and thrust (T̃_c) channels do not couple, so each step solves three small QPs
+//! (25 variables each). Any model that couples them simply gives fewer, larger blocks.
+//! A step then
 //!
 //! 1. computes the unconstrained optimum U* = −H⁻¹ f with the cached factor; if it
 //!    satisfies every row it is the constrained optimum too ([`MpcStatus::Unconstrained`]);
@@ -39,7 +44,10 @@
 //!    final active set, refined once and verified (feasibility, multiplier signs);
 //! 3. if that fails, solves the QP with Clarabel (interior point) and polishes the
 //!    result: the rows with multiplier above slack are taken as the active set, whose
-//!    equality-constrained KKT system is solved exactly and verified;
+//!    equality-constrained KKT system is solved exactly and verified (if a nearly
+//!    degenerate row makes that set slightly wrong, dual active-set iterations started
+//!    from it correct it); if the polish does not verify, Clarabel's own solution is
+//!    returned ([`QpMethod::Clarabel`]);
 //! 4. if Clarabel fails too, returns a [`MpcStatus::Fallback`] command: the previous
 //!    plan shifted by one step (last step repeated), else hover (all zeros).
 //!
@@ -288,7 +296,7 @@ pub struct MpcSolution {
     /// Solver iterations (active-set rows added and dropped, or Clarabel iterations).
     pub iterations: u32,
     /// The full cost J = (Y − Y_R)ᵀ Q̄ (Y − Y_R) + Uᵀ R̄ U of `u` (the QP objective
-    /// ½UᵀHU + fᵀU plus its constant term).
+    /// ½UᵀHU + fᵀU plus its constant term); NaN on fallback.
     pub objective: f64,
     /// Multipliers of the 10K constraint rows (zeros for inactive rows and on fallback).
     pub multipliers: DVector<f64>,
@@ -477,38 +485,53 @@ fn axpy(a: f64, x: &[f64], y: &mut [f64]) {
     }
 }
 
-/// A sparse matrix in compressed-row form holding the nonzero entries of a dense
-/// one (exact zeros dropped; products with it equal the dense products up to the
-/// order of summation).
+/// A sparse matrix holding the nonzero entries of a dense one (exact zeros
+/// dropped), row by row as runs of consecutive columns, so that products use
+/// contiguous dot products. Products equal the dense ones up to summation order.
 #[derive(Debug, Clone)]
 struct Csr {
+    /// Runs of row r: `runs[ptr[r]..ptr[r + 1]]`.
     ptr: Vec<usize>,
-    col: Vec<usize>,
+    /// (first column, offset into `val`, length).
+    runs: Vec<(usize, usize, usize)>,
     val: Vec<f64>,
 }
 
 impl Csr {
     fn from_dense(m: &DMatrix<f64>) -> Self {
         let mut ptr = Vec::with_capacity(m.nrows() + 1);
-        let mut col = Vec::new();
+        let mut runs = Vec::new();
         let mut val = Vec::new();
         ptr.push(0);
         for i in 0..m.nrows() {
-            for j in 0..m.ncols() {
-                let v = m[(i, j)];
-                if v != 0.0 {
-                    col.push(j);
-                    val.push(v);
+            let mut j = 0;
+            while j < m.ncols() {
+                if m[(i, j)] == 0.0 {
+                    j += 1;
+                    continue;
                 }
+                let (c0, v0) = (j, val.len());
+                while j < m.ncols() && m[(i, j)] != 0.0 {
+                    val.push(m[(i, j)]);
+                    j += 1;
+                }
+                runs.push((c0, v0, j - c0));
             }
-            ptr.push(col.len());
+            ptr.push(runs.len());
         }
-        Self { ptr, col, val }
+        Self { ptr, runs, val }
     }
 
     fn row_dot(&self, r: usize, x: &[f64]) -> f64 {
-        let (lo, hi) = (self.ptr[r], self.ptr[r + 1]);
-        self.col[lo..hi].iter().zip(&self.val[lo..hi]).map(|(&j, v)| v * x[j]).sum()
+        let mut sum = 0.0;
+        for &(c, v, len) in &self.runs[self.ptr[r]..self.ptr[r + 1]] {
+            sum += if len < 4 {
+                self.val[v..v + len].iter().zip(&x[c..c + len]).map(|(a, b)| a * b).sum()
+            } else {
+                dot(&self.val[v..v + len], &x[c..c + len])
+            };
+        }
+        sum
     }
 
     /// out ← beta·out + M x.
@@ -531,6 +554,11 @@ struct Part {
     base: Vec<usize>,
     /// The distinct rows over the local variables.
     d: Csr,
+    /// f of the local variables from the output errors (output-major order):
+    /// f_c = 2 (K_cabᵀ Q̄)_c (K_ca x₀ − Y_R).
+    f_map: Csr,
+    /// The block of H, for the objective.
+    h_cc: Csr,
     /// Cholesky factor L of the block of H (H_cc = L Lᵀ), row-major, and the
     /// reciprocals of its diagonal.
     chol_l: Vec<f64>,
@@ -543,6 +571,7 @@ struct Part {
     /// Per step: the unconstrained optimum, D U*, D U at the current multipliers,
     /// the bounds lo ≤ D U ≤ hi, and the solution.
     u_star: DVector<f64>,
+    f: Vec<f64>,
     d_star: Vec<f64>,
     du: Vec<f64>,
     hi: Vec<f64>,
@@ -556,10 +585,18 @@ struct Part {
 }
 
 impl Part {
-    fn new(h: &DMatrix<f64>, d: &DMatrix<f64>, vars: Vec<usize>, base: Vec<usize>) -> Option<Self> {
+    fn new(
+        h: &DMatrix<f64>,
+        d: &DMatrix<f64>,
+        f_map: &DMatrix<f64>,
+        vars: Vec<usize>,
+        base: Vec<usize>,
+    ) -> Option<Self> {
         let nv = vars.len();
         let nb = base.len();
         let h_cc = DMatrix::from_fn(nv, nv, |i, j| h[(vars[i], vars[j])]);
+        let f_c = DMatrix::from_fn(nv, f_map.ncols(), |i, j| f_map[(vars[i], j)]);
+        let h_sp = Csr::from_dense(&h_cc);
         let chol = Cholesky::new(h_cc)?;
         let d_c = DMatrix::from_fn(nb, nv, |i, j| d[(base[i], vars[j])]);
         // V = L⁻¹ Dᵀ, G = Vᵀ V, H⁻¹ Dᵀ = L⁻ᵀ V.
@@ -572,12 +609,15 @@ impl Part {
         let chol_l = (0..nv).flat_map(|i| (0..nv).map(move |j| (i, j))).map(|(i, j)| l[(i, j)]);
         Some(Self {
             d: Csr::from_dense(&d_c),
+            f_map: Csr::from_dense(&f_c),
+            h_cc: h_sp,
             chol_l: chol_l.collect(),
             chol_inv_diag: (0..nv).map(|i| 1.0 / l[(i, i)]).collect(),
             hinv_dt,
             gram,
             act: ActiveSet::new(cap, nb),
             u_star: DVector::zeros(nv),
+            f: vec![0.0; nv],
             d_star: vec![0.0; nb],
             du: vec![0.0; nb],
             hi: vec![0.0; nb],
@@ -592,10 +632,13 @@ impl Part {
         })
     }
 
-    /// u_star ← −H_cc⁻¹ u_star (u_star holds f on entry) with the cached factor.
-    fn unconstrained_in_place(&mut self) {
+    /// f, U* = −H_cc⁻¹ f (with the cached factor) and D U* from the output errors
+    /// `e` (output-major); returns whether U* meets every bound.
+    fn unconstrained(&mut self, e: &[f64], tol: f64) -> bool {
+        self.f_map.mul(e, &mut self.f, 0.0);
         let nv = self.vars.len();
         let x = self.u_star.as_mut_slice();
+        x.copy_from_slice(&self.f);
         // L y = −f.
         for i in 0..nv {
             let (done, rest) = x.split_at_mut(i);
@@ -608,6 +651,17 @@ impl Part {
             x[r] = xr;
             axpy(-xr, &self.chol_l[r * nv..r * nv + r], &mut x[..r]);
         }
+        self.d.mul(self.u_star.as_slice(), &mut self.d_star, 0.0);
+        self.d_star
+            .iter()
+            .zip(self.hi.iter().zip(&self.lo))
+            .all(|(&v, (&hi, &lo))| hi - v >= -tol && v - lo >= -tol)
+    }
+
+    /// ½ uᵀ H_cc u + fᵀ u of the local solution `u`.
+    fn objective(&self) -> f64 {
+        let quad: f64 = (0..self.u.len()).map(|i| self.u[i] * self.h_cc.row_dot(i, &self.u)).sum();
+        0.5 * quad + dot(&self.f, &self.u)
     }
 
     /// Slack of the bound `sign` of distinct row `r` given D U = `du`.
@@ -719,7 +773,8 @@ impl Part {
                 if !(d_new.is_finite() && s_p.is_finite()) {
                     return Err(QpFailure::Numerical);
                 }
-                let t_full = if d_new > DEPENDENCE_TOL * mpp {
+                // A full factor means the candidate is dependent on the active rows.
+                let t_full = if q < self.act.cap && d_new > DEPENDENCE_TOL * mpp {
                     (-s_p / d_new).max(0.0)
                 } else {
                     f64::INFINITY
@@ -861,7 +916,8 @@ impl Part {
             return false;
         }
         let lam_max = self.act.lam.iter().fold(1.0f64, |a, &l| a.max(l.abs()));
-        if self.act.lam.iter().any(|&l| !(l >= -multiplier_tol * lam_max)) {
+        let floor = -multiplier_tol * lam_max;
+        if !self.act.lam.iter().all(|&l| l >= floor) {
             return false;
         }
         (0..self.base.len()).all(|r| {
@@ -880,14 +936,12 @@ struct Workspace {
     u_star: DVector<f64>,
     /// b_in of the current step.
     b: Vec<f64>,
-    /// D U* over all distinct rows.
-    d_star: Vec<f64>,
     /// S_ca x₀ (free response of the constrained states).
     sx: Vec<f64>,
-    /// K_ca x₀ − Y_R.
+    /// K_ca x₀ − Y_R in output-major order (index o K + j for output o at step j+1).
     e0: Vec<f64>,
-    /// D U for the warm-start plan.
-    d_warm: Vec<f64>,
+    /// The shifted previous plan, if any, and the warm-start rows of one block.
+    u_warm: Vec<f64>,
     warm: Vec<(usize, f64)>,
 }
 
@@ -904,21 +958,19 @@ pub struct CondensedMpc {
     s_ca: DMatrix<f64>,
     s_cab: DMatrix<f64>,
     h: DMatrix<f64>,
-    /// Sparse copies for the per-step products.
-    h_sp: Csr,
-    k_ca_sp: Csr,
+    /// K_ca with its rows in output-major order, and S_ca, for the per-step products.
+    k_ca_om: Csr,
     s_ca_sp: Csr,
-    /// f = f_x x₀ + f_y Y_R.
-    f_x: Csr,
-    f_y: Csr,
-    /// The distinct constraint rows D (5K × 3K: S_cab, then the rate selections);
-    /// row i of A_in is ± a row of D.
-    d: Csr,
-    /// The independent blocks of the QP.
+    /// The output weights in output-major order.
+    q_om: Vec<f64>,
+    /// The independent blocks of the QP. Row i of A_in is ± a row of the distinct
+    /// rows D (5K × 3K: S_cab, then the rate selections), each in one block.
     parts: Vec<Part>,
     /// For each distinct row: (part, local index), or None for a row that involves
     /// no variable.
     base_part: Vec<Option<(usize, usize)>>,
+    /// Whether any distinct row involves no variable.
+    has_constant_rows: bool,
     /// A_in, dense and as Clarabel's CSC.
     a_ineq: DMatrix<f64>,
     a_csc: CscMatrix<f64>,
@@ -1025,9 +1077,10 @@ impl CondensedMpc {
             h[(i, i)] += 2.0 * r_bar[i];
         }
         let h = (&h + h.transpose()) * 0.5;
-        let qk_t = qk.transpose();
-        let f_x = &qk_t * &k_ca * 2.0;
-        let f_y = qk_t * -2.0;
+        // f = 2 K_cabᵀ Q̄ e with e = K_ca x₀ − Y_R taken in output-major order.
+        let om = |i: usize| (i % k) * ny + i / k;
+        let f_map = DMatrix::from_fn(n, ny * k, |v, i| 2.0 * qk[(om(i), v)]);
+        let k_ca_om = DMatrix::from_fn(ny * k, NX, |i, j| k_ca[(om(i), j)]);
 
         // Distinct rows: the state selections, then the rate selections.
         let n_base = (NS + NR) * k;
@@ -1079,7 +1132,7 @@ impl CondensedMpc {
         let parts = part_vars
             .into_iter()
             .zip(part_base)
-            .map(|(vars, base)| Part::new(&h, &d, vars, base))
+            .map(|(vars, base)| Part::new(&h, &d, &f_map, vars, base))
             .collect::<Option<Vec<_>>>()
             .ok_or(MpcError::NotPositiveDefinite)?;
 
@@ -1098,10 +1151,9 @@ impl CondensedMpc {
             f: DVector::zeros(n),
             u_star: DVector::zeros(n),
             b: vec![0.0; n_rows],
-            d_star: vec![0.0; n_base],
             sx: vec![0.0; NS * k],
             e0: vec![0.0; ny * k],
-            d_warm: vec![0.0; n_base],
+            u_warm: vec![0.0; n],
             warm: Vec::with_capacity(n_rows),
         };
         Ok(Self {
@@ -1109,19 +1161,17 @@ impl CondensedMpc {
             ny,
             limits: *limits,
             settings: *settings,
+            q_om: (0..ny * k).map(|i| weights.q[i / k]).collect(),
             q_bar,
-            h_sp: Csr::from_dense(&h),
-            k_ca_sp: Csr::from_dense(&k_ca),
+            k_ca_om: Csr::from_dense(&k_ca_om),
             s_ca_sp: Csr::from_dense(&s_ca),
-            f_x: Csr::from_dense(&f_x),
-            f_y: Csr::from_dense(&f_y),
-            d: Csr::from_dense(&d),
             k_ca,
             k_cab,
             s_ca,
             s_cab,
             h,
             parts,
+            has_constant_rows: base_part.iter().any(Option::is_none),
             base_part,
             a_ineq,
             a_csc,
@@ -1230,36 +1280,43 @@ impl CondensedMpc {
             return self.fallback(previous_ok, FallbackReason::InvalidInput);
         }
 
-        // Linear term, the unconstrained optimum (block by block), bounds.
+        // Output errors of the free response, bounds, then block by block f, the
+        // unconstrained optimum and its feasibility.
         let ws = &mut self.ws;
-        self.f_x.mul(x0.as_slice(), ws.f.as_mut_slice(), 0.0);
-        self.f_y.mul(y_ref.as_slice(), ws.f.as_mut_slice(), 1.0);
-        for part in &mut self.parts {
-            for (i, &j) in part.vars.iter().enumerate() {
-                part.u_star[i] = ws.f[j];
+        let (k, ny) = (self.k, self.ny);
+        self.k_ca_om.mul(x0.as_slice(), &mut ws.e0, 0.0);
+        for o in 0..ny {
+            for (j, e) in ws.e0[o * k..(o + 1) * k].iter_mut().enumerate() {
+                *e -= y_ref[j * ny + o];
             }
-            part.unconstrained_in_place();
+        }
+        self.s_ca_sp.mul(x0.as_slice(), &mut ws.sx, 0.0);
+        fill_bounds(k, &self.limits, &ws.sx, &mut ws.b);
+        let tol = self.settings.feasibility_tol;
+        let (ns, nr) = (NS * k, NR * k);
+        let mut feasible = true;
+        for part in &mut self.parts {
+            for (l, &gb) in part.base.iter().enumerate() {
+                let (up, lo) = bound_rows(ns, nr, gb);
+                part.hi[l] = ws.b[up];
+                part.lo[l] = -ws.b[lo];
+            }
+            feasible &= part.unconstrained(&ws.e0, tol);
             for (i, &j) in part.vars.iter().enumerate() {
+                ws.f[j] = part.f[i];
                 ws.u_star[j] = part.u_star[i];
             }
         }
         if ws.u_star.iter().any(|v| !v.is_finite()) {
             return self.fallback(previous_ok, FallbackReason::Numerical);
         }
-        self.s_ca_sp.mul(x0.as_slice(), &mut ws.sx, 0.0);
-        fill_bounds(self.k, &self.limits, &ws.sx, &mut ws.b);
-        self.k_ca_sp.mul(x0.as_slice(), &mut ws.e0, 0.0);
-        for (e, y) in ws.e0.iter_mut().zip(y_ref.iter()) {
-            *e -= y;
-        }
-        self.d.mul(ws.u_star.as_slice(), &mut ws.d_star, 0.0);
-        let tol = self.settings.feasibility_tol;
-        let (ns, nr) = (NS * self.k, NR * self.k);
-        let feasible = ws.d_star.iter().enumerate().all(|(r, &v)| {
-            let (up, lo) = bound_rows(ns, nr, r);
-            ws.b[up] - v >= -tol && ws.b[lo] + v >= -tol
-        });
-        if feasible {
+        // A row on no variable cannot be changed by U.
+        let constant_ok = !self.has_constant_rows
+            || (0..ws.b.len()).all(|i| {
+                let (r, _) = row_map(k, i);
+                self.base_part[r].is_some() || ws.b[i] >= -tol
+            });
+        if feasible && constant_ok {
             let u = ws.u_star.clone();
             // At U*, ½UᵀHU + fᵀU = ½ fᵀU*.
             let objective = 0.5 * ws.f.dot(&u) + self.constant_cost();
@@ -1273,21 +1330,6 @@ impl CondensedMpc {
                 multipliers: DVector::zeros(self.constraint_count()),
             };
         }
-
-        // Hand each block its bounds and D U*.
-        for part in &mut self.parts {
-            for (l, &gb) in part.base.iter().enumerate() {
-                let (up, lo) = bound_rows(ns, nr, gb);
-                part.hi[l] = ws.b[up];
-                part.lo[l] = -ws.b[lo];
-                part.d_star[l] = ws.d_star[gb];
-            }
-        }
-        // A row on no variable cannot be changed by U.
-        let constant_ok = (0..ws.b.len()).all(|i| {
-            let (r, _) = row_map(self.k, i);
-            self.base_part[r].is_some() || ws.b[i] >= -tol
-        });
 
         if self.settings.active_set_enable && constant_ok {
             if let Some(iterations) = self.solve_active_set(previous_ok) {
@@ -1322,15 +1364,18 @@ impl CondensedMpc {
         let warm_tol = self.settings.warm_start_slack_tol;
         let max_iter = self.settings.active_set_max_iter;
         if let Some(p) = previous {
-            self.d.mul(shift_plan(p).as_slice(), &mut self.ws.d_warm, 0.0);
+            self.ws.u_warm.copy_from_slice(shift_plan(p).as_slice());
         }
         let mut total = 0u32;
         for part in &mut self.parts {
             let warm = &mut self.ws.warm;
             warm.clear();
             if previous.is_some() {
-                for (l, &gb) in part.base.iter().enumerate() {
-                    let v = self.ws.d_warm[gb];
+                for (i, &j) in part.vars.iter().enumerate() {
+                    part.u[i] = self.ws.u_warm[j];
+                }
+                for l in 0..part.base.len() {
+                    let v = part.d.row_dot(l, &part.u);
                     if part.hi[l] - v <= warm_tol {
                         warm.push((l, 1.0));
                     } else if v - part.lo[l] <= warm_tol {
@@ -1388,9 +1433,15 @@ impl CondensedMpc {
         method: QpMethod,
         iterations: u32,
     ) -> MpcSolution {
-        let us = u.as_slice();
-        let quad: f64 = (0..us.len()).map(|i| us[i] * self.h_sp.row_dot(i, us)).sum();
-        let objective = 0.5 * quad + self.ws.f.dot(&u) + self.constant_cost();
+        // The blocks hold the solution (both constrained paths end in `finish`).
+        let qp: f64 = if method == QpMethod::Clarabel {
+            let us = u.as_slice();
+            let hu = &self.h * &u;
+            0.5 * dot(us, hu.as_slice()) + self.ws.f.dot(&u)
+        } else {
+            self.parts.iter().map(Part::objective).sum()
+        };
+        let objective = qp + self.constant_cost();
         let active_constraints = multipliers.iter().filter(|&&l| l > 0.0).count();
         MpcSolution {
             u,
@@ -1405,7 +1456,7 @@ impl CondensedMpc {
 
     /// (K_ca x₀ − Y_R)ᵀ Q̄ (K_ca x₀ − Y_R).
     fn constant_cost(&self) -> f64 {
-        self.ws.e0.iter().zip(self.q_bar.iter()).map(|(e, q)| q * e * e).sum()
+        self.ws.e0.iter().zip(&self.q_om).map(|(e, q)| q * e * e).sum()
     }
 
     /// Clarabel on the full QP. Returns (U, z, s, iterations).
