@@ -227,8 +227,7 @@ impl TargetHistory {
         let v_last = sp.value(0.0).max(0.0);
         let a_lon = sp.slope;
         let sigma_v = floor_or(sp.se_value(t_e), st.sigma_v_floor_m_s, st.sigma_v_unknown_m_s);
-        let sigma_lon =
-            floor_or(sp.se_slope(), st.sigma_lon_floor_m_s2, st.sigma_lon_unknown_m_s2);
+        let sigma_lon = floor_or(sp.se_slope(), st.sigma_lon_floor_m_s2, st.sigma_lon_unknown_m_s2);
 
         let hf = LineFit::fit(|| self.headings(last.t_s)).filter(|f| f.n >= 3);
         let (psi_last, a_lat, sigma_psi, sigma_lat) = match hf {
@@ -250,8 +249,12 @@ impl TargetHistory {
                 (psi, 0.0, PI, st.sigma_lat_floor_m_s2)
             }
         };
-        let at_last =
-            MotionParams { v0_m_s: v_last, psi0_rad: psi_last, a_lon_m_s2: a_lon, a_lat_m_s2: a_lat };
+        let at_last = MotionParams {
+            v0_m_s: v_last,
+            psi0_rad: psi_last,
+            a_lon_m_s2: a_lon,
+            a_lat_m_s2: a_lat,
+        };
         let mut state = MotionState::start(&at_last);
         state.advance(&at_last, t_e);
         Some(MotionEstimate {
@@ -288,14 +291,17 @@ impl TargetHistory {
     /// (time, unwrapped heading) of the differences fast enough to have a heading.
     fn headings(&self, t_ref: f64) -> impl Iterator<Item = (f64, f64)> + '_ {
         let thr = self.settings.heading_speed_min_m_s;
-        self.diffs(t_ref).filter(move |d| d.speed_m_s >= thr).scan(None, |prev: &mut Option<f64>, d| {
-            let h = match *prev {
-                None => d.heading_rad,
-                Some(p) => p + wrap_pi(d.heading_rad - p),
-            };
-            *prev = Some(h);
-            Some((d.t_mid_s, h))
-        })
+        self.diffs(t_ref).filter(move |d| d.speed_m_s >= thr).scan(
+            None,
+            |prev: &mut Option<f64>, d| {
+                let h = match *prev {
+                    None => d.heading_rad,
+                    Some(p) => p + wrap_pi(d.heading_rad - p),
+                };
+                *prev = Some(h);
+                Some((d.t_mid_s, h))
+            },
+        )
     }
 }
 
@@ -341,7 +347,7 @@ impl LineFit {
             sxx += (t - t_mean) * (t - t_mean);
             sxy += (t - t_mean) * (y - y_mean);
         }
-        if !(sxx > 0.0) {
+        if sxx.is_nan() || sxx <= 0.0 {
             return None;
         }
         let slope = sxy / sxx;
@@ -568,7 +574,7 @@ mod tests {
         assert!(h.len() == 21 || h.len() == 20, "{}", h.len());
         assert_eq!(h.last_time(), Some(5.0));
         let first = h.samples.front().unwrap().t_s;
-        assert!(first >= 5.0 - 2.0 && first < 5.0 - 2.0 + 0.1 + 1e-9);
+        assert!((3.0..3.0 + 0.1 + 1e-9).contains(&first), "{first}");
         // Capacity is not exceeded in steady state (no growth after the first window).
         let cap = h.samples.capacity();
         for j in 51..500 {

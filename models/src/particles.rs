@@ -12,9 +12,11 @@
 //! (particles in index order, so the draws are 4 N_p normals, particle-major). Each
 //! particle follows the closed-form motion of [`crate::target_motion`] (with its
 //! v → 0 guards) to the K step times kΔt, k = 1…K. The prediction is the particle mean
-//! and the sample covariance (divisor N_p − 1) at each step, computed in two passes
-//! over stored positions for accuracy. The same generator state gives bit-identical
-//! output.
+//! and the sample covariance (divisor N_p − 1) at each step. They are accumulated in
+//! one pass as sums of d = (particle − nominal trajectory), the nominal being the σ = 0
+//! closed form: this "shifted data" form keeps the sums small (of the order of the
+//! spread), so var = (Σd² − n d̄²)/(n − 1) does not suffer from cancellation. The same
+//! generator state gives bit-identical output.
 //!
 //! **Speed.** The closed form is evaluated step to step: from the state (v, w = e^{iψ},
 //! position) at t_k the piece to t_{k+1} is, with s = a Δt/(2v + aΔt), τ = ∫dt/v =
@@ -25,11 +27,14 @@
 //! ```
 //!
 //! which is exactly [`crate::target_motion::MotionState::advance`] rearranged. In the
-//! common case (speed above the turn floor for the whole step, |s| ≤ 0.1, |δ| ≤ 0.5)
-//! atanh(s)/s, sin δ and cos δ − 1 are short Taylor polynomials (truncation below
-//! 10⁻¹⁶ relative) evaluated for blocks of particles at once (the compiler vectorizes
-//! them); any particle outside that case for a step (turn floor crossed, stopped,
-//! straight, extreme values) takes the general closed form for that step instead.
+//! common case (speed above the turn floor for the whole step, |s| ≤ 0.2, |δ| ≤ 0.5)
+//! atanh(s)/s, sin δ and cos δ − 1 are Taylor polynomials (truncation below 10⁻¹⁶
+//! relative) evaluated for blocks of 8 particles at once (element-wise array code the
+//! compiler vectorizes). Since v_k, δ_k and q_k depend only on the speed sequence, they
+//! are computed for all K steps first (no carried dependency), then a cheap loop
+//! carries w and the position. A particle outside the common case for a step (turn
+//! floor crossed, straight below the floor, extreme values) takes the general closed
+//! form for that step; a stopped particle is frozen.
 
 use rand::Rng;
 use rand_distr::StandardNormal;
@@ -37,7 +42,9 @@ use rand_distr::StandardNormal;
 use crate::SettingsError;
 use crate::accumulator::MotionEstimate;
 use crate::error::positive;
-use crate::target_motion::{MotionParams, MotionState, STRAIGHT_ACCEL_TINY_M_S2, TURN_SPEED_MIN_M_S};
+use crate::target_motion::{
+    MotionParams, MotionState, STRAIGHT_ACCEL_TINY_M_S2, TURN_SPEED_MIN_M_S,
+};
 
 /// Settings of the particle predictor.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -110,9 +117,9 @@ impl TargetPrediction {
 }
 
 /// Particles per block in the vectorized kernel.
-const LANES: usize = 4;
+const LANES: usize = 8;
 /// Largest |s| = |aΔt/(2v + aΔt)| for the polynomial path.
-const S_MAX: f64 = 0.1;
+const S_MAX: f64 = 0.2;
 /// Largest |δ| (heading change per step, rad) for the polynomial path.
 const DELTA_MAX: f64 = 0.5;
 
@@ -121,9 +128,32 @@ const DELTA_MAX: f64 = 0.5;
 #[derive(Debug, Clone)]
 pub struct ParticlePredictor {
     settings: ParticleSettings,
-    /// Particle displacements, step-major: index k N_p + j.
-    xs: Vec<f64>,
-    ys: Vec<f64>,
+    /// Nominal (σ = 0) displacement per step: the shift of the accumulated sums.
+    refs: Vec<[f64; 2]>,
+    /// Per-step sums of shifted particle displacements, one lane per block lane.
+    sums: Vec<Sums>,
+    /// Per-step coefficients of the block being propagated.
+    coefs: Vec<StepCoef>,
+}
+
+/// Per-lane sums of d = (particle displacement − nominal) at one step.
+#[derive(Debug, Clone, Copy)]
+struct Sums {
+    x: F,
+    y: F,
+    xx: F,
+    xy: F,
+    yy: F,
+}
+
+impl Sums {
+    const ZERO: Self = Self {
+        x: F([0.0; LANES]),
+        y: F([0.0; LANES]),
+        xx: F([0.0; LANES]),
+        xy: F([0.0; LANES]),
+        yy: F([0.0; LANES]),
+    };
 }
 
 /// SoA state of one block of particles.
@@ -147,8 +177,13 @@ impl ParticlePredictor {
     /// A predictor for `settings` (validated).
     pub fn new(settings: ParticleSettings) -> Result<Self, SettingsError> {
         settings.validate()?;
-        let n = settings.n_particles * settings.horizon_steps;
-        Ok(Self { settings, xs: vec![0.0; n], ys: vec![0.0; n] })
+        let k = settings.horizon_steps;
+        Ok(Self {
+            settings,
+            refs: vec![[0.0; 2]; k],
+            sums: vec![Sums::ZERO; k],
+            coefs: vec![StepCoef::ZERO; k],
+        })
     }
 
     /// The settings in use.
@@ -172,6 +207,12 @@ impl ParticlePredictor {
         let p = &est.params;
         let sg = &est.sigma;
         let (w0_im, w0_re) = p.psi0_rad.sin_cos();
+        let mut nominal = MotionState::start(p);
+        for r in &mut self.refs {
+            nominal.advance(p, dt);
+            *r = nominal.pos_m;
+        }
+        self.sums.fill(Sums::ZERO);
         let mut j0 = 0;
         while j0 < n {
             let lanes = LANES.min(n - j0);
@@ -190,32 +231,33 @@ impl ParticlePredictor {
                     copy_lane(&mut b, 0, l);
                 }
             }
-            for k in 0..k_steps {
-                step_block(&mut b, dt);
-                let row = k * n + j0;
-                self.xs[row..row + lanes].copy_from_slice(&b.x[..lanes]);
-                self.ys[row..row + lanes].copy_from_slice(&b.y[..lanes]);
+            let weight = F(std::array::from_fn(|l| if l < lanes { 1.0 } else { 0.0 }));
+            block_coefs(&b, dt, &mut self.coefs);
+            let mut on_seq = [true; LANES];
+            for ((r, acc), c) in self.refs.iter().zip(self.sums.iter_mut()).zip(&self.coefs) {
+                let _general_lanes = advance_block(&mut b, c, &mut on_seq, dt);
+                let dx = (F(b.x) - r[0]) * weight;
+                let dy = (F(b.y) - r[1]) * weight;
+                acc.x = acc.x + dx;
+                acc.y = acc.y + dy;
+                acc.xx = acc.xx + dx * dx;
+                acc.xy = acc.xy + dx * dy;
+                acc.yy = acc.yy + dy * dy;
             }
             j0 += lanes;
         }
         out.mean_m.clear();
         out.cov_m2.clear();
-        let inv_n = 1.0 / n as f64;
-        let inv_n1 = if n > 1 { 1.0 / (n - 1) as f64 } else { 0.0 };
-        for k in 0..k_steps {
-            let xs = &self.xs[k * n..(k + 1) * n];
-            let ys = &self.ys[k * n..(k + 1) * n];
-            let mx = xs.iter().sum::<f64>() * inv_n;
-            let my = ys.iter().sum::<f64>() * inv_n;
-            let (mut cxx, mut cxy, mut cyy) = (0.0, 0.0, 0.0);
-            for (&x, &y) in xs.iter().zip(ys) {
-                let (dx, dy) = (x - mx, y - my);
-                cxx += dx * dx;
-                cxy += dx * dy;
-                cyy += dy * dy;
-            }
-            out.mean_m.push([est.pos_m[0] + mx, est.pos_m[1] + my]);
-            out.cov_m2.push([cxx * inv_n1, cxy * inv_n1, cyy * inv_n1]);
+        let nf = n as f64;
+        let inv_n1 = if n > 1 { 1.0 / (nf - 1.0) } else { 0.0 };
+        for (r, acc) in self.refs.iter().zip(&self.sums).take(k_steps) {
+            let mx = acc.x.sum() / nf;
+            let my = acc.y.sum() / nf;
+            let cxx = ((acc.xx.sum() - nf * mx * mx) * inv_n1).max(0.0);
+            let cxy = (acc.xy.sum() - nf * mx * my) * inv_n1;
+            let cyy = ((acc.yy.sum() - nf * my * my) * inv_n1).max(0.0);
+            out.mean_m.push([est.pos_m[0] + r[0] + mx, est.pos_m[1] + r[1] + my]);
+            out.cov_m2.push([cxx, cxy, cyy]);
         }
     }
 }
@@ -272,99 +314,232 @@ fn copy_lane(b: &mut Block, from: usize, to: usize) {
     b.y[to] = b.y[from];
 }
 
+/// A block of `LANES` values with element-wise arithmetic, written so that the compiler
+/// turns each operation into SIMD instructions.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct F([f64; LANES]);
+
+impl F {
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        Self([x; LANES])
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        Self(self.0.map(f64::abs))
+    }
+    /// Sum of the lanes.
+    #[inline(always)]
+    fn sum(self) -> f64 {
+        self.0.iter().sum()
+    }
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        let mut r = self;
+        for l in 0..LANES {
+            r.0[l] = if o.0[l] < self.0[l] { o.0[l] } else { self.0[l] };
+        }
+        r
+    }
+}
+
+macro_rules! f_binop {
+    ($tr:ident, $f:ident, $op:tt) => {
+        impl std::ops::$tr for F {
+            type Output = F;
+            #[inline(always)]
+            fn $f(self, o: F) -> F {
+                let mut r = self;
+                for l in 0..LANES {
+                    r.0[l] = self.0[l] $op o.0[l];
+                }
+                r
+            }
+        }
+        impl std::ops::$tr<f64> for F {
+            type Output = F;
+            #[inline(always)]
+            fn $f(self, o: f64) -> F {
+                let mut r = self;
+                for l in 0..LANES {
+                    r.0[l] = self.0[l] $op o;
+                }
+                r
+            }
+        }
+    };
+}
+f_binop!(Add, add, +);
+f_binop!(Sub, sub, -);
+f_binop!(Mul, mul, *);
+f_binop!(Div, div, /);
+
 /// (sin δ, cos δ − 1) by Taylor polynomials, |δ| ≤ 0.5: truncation ≤ 3e-17 relative.
 #[inline(always)]
-fn sin_cosm1_poly(d: f64) -> (f64, f64) {
+fn sin_cosm1_poly_f(d: F) -> (F, F) {
     let d2 = d * d;
     // sin δ = δ Σ (−1)ⁿ δ²ⁿ/(2n+1)!, n = 0…6
-    let s = 1.0
-        + d2 * (-1.0 / 6.0
-            + d2 * (1.0 / 120.0
-                + d2 * (-1.0 / 5040.0
-                    + d2 * (1.0 / 362_880.0
-                        + d2 * (-1.0 / 39_916_800.0 + d2 * (1.0 / 6_227_020_800.0))))));
+    let s = (((((d2 * (1.0 / 6_227_020_800.0) + -1.0 / 39_916_800.0) * d2 + 1.0 / 362_880.0)
+        * d2
+        + -1.0 / 5040.0)
+        * d2
+        + 1.0 / 120.0)
+        * d2
+        + -1.0 / 6.0)
+        * d2
+        + 1.0;
     // cos δ − 1 = δ² Σ (−1)ⁿ δ²⁽ⁿ⁻¹⁾/(2n)!, n = 1…7
-    let c = -0.5
-        + d2 * (1.0 / 24.0
-            + d2 * (-1.0 / 720.0
-                + d2 * (1.0 / 40_320.0
-                    + d2 * (-1.0 / 3_628_800.0
-                        + d2 * (1.0 / 479_001_600.0 + d2 * (-1.0 / 87_178_291_200.0))))));
+    let c = (((((d2 * (-1.0 / 87_178_291_200.0) + 1.0 / 479_001_600.0) * d2
+        + -1.0 / 3_628_800.0)
+        * d2
+        + 1.0 / 40_320.0)
+        * d2
+        + -1.0 / 720.0)
+        * d2
+        + 1.0 / 24.0)
+        * d2
+        + -0.5;
     (d * s, d2 * c)
 }
 
-/// atanh(s)/s = Σ s²ⁿ/(2n+1), n = 0…7, for |s| ≤ 0.1 (truncation ≤ 6e-18 relative).
-#[inline(always)]
-fn atanh_over_s_poly(s2: f64) -> f64 {
-    1.0 + s2
-        * (1.0 / 3.0
-            + s2 * (1.0 / 5.0
-                + s2 * (1.0 / 7.0
-                    + s2 * (1.0 / 9.0 + s2 * (1.0 / 11.0 + s2 * (1.0 / 13.0 + s2 / 15.0))))))
+/// Scalar (sin δ, cos δ − 1), |δ| ≤ 0.5.
+fn sin_cosm1_poly(d: f64) -> (f64, f64) {
+    let (s, c) = sin_cosm1_poly_f(F::splat(d));
+    (s.0[0], c.0[0])
 }
 
-/// Advances every lane of `b` by `dt`.
-fn step_block(b: &mut Block, dt: f64) {
-    let mut nx = [0.0; LANES];
-    let mut ny = [0.0; LANES];
-    let mut nv = [0.0; LANES];
-    let mut npsi = [0.0; LANES];
-    let mut nwr = [0.0; LANES];
-    let mut nwi = [0.0; LANES];
-    let mut ok = [false; LANES];
-    for l in 0..LANES {
-        let v = b.v[l];
-        let adt = b.adt[l];
+/// atanh(s)/s = Σ s²ⁿ/(2n+1), n = 0…11, for |s| ≤ 0.2 (truncation ≤ 7e-19 relative).
+#[inline(always)]
+fn atanh_over_s_poly_f(s2: F) -> F {
+    // Estrin-like split into two halves in s⁸ to shorten the dependency chain.
+    let lo = (((s2 * (1.0 / 7.0) + 1.0 / 5.0) * s2 + 1.0 / 3.0) * s2) + 1.0;
+    let mid = ((s2 * (1.0 / 15.0) + 1.0 / 13.0) * s2 + 1.0 / 11.0) * s2 + 1.0 / 9.0;
+    let hi = ((s2 * (1.0 / 23.0) + 1.0 / 21.0) * s2 + 1.0 / 19.0) * s2 + 1.0 / 17.0;
+    let s4 = s2 * s2;
+    let s8 = s4 * s4;
+    lo + (mid + hi * s8) * s8
+}
+
+/// The per-step coefficients of one block, for lanes whose speed follows the unguarded
+/// sequence v_{k+1} = v_k + aΔt: they depend on the speed only, so all K steps are
+/// computed in a loop without a carried dependency (pipelines well).
+#[derive(Debug, Clone, Copy)]
+struct StepCoef {
+    /// Speed at the end of the step.
+    v1: F,
+    /// sin δ and cos δ − 1 of the heading change δ.
+    sn: F,
+    cm: F,
+    delta: F,
+    /// q = [(v1² − v²) + v1² (e^{iδ} − 1)] / c: the displacement is w q.
+    q_re: F,
+    q_im: F,
+    /// The polynomial path is valid for the lane.
+    ok: [bool; LANES],
+}
+
+impl StepCoef {
+    const ZERO: Self = Self {
+        v1: F([0.0; LANES]),
+        sn: F([0.0; LANES]),
+        cm: F([0.0; LANES]),
+        delta: F([0.0; LANES]),
+        q_re: F([0.0; LANES]),
+        q_im: F([0.0; LANES]),
+        ok: [false; LANES],
+    };
+}
+
+/// Fills `coefs` (one per step) for the block's current speeds.
+fn block_coefs(b: &Block, dt: f64, coefs: &mut [StepCoef]) {
+    let adt = F(b.adt);
+    let a_lat = F(b.a_lat);
+    let (icr, ici) = (F(b.inv_c_re), F(b.inv_c_im));
+    let mut v = F(b.v);
+    for c in coefs {
         let v1 = v + adt;
         let sum = v + v1;
-        let r = 1.0 / sum;
+        let r = F::splat(1.0) / sum;
         let s = adt * r;
-        let tau = 2.0 * dt * r * atanh_over_s_poly(s * s);
-        let delta = b.a_lat[l] * tau;
-        let (sn, cm) = sin_cosm1_poly(delta);
+        let tau = r * (2.0 * dt) * atanh_over_s_poly_f(s * s);
+        let delta = a_lat * tau;
+        let (sn, cm) = sin_cosm1_poly_f(delta);
         let v1v1 = v1 * v1;
-        // m = (v1² − v²) + v1² (e^{iδ} − 1), q = m / c
         let m_re = adt * sum + v1v1 * cm;
         let m_im = v1v1 * sn;
-        let q_re = m_re * b.inv_c_re[l] - m_im * b.inv_c_im[l];
-        let q_im = m_re * b.inv_c_im[l] + m_im * b.inv_c_re[l];
-        let (wr, wi) = (b.w_re[l], b.w_im[l]);
-        ny[l] = b.y[l] + (wr * q_re - wi * q_im);
-        nx[l] = b.x[l] + (wr * q_im + wi * q_re);
-        nwr[l] = wr + (wr * cm - wi * sn);
-        nwi[l] = wi + (wi * cm + wr * sn);
-        npsi[l] = b.psi[l] + delta;
-        nv[l] = v1;
-        ok[l] = v.min(v1) >= TURN_SPEED_MIN_M_S
-            && s.abs() <= S_MAX
-            && delta.abs() <= DELTA_MAX
-            && !b.general[l];
+        let vmin = v.min(v1);
+        let (sa, da) = (s.abs(), delta.abs());
+        let mut ok = [false; LANES];
+        for l in 0..LANES {
+            ok[l] = (vmin.0[l] >= TURN_SPEED_MIN_M_S)
+                & (sa.0[l] <= S_MAX)
+                & (da.0[l] <= DELTA_MAX)
+                & !b.general[l];
+        }
+        *c = StepCoef {
+            v1,
+            sn,
+            cm,
+            delta,
+            q_re: m_re * icr - m_im * ici,
+            q_im: m_re * ici + m_im * icr,
+            ok,
+        };
+        v = v1;
     }
-    if ok.iter().all(|&o| o) {
-        b.x = nx;
-        b.y = ny;
-        b.v = nv;
-        b.psi = npsi;
-        b.w_re = nwr;
-        b.w_im = nwi;
-        return;
-    }
+}
+
+/// Advances every lane of `b` by one step with coefficients `c`. `on_seq[l]` says lane
+/// l's speed is still the sequence value `c` was computed for; lanes off it (after a
+/// floor crossing or stop) are frozen when stopped and else take the general closed
+/// form. Returns how many lanes took the general path.
+#[inline(always)]
+fn advance_block(b: &mut Block, c: &StepCoef, on_seq: &mut [bool; LANES], dt: f64) -> usize {
+    let (wr, wi) = (F(b.w_re), F(b.w_im));
+    let mut fast = [false; LANES];
     for l in 0..LANES {
-        if ok[l] {
-            b.x[l] = nx[l];
-            b.y[l] = ny[l];
-            b.v[l] = nv[l];
-            b.psi[l] = npsi[l];
-            b.w_re[l] = nwr[l];
-            b.w_im[l] = nwi[l];
+        fast[l] = c.ok[l] & on_seq[l];
+    }
+    let ny = F(b.y) + (wr * c.q_re - wi * c.q_im);
+    let nx = F(b.x) + (wr * c.q_im + wi * c.q_re);
+    let nwr = wr + (wr * c.cm - wi * c.sn);
+    let nwi = wi + (wi * c.cm + wr * c.sn);
+    let npsi = F(b.psi) + c.delta;
+    if fast.iter().all(|&f| f) {
+        b.x = nx.0;
+        b.y = ny.0;
+        b.v = c.v1.0;
+        b.psi = npsi.0;
+        b.w_re = nwr.0;
+        b.w_im = nwi.0;
+        return 0;
+    }
+    let mut general = 0;
+    for l in 0..LANES {
+        if fast[l] {
+            b.x[l] = nx.0[l];
+            b.y[l] = ny.0[l];
+            b.v[l] = c.v1.0[l];
+            b.psi[l] = npsi.0[l];
+            b.w_re[l] = nwr.0[l];
+            b.w_im[l] = nwi.0[l];
+        } else if b.v[l] == 0.0 && b.a[l] <= 0.0 {
+            // Stopped: stays put for good.
+            on_seq[l] = false;
         } else {
             general_step(b, l, dt);
+            // Back on the sequence when the general step ended at the same speed (it
+            // computes v + aΔt identically when no guard switched).
+            on_seq[l] = b.v[l] == c.v1.0[l];
+            general += 1;
         }
     }
+    general
 }
 
 /// One step of lane `l` with the general closed form.
 #[cold]
+#[inline(never)]
 fn general_step(b: &mut Block, l: usize, dt: f64) {
     let params =
         MotionParams { v0_m_s: 0.0, psi0_rad: 0.0, a_lon_m_s2: b.a[l], a_lat_m_s2: b.a_lat[l] };
@@ -445,7 +620,8 @@ mod tests {
         // All sigmas 1e-12: every particle follows the nominal motion to ~1e-11 m, so the
         // mean equals pos + displacement(k Δt) to 1e-9 m and the spread is below 1e-9 m.
         let s = ParticleSettings::default();
-        let tiny = MotionSigma { v0_m_s: 1e-12, psi0_rad: 1e-12, a_lon_m_s2: 1e-12, a_lat_m_s2: 1e-12 };
+        let tiny =
+            MotionSigma { v0_m_s: 1e-12, psi0_rad: 1e-12, a_lon_m_s2: 1e-12, a_lat_m_s2: 1e-12 };
         for &(v0, psi0, a, l) in &CASES {
             let e = est(v0, psi0, a, l, tiny);
             let out = run(s, &e, 1);
@@ -564,7 +740,10 @@ mod tests {
             assert!((cm - cm_ref).abs() <= 1e-15 * cm_ref.abs(), "cosm1 {d}");
             let s = S_MAX * i as f64 / 500.0;
             let reference = if s == 0.0 { 1.0 } else { s.atanh() / s };
-            assert!((atanh_over_s_poly(s * s) - reference).abs() <= 1e-15, "atanh {s}");
+            assert!(
+                (atanh_over_s_poly_f(F::splat(s * s)).0[0] - reference).abs() <= 1e-15,
+                "atanh {s}"
+            );
         }
     }
 
@@ -577,12 +756,16 @@ mod tests {
         let p = MotionParams { v0_m_s: 1.4, psi0_rad: 0.3, a_lon_m_s2: 0.1, a_lat_m_s2: 0.2 };
         let (wi, wr) = p.psi0_rad.sin_cos();
         let zs = [[0.3, -1.0, 0.5, 1.2], [-0.7, 2.0, -0.4, 0.1], [1.5, 0.2, 0.0, -2.0], [0.0; 4]];
-        for (l, z) in zs.iter().enumerate() {
-            init_lane(&mut b, l, &p, &sg, *z, 0.2, [wr, wi]);
+        for l in 0..LANES {
+            init_lane(&mut b, l, &p, &sg, zs[l % zs.len()], 0.2, [wr, wi]);
         }
         let mut reference = b;
+        let mut coefs = [StepCoef::ZERO; 3];
+        block_coefs(&b, 0.2, &mut coefs);
+        let mut on_seq = [true; LANES];
         for k in 0..3 {
-            step_block(&mut b, 0.2);
+            let general = advance_block(&mut b, &coefs[k], &mut on_seq, 0.2);
+            assert_eq!(general, 0, "walkers must stay on the fast path");
             for l in 0..LANES {
                 general_step(&mut reference, l, 0.2);
                 assert!((b.x[l] - reference.x[l]).abs() <= 1e-14, "k={k} l={l}");
@@ -592,10 +775,6 @@ mod tests {
                 assert!((b.w_im[l] - reference.w_im[l]).abs() <= 1e-14);
             }
         }
-        // and the walkers really took the fast path: the state differs from a step with
-        // the general path only by rounding, so check the fast path's own condition.
-        let v = b.v;
-        assert!(v.iter().all(|&v| v > 1.0), "{v:?}");
     }
 
     /// Standard normal CDF via erfc (Abramowitz–Stegun 7.1.26, |error| ≤ 1.5e-7).
@@ -604,7 +783,8 @@ mod tests {
         let t = 1.0 / (1.0 + 0.327_591_1 * z);
         let poly = t
             * (0.254_829_592
-                + t * (-0.284_496_736 + t * (1.421_413_741 + t * (-1.453_152_027 + t * 1.061_405_429))));
+                + t * (-0.284_496_736
+                    + t * (1.421_413_741 + t * (-1.453_152_027 + t * 1.061_405_429))));
         let erfc = poly * (-z * z).exp();
         if x >= 0.0 { 1.0 - 0.5 * erfc } else { 0.5 * erfc }
     }

@@ -69,7 +69,8 @@ pub struct MotionParams {
 }
 
 /// Position, speed and heading of a target moving under [`MotionParams`], advanced in
-/// closed form. Invariant: `dir` = (sin ψ, cos ψ) of `heading_rad`.
+/// closed form. Invariant: `dir` = (sin ψ, cos ψ) of `heading_rad` (to rounding: the
+/// direction is rotated by each heading change, not recomputed).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MotionState {
     /// Position, m, (east, north); [`MotionState::start`] puts it at the origin.
@@ -87,7 +88,12 @@ impl MotionState {
     #[must_use]
     pub fn start(p: &MotionParams) -> Self {
         let (s, c) = p.psi0_rad.sin_cos();
-        Self { pos_m: [0.0, 0.0], speed_m_s: clamp_speed(p.v0_m_s), heading_rad: p.psi0_rad, dir: [s, c] }
+        Self {
+            pos_m: [0.0, 0.0],
+            speed_m_s: clamp_speed(p.v0_m_s),
+            heading_rad: p.psi0_rad,
+            dir: [s, c],
+        }
     }
 
     /// Advances the state by `h_s` seconds under the accelerations of `p` (its v₀ and ψ₀
@@ -98,7 +104,7 @@ impl MotionState {
         let mut rem = h_s;
         // At most three pieces: turning, straight, stopped (or straight, turning).
         for _ in 0..3 {
-            if !(rem > 0.0) {
+            if rem.is_nan() || rem <= 0.0 {
                 return;
             }
             let v = self.speed_m_s;
@@ -161,8 +167,8 @@ impl MotionState {
         let tau = h / v * lnrel(a * h / v);
         let delta = a_lat * tau;
         let (sd, cd) = delta.sin_cos();
-        let half = (0.5 * delta).sin();
-        let cm1 = -2.0 * half * half; // cos δ − 1
+        // cos δ − 1 without cancellation: −sin²δ/(1 + cos δ) where cos δ > 0.
+        let cm1 = if cd > 0.0 { -sd * sd / (1.0 + cd) } else { cd - 1.0 };
         // m = (v1² − v²) e^{iδ} + v² (e^{iδ} − 1), complex (north, east).
         let dv2 = a * h * (v + v1);
         let vv = v * v;
@@ -180,8 +186,9 @@ impl MotionState {
         self.pos_m[1] += w_re * q_re - w_im * q_im;
         self.speed_m_s = v1;
         self.heading_rad += delta;
-        let (s, c) = self.heading_rad.sin_cos();
-        self.dir = [s, c];
+        // Rotate the direction by δ (keeps |dir| = 1 to rounding, no second sin_cos).
+        let (w_re1, w_im1) = (w_re + (w_re * cm1 - w_im * sd), w_im + (w_im * cm1 + w_re * sd));
+        self.dir = [w_im1, w_re1];
     }
 }
 
@@ -272,7 +279,7 @@ pub fn displacement_numeric(p: &MotionParams, t_s: f64, steps: usize) -> [f64; 2
     }
     let mut y = [0.0, 0.0, v0, p.psi0_rad];
     for &(dur, turning) in &pieces {
-        if !(dur > 0.0) {
+        if dur.is_nan() || dur <= 0.0 {
             continue;
         }
         let n = ((steps as f64 * dur / t).round() as usize).max(1);
@@ -359,7 +366,8 @@ mod tests {
     #[test]
     fn closed_form_matches_textbook_formula() {
         // Tolerance 1e-10 m (textbook form loses a few digits to cancellation, ~1e-14 here).
-        for &(v0, psi0, a, l) in &[(1.4, 0.3, 0.3, 0.5), (1.4, -2.0, 0.0, 0.5), (3.0, 2.5, -0.2, 1.0)]
+        for &(v0, psi0, a, l) in
+            &[(1.4, 0.3, 0.3, 0.5), (1.4, -2.0, 0.0, 0.5), (3.0, 2.5, -0.2, 1.0)]
         {
             let p = mp(v0, psi0, a, l);
             for &t in &[0.5, 2.0, 5.0] {

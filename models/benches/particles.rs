@@ -1,0 +1,61 @@
+//! Particle prediction: 10 targets × N_p particles × 25 steps (tracking.md §3 speed
+//! target: N_p = 200 in ≤ 0.2 ms on one core).
+
+// criterion_group! generates an undocumented `pub fn benches`.
+#![allow(missing_docs)]
+
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use std::hint::black_box;
+use uavtrack_models::accumulator::{MotionEstimate, MotionSigma};
+use uavtrack_models::particles::{ParticlePredictor, ParticleSettings, TargetPrediction};
+use uavtrack_models::target_motion::MotionParams;
+
+/// Ten walker-to-cyclist targets with the accumulator's default sigma floors.
+fn targets() -> Vec<MotionEstimate> {
+    (0..10)
+        .map(|i| {
+            let f = i as f64;
+            MotionEstimate {
+                pos_m: [3.0 * f, -2.0 * f],
+                params: MotionParams {
+                    v0_m_s: 1.0 + 0.4 * f,
+                    psi0_rad: 0.6 * f - 3.0,
+                    a_lon_m_s2: 0.05 * (f - 4.5),
+                    a_lat_m_s2: 0.04 * (4.5 - f),
+                },
+                sigma: MotionSigma {
+                    v0_m_s: 0.1,
+                    psi0_rad: 0.05,
+                    a_lon_m_s2: 0.3,
+                    a_lat_m_s2: 0.3,
+                },
+            }
+        })
+        .collect()
+}
+
+fn bench_predict(c: &mut Criterion) {
+    let ests = targets();
+    let mut group = c.benchmark_group("predict_10_targets_25_steps");
+    for &n in &[100usize, 200, 1000] {
+        let settings = ParticleSettings { n_particles: n, ..Default::default() };
+        let mut pred = ParticlePredictor::new(settings).unwrap();
+        let mut outs: Vec<TargetPrediction> =
+            (0..ests.len()).map(|_| TargetPrediction::with_capacity(25)).collect();
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        group.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
+            b.iter(|| {
+                for (e, out) in ests.iter().zip(outs.iter_mut()) {
+                    pred.predict(black_box(e), &mut rng, out);
+                }
+                black_box(outs[9].spread_m(24))
+            });
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench_predict);
+criterion_main!(benches);
