@@ -1,1 +1,814 @@
-//! TODO: particles (being written).
+//! Particle prediction of a target's location over the planning horizon (tracking.md
+//! §3, paper Eqs. 27–31).
+//!
+//! Every planning step, N_p particles start at the estimated position (they are
+//! regenerated, not resampled). Particle j draws, **in this order**, four standard
+//! normals z₁…z₄ from the caller's generator and sets
+//!
+//! ```text
+//! ã_lon = a_lon + σ_lon z₁,  ã_lat = a_lat + σ_lat z₂,  ṽ₀ = v₀ + σ_v z₃,  ψ̃₀ = ψ₀ + σ_ψ z₄
+//! ```
+//!
+//! (particles in index order, so the draws are 4 N_p normals, particle-major). Each
+//! particle follows the closed-form motion of [`crate::target_motion`] (with its
+//! v → 0 guards) to the K step times kΔt, k = 1…K. The prediction is the particle mean
+//! and the sample covariance (divisor N_p − 1) at each step. They are accumulated in
+//! one pass as sums of d = (particle − nominal trajectory), the nominal being the σ = 0
+//! closed form: this "shifted data" form keeps the sums small (of the order of the
+//! spread), so var = (Σd² − n d̄²)/(n − 1) does not suffer from cancellation. The same
+//! generator state gives bit-identical output.
+//!
+//! **Speed.** The closed form is evaluated step to step: from the state (v, w = e^{iψ},
+//! position) at t_k the piece to t_{k+1} is, with s = a Δt/(2v + aΔt), τ = ∫dt/v =
+//! 2Δt/(2v + aΔt) · atanh(s)/s, δ = a_lat τ, c = 2a + i a_lat,
+//!
+//! ```text
+//! Δp = w · [ (v₁² − v²) + v₁² (e^{iδ} − 1) ] / c,   w₁ = w e^{iδ},   v₁ = v + aΔt
+//! ```
+//!
+//! which is exactly [`crate::target_motion::MotionState::advance`] rearranged. In the
+//! common case (speed above the turn floor for the whole step, |s| ≤ 0.2, |δ| ≤ 0.5)
+//! atanh(s)/s, sin δ and cos δ − 1 are Taylor polynomials (truncation below 10⁻¹⁶
+//! relative) evaluated for blocks of 8 particles at once (element-wise array code the
+//! compiler vectorizes). Since v_k, δ_k and q_k depend only on the speed sequence, they
+//! are computed for all K steps first (no carried dependency), then a cheap loop
+//! carries w and the position. A particle outside the common case for a step (turn
+//! floor crossed, straight below the floor, extreme values) takes the general closed
+//! form for that step; a stopped particle is frozen.
+
+use rand::Rng;
+use rand_distr::StandardNormal;
+
+use crate::SettingsError;
+use crate::accumulator::MotionEstimate;
+use crate::error::positive;
+use crate::target_motion::{
+    MotionParams, MotionState, STRAIGHT_ACCEL_TINY_M_S2, TURN_SPEED_MIN_M_S,
+};
+
+/// Settings of the particle predictor.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ParticleSettings {
+    /// Number of particles per target, N_p ≥ 1 (default 200).
+    pub n_particles: usize,
+    /// Number of horizon steps, K ≥ 1 (default 25).
+    pub horizon_steps: usize,
+    /// Step length Δt, s (default 0.2; H = K Δt = 5 s).
+    pub dt_s: f64,
+}
+
+impl Default for ParticleSettings {
+    fn default() -> Self {
+        Self { n_particles: 200, horizon_steps: 25, dt_s: 0.2 }
+    }
+}
+
+impl ParticleSettings {
+    /// Checks every field (at most 10⁶ particles and 10⁴ steps).
+    pub fn validate(&self) -> Result<(), SettingsError> {
+        if !(1..=1_000_000).contains(&self.n_particles) {
+            return Err(SettingsError::new("n_particles", self.n_particles, "must be in [1, 1e6]"));
+        }
+        if !(1..=10_000).contains(&self.horizon_steps) {
+            return Err(SettingsError::new(
+                "horizon_steps",
+                self.horizon_steps,
+                "must be in [1, 1e4]",
+            ));
+        }
+        positive("dt_s", self.dt_s)
+    }
+}
+
+/// Predicted location of one target at the K step times Δt, 2Δt, …, KΔt.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct TargetPrediction {
+    /// Particle mean (east, north), m, per step.
+    pub mean_m: Vec<[f64; 2]>,
+    /// Particle covariance [xx, xy, yy], m², per step.
+    pub cov_m2: Vec<[f64; 3]>,
+}
+
+impl TargetPrediction {
+    /// An empty prediction with room for `steps` steps.
+    #[must_use]
+    pub fn with_capacity(steps: usize) -> Self {
+        Self { mean_m: Vec::with_capacity(steps), cov_m2: Vec::with_capacity(steps) }
+    }
+
+    /// Number of steps.
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.mean_m.len()
+    }
+
+    /// True when there are no steps.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.mean_m.is_empty()
+    }
+
+    /// Spread at step index `k` (0-based, i.e. time (k+1)Δt): √(trace of the
+    /// covariance), m. None when `k` is out of range.
+    #[must_use]
+    pub fn spread_m(&self, k: usize) -> Option<f64> {
+        self.cov_m2.get(k).map(|c| (c[0] + c[2]).max(0.0).sqrt())
+    }
+}
+
+/// Particles per block in the vectorized kernel.
+const LANES: usize = 8;
+/// Largest |s| = |aΔt/(2v + aΔt)| for the polynomial path.
+const S_MAX: f64 = 0.2;
+/// Largest |δ| (heading change per step, rad) for the polynomial path.
+const DELTA_MAX: f64 = 0.5;
+
+/// Regenerates particles and predicts target locations; holds the scratch buffers so
+/// that [`ParticlePredictor::predict`] does not allocate.
+#[derive(Debug, Clone)]
+pub struct ParticlePredictor {
+    settings: ParticleSettings,
+    /// Nominal (σ = 0) displacement per step: the shift of the accumulated sums.
+    refs: Vec<[f64; 2]>,
+    /// Per-step sums of shifted particle displacements, one lane per block lane.
+    sums: Vec<Sums>,
+    /// Per-step coefficients of the block being propagated.
+    coefs: Vec<StepCoef>,
+}
+
+/// Per-lane sums of d = (particle displacement − nominal) at one step.
+#[derive(Debug, Clone, Copy)]
+struct Sums {
+    x: F,
+    y: F,
+    xx: F,
+    xy: F,
+    yy: F,
+}
+
+impl Sums {
+    const ZERO: Self = Self {
+        x: F([0.0; LANES]),
+        y: F([0.0; LANES]),
+        xx: F([0.0; LANES]),
+        xy: F([0.0; LANES]),
+        yy: F([0.0; LANES]),
+    };
+}
+
+/// SoA state of one block of particles.
+#[derive(Debug, Clone, Copy, Default)]
+struct Block {
+    a: [f64; LANES],
+    a_lat: [f64; LANES],
+    adt: [f64; LANES],
+    inv_c_re: [f64; LANES],
+    inv_c_im: [f64; LANES],
+    general: [bool; LANES],
+    v: [f64; LANES],
+    psi: [f64; LANES],
+    w_re: [f64; LANES],
+    w_im: [f64; LANES],
+    x: [f64; LANES],
+    y: [f64; LANES],
+}
+
+impl ParticlePredictor {
+    /// A predictor for `settings` (validated).
+    pub fn new(settings: ParticleSettings) -> Result<Self, SettingsError> {
+        settings.validate()?;
+        let k = settings.horizon_steps;
+        Ok(Self {
+            settings,
+            refs: vec![[0.0; 2]; k],
+            sums: vec![Sums::ZERO; k],
+            coefs: vec![StepCoef::ZERO; k],
+        })
+    }
+
+    /// The settings in use.
+    #[must_use]
+    pub fn settings(&self) -> &ParticleSettings {
+        &self.settings
+    }
+
+    /// Draws the particles for `est` from `rng` (4 N_p standard normals, order in the
+    /// module doc), propagates them and writes mean and covariance per step to `out`
+    /// (resized to K entries; no allocation once `out` has the capacity).
+    pub fn predict<R: Rng + ?Sized>(
+        &mut self,
+        est: &MotionEstimate,
+        rng: &mut R,
+        out: &mut TargetPrediction,
+    ) {
+        let n = self.settings.n_particles;
+        let k_steps = self.settings.horizon_steps;
+        let dt = self.settings.dt_s;
+        let p = &est.params;
+        let sg = &est.sigma;
+        let (w0_im, w0_re) = p.psi0_rad.sin_cos();
+        let mut nominal = MotionState::start(p);
+        for r in &mut self.refs {
+            nominal.advance(p, dt);
+            *r = nominal.pos_m;
+        }
+        self.sums.fill(Sums::ZERO);
+        let mut j0 = 0;
+        while j0 < n {
+            let lanes = LANES.min(n - j0);
+            let mut b = Block::default();
+            for l in 0..LANES {
+                // Padding lanes (l ≥ lanes) copy lane 0's draws; their results are unused.
+                if l < lanes {
+                    let z: [f64; 4] = [
+                        rng.sample(StandardNormal),
+                        rng.sample(StandardNormal),
+                        rng.sample(StandardNormal),
+                        rng.sample(StandardNormal),
+                    ];
+                    init_lane(&mut b, l, p, sg, z, dt, [w0_re, w0_im]);
+                } else {
+                    copy_lane(&mut b, 0, l);
+                }
+            }
+            let weight = F(std::array::from_fn(|l| if l < lanes { 1.0 } else { 0.0 }));
+            block_coefs(&b, dt, &mut self.coefs);
+            let mut on_seq = [true; LANES];
+            for ((r, acc), c) in self.refs.iter().zip(self.sums.iter_mut()).zip(&self.coefs) {
+                let _general_lanes = advance_block(&mut b, c, &mut on_seq, dt);
+                let dx = (F(b.x) - r[0]) * weight;
+                let dy = (F(b.y) - r[1]) * weight;
+                acc.x = acc.x + dx;
+                acc.y = acc.y + dy;
+                acc.xx = acc.xx + dx * dx;
+                acc.xy = acc.xy + dx * dy;
+                acc.yy = acc.yy + dy * dy;
+            }
+            j0 += lanes;
+        }
+        out.mean_m.clear();
+        out.cov_m2.clear();
+        let nf = n as f64;
+        let inv_n1 = if n > 1 { 1.0 / (nf - 1.0) } else { 0.0 };
+        for (r, acc) in self.refs.iter().zip(&self.sums).take(k_steps) {
+            let mx = acc.x.sum() / nf;
+            let my = acc.y.sum() / nf;
+            let cxx = ((acc.xx.sum() - nf * mx * mx) * inv_n1).max(0.0);
+            let cxy = (acc.xy.sum() - nf * mx * my) * inv_n1;
+            let cyy = ((acc.yy.sum() - nf * my * my) * inv_n1).max(0.0);
+            out.mean_m.push([est.pos_m[0] + r[0] + mx, est.pos_m[1] + r[1] + my]);
+            out.cov_m2.push([cxx, cxy, cyy]);
+        }
+    }
+}
+
+/// Sets lane `l` of `b` from the estimate and the four standard normals `z`.
+fn init_lane(
+    b: &mut Block,
+    l: usize,
+    p: &MotionParams,
+    sg: &crate::accumulator::MotionSigma,
+    z: [f64; 4],
+    dt: f64,
+    w0: [f64; 2],
+) {
+    let a = p.a_lon_m_s2 + sg.a_lon_m_s2 * z[0];
+    let a_lat = p.a_lat_m_s2 + sg.a_lat_m_s2 * z[1];
+    let v0 = p.v0_m_s + sg.v0_m_s * z[2];
+    let dpsi = sg.psi0_rad * z[3];
+    b.a[l] = a;
+    b.a_lat[l] = a_lat;
+    b.adt[l] = a * dt;
+    let c2 = 4.0 * a * a + a_lat * a_lat;
+    b.general[l] = !(a.abs() + a_lat.abs() >= STRAIGHT_ACCEL_TINY_M_S2 && c2.is_finite());
+    let inv = 1.0 / c2;
+    b.inv_c_re[l] = 2.0 * a * inv;
+    b.inv_c_im[l] = -a_lat * inv;
+    b.v[l] = if v0 < 0.0 { 0.0 } else { v0 };
+    b.psi[l] = p.psi0_rad + dpsi;
+    // e^{iψ̃₀} = e^{iψ₀} e^{i dψ}; polynomial rotation when the draw is small.
+    let (sn, cm) = if dpsi.abs() <= DELTA_MAX {
+        sin_cosm1_poly(dpsi)
+    } else {
+        let (s, c) = dpsi.sin_cos();
+        (s, c - 1.0)
+    };
+    b.w_re[l] = w0[0] + (w0[0] * cm - w0[1] * sn);
+    b.w_im[l] = w0[1] + (w0[1] * cm + w0[0] * sn);
+    b.x[l] = 0.0;
+    b.y[l] = 0.0;
+}
+
+fn copy_lane(b: &mut Block, from: usize, to: usize) {
+    b.a[to] = b.a[from];
+    b.a_lat[to] = b.a_lat[from];
+    b.adt[to] = b.adt[from];
+    b.inv_c_re[to] = b.inv_c_re[from];
+    b.inv_c_im[to] = b.inv_c_im[from];
+    b.general[to] = b.general[from];
+    b.v[to] = b.v[from];
+    b.psi[to] = b.psi[from];
+    b.w_re[to] = b.w_re[from];
+    b.w_im[to] = b.w_im[from];
+    b.x[to] = b.x[from];
+    b.y[to] = b.y[from];
+}
+
+/// A block of `LANES` values with element-wise arithmetic, written so that the compiler
+/// turns each operation into SIMD instructions.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct F([f64; LANES]);
+
+impl F {
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        Self([x; LANES])
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        Self(self.0.map(f64::abs))
+    }
+    /// Sum of the lanes.
+    #[inline(always)]
+    fn sum(self) -> f64 {
+        self.0.iter().sum()
+    }
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        let mut r = self;
+        for l in 0..LANES {
+            r.0[l] = if o.0[l] < self.0[l] { o.0[l] } else { self.0[l] };
+        }
+        r
+    }
+}
+
+macro_rules! f_binop {
+    ($tr:ident, $f:ident, $op:tt) => {
+        impl std::ops::$tr for F {
+            type Output = F;
+            #[inline(always)]
+            fn $f(self, o: F) -> F {
+                let mut r = self;
+                for l in 0..LANES {
+                    r.0[l] = self.0[l] $op o.0[l];
+                }
+                r
+            }
+        }
+        impl std::ops::$tr<f64> for F {
+            type Output = F;
+            #[inline(always)]
+            fn $f(self, o: f64) -> F {
+                let mut r = self;
+                for l in 0..LANES {
+                    r.0[l] = self.0[l] $op o;
+                }
+                r
+            }
+        }
+    };
+}
+f_binop!(Add, add, +);
+f_binop!(Sub, sub, -);
+f_binop!(Mul, mul, *);
+f_binop!(Div, div, /);
+
+/// (sin δ, cos δ − 1) by Taylor polynomials, |δ| ≤ 0.5: truncation ≤ 3e-17 relative.
+#[inline(always)]
+fn sin_cosm1_poly_f(d: F) -> (F, F) {
+    let d2 = d * d;
+    // sin δ = δ Σ (−1)ⁿ δ²ⁿ/(2n+1)!, n = 0…6
+    let s = (((((d2 * (1.0 / 6_227_020_800.0) + -1.0 / 39_916_800.0) * d2 + 1.0 / 362_880.0)
+        * d2
+        + -1.0 / 5040.0)
+        * d2
+        + 1.0 / 120.0)
+        * d2
+        + -1.0 / 6.0)
+        * d2
+        + 1.0;
+    // cos δ − 1 = δ² Σ (−1)ⁿ δ²⁽ⁿ⁻¹⁾/(2n)!, n = 1…7
+    let c = (((((d2 * (-1.0 / 87_178_291_200.0) + 1.0 / 479_001_600.0) * d2
+        + -1.0 / 3_628_800.0)
+        * d2
+        + 1.0 / 40_320.0)
+        * d2
+        + -1.0 / 720.0)
+        * d2
+        + 1.0 / 24.0)
+        * d2
+        + -0.5;
+    (d * s, d2 * c)
+}
+
+/// Scalar (sin δ, cos δ − 1), |δ| ≤ 0.5.
+fn sin_cosm1_poly(d: f64) -> (f64, f64) {
+    let (s, c) = sin_cosm1_poly_f(F::splat(d));
+    (s.0[0], c.0[0])
+}
+
+/// atanh(s)/s = Σ s²ⁿ/(2n+1), n = 0…11, for |s| ≤ 0.2 (truncation ≤ 7e-19 relative).
+#[inline(always)]
+fn atanh_over_s_poly_f(s2: F) -> F {
+    // Estrin-like split into two halves in s⁸ to shorten the dependency chain.
+    let lo = (((s2 * (1.0 / 7.0) + 1.0 / 5.0) * s2 + 1.0 / 3.0) * s2) + 1.0;
+    let mid = ((s2 * (1.0 / 15.0) + 1.0 / 13.0) * s2 + 1.0 / 11.0) * s2 + 1.0 / 9.0;
+    let hi = ((s2 * (1.0 / 23.0) + 1.0 / 21.0) * s2 + 1.0 / 19.0) * s2 + 1.0 / 17.0;
+    let s4 = s2 * s2;
+    let s8 = s4 * s4;
+    lo + (mid + hi * s8) * s8
+}
+
+/// The per-step coefficients of one block, for lanes whose speed follows the unguarded
+/// sequence v_{k+1} = v_k + aΔt: they depend on the speed only, so all K steps are
+/// computed in a loop without a carried dependency (pipelines well).
+#[derive(Debug, Clone, Copy)]
+struct StepCoef {
+    /// Speed at the end of the step.
+    v1: F,
+    /// sin δ and cos δ − 1 of the heading change δ.
+    sn: F,
+    cm: F,
+    delta: F,
+    /// q = [(v1² − v²) + v1² (e^{iδ} − 1)] / c: the displacement is w q.
+    q_re: F,
+    q_im: F,
+    /// The polynomial path is valid for the lane.
+    ok: [bool; LANES],
+}
+
+impl StepCoef {
+    const ZERO: Self = Self {
+        v1: F([0.0; LANES]),
+        sn: F([0.0; LANES]),
+        cm: F([0.0; LANES]),
+        delta: F([0.0; LANES]),
+        q_re: F([0.0; LANES]),
+        q_im: F([0.0; LANES]),
+        ok: [false; LANES],
+    };
+}
+
+/// Fills `coefs` (one per step) for the block's current speeds.
+fn block_coefs(b: &Block, dt: f64, coefs: &mut [StepCoef]) {
+    let adt = F(b.adt);
+    let a_lat = F(b.a_lat);
+    let (icr, ici) = (F(b.inv_c_re), F(b.inv_c_im));
+    let mut v = F(b.v);
+    for c in coefs {
+        let v1 = v + adt;
+        let sum = v + v1;
+        let r = F::splat(1.0) / sum;
+        let s = adt * r;
+        let tau = r * (2.0 * dt) * atanh_over_s_poly_f(s * s);
+        let delta = a_lat * tau;
+        let (sn, cm) = sin_cosm1_poly_f(delta);
+        let v1v1 = v1 * v1;
+        let m_re = adt * sum + v1v1 * cm;
+        let m_im = v1v1 * sn;
+        let vmin = v.min(v1);
+        let (sa, da) = (s.abs(), delta.abs());
+        let mut ok = [false; LANES];
+        for l in 0..LANES {
+            ok[l] = (vmin.0[l] >= TURN_SPEED_MIN_M_S)
+                & (sa.0[l] <= S_MAX)
+                & (da.0[l] <= DELTA_MAX)
+                & !b.general[l];
+        }
+        *c = StepCoef {
+            v1,
+            sn,
+            cm,
+            delta,
+            q_re: m_re * icr - m_im * ici,
+            q_im: m_re * ici + m_im * icr,
+            ok,
+        };
+        v = v1;
+    }
+}
+
+/// Advances every lane of `b` by one step with coefficients `c`. `on_seq[l]` says lane
+/// l's speed is still the sequence value `c` was computed for; lanes off it (after a
+/// floor crossing or stop) are frozen when stopped and else take the general closed
+/// form. Returns how many lanes took the general path.
+#[inline(always)]
+fn advance_block(b: &mut Block, c: &StepCoef, on_seq: &mut [bool; LANES], dt: f64) -> usize {
+    let (wr, wi) = (F(b.w_re), F(b.w_im));
+    let mut fast = [false; LANES];
+    for l in 0..LANES {
+        fast[l] = c.ok[l] & on_seq[l];
+    }
+    let ny = F(b.y) + (wr * c.q_re - wi * c.q_im);
+    let nx = F(b.x) + (wr * c.q_im + wi * c.q_re);
+    let nwr = wr + (wr * c.cm - wi * c.sn);
+    let nwi = wi + (wi * c.cm + wr * c.sn);
+    let npsi = F(b.psi) + c.delta;
+    if fast.iter().all(|&f| f) {
+        b.x = nx.0;
+        b.y = ny.0;
+        b.v = c.v1.0;
+        b.psi = npsi.0;
+        b.w_re = nwr.0;
+        b.w_im = nwi.0;
+        return 0;
+    }
+    let mut general = 0;
+    for l in 0..LANES {
+        if fast[l] {
+            b.x[l] = nx.0[l];
+            b.y[l] = ny.0[l];
+            b.v[l] = c.v1.0[l];
+            b.psi[l] = npsi.0[l];
+            b.w_re[l] = nwr.0[l];
+            b.w_im[l] = nwi.0[l];
+        } else if b.v[l] == 0.0 && b.a[l] <= 0.0 {
+            // Stopped: stays put for good.
+            on_seq[l] = false;
+        } else {
+            general_step(b, l, dt);
+            // Back on the sequence when the general step ended at the same speed (it
+            // computes v + aΔt identically when no guard switched).
+            on_seq[l] = b.v[l] == c.v1.0[l];
+            general += 1;
+        }
+    }
+    general
+}
+
+/// One step of lane `l` with the general closed form.
+#[cold]
+#[inline(never)]
+fn general_step(b: &mut Block, l: usize, dt: f64) {
+    let params =
+        MotionParams { v0_m_s: 0.0, psi0_rad: 0.0, a_lon_m_s2: b.a[l], a_lat_m_s2: b.a_lat[l] };
+    let mut st = MotionState {
+        pos_m: [b.x[l], b.y[l]],
+        speed_m_s: b.v[l],
+        heading_rad: b.psi[l],
+        dir: [b.w_im[l], b.w_re[l]],
+    };
+    st.advance(&params, dt);
+    b.x[l] = st.pos_m[0];
+    b.y[l] = st.pos_m[1];
+    b.v[l] = st.speed_m_s;
+    b.psi[l] = st.heading_rad;
+    b.w_im[l] = st.dir[0];
+    b.w_re[l] = st.dir[1];
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::accumulator::MotionSigma;
+    use crate::target_motion::displacement;
+    use rand::SeedableRng;
+    use rand_chacha::ChaCha8Rng;
+
+    fn est(v0: f64, psi0: f64, a: f64, a_lat: f64, sigma: MotionSigma) -> MotionEstimate {
+        MotionEstimate {
+            pos_m: [10.0, -5.0],
+            params: MotionParams { v0_m_s: v0, psi0_rad: psi0, a_lon_m_s2: a, a_lat_m_s2: a_lat },
+            sigma,
+        }
+    }
+
+    /// The accumulator's default floors (a noise-free walker's estimate sits at them).
+    fn floors() -> MotionSigma {
+        MotionSigma { v0_m_s: 0.1, psi0_rad: 0.05, a_lon_m_s2: 0.3, a_lat_m_s2: 0.3 }
+    }
+
+    fn scaled(s: MotionSigma, f: f64) -> MotionSigma {
+        MotionSigma {
+            v0_m_s: s.v0_m_s * f,
+            psi0_rad: s.psi0_rad * f,
+            a_lon_m_s2: s.a_lon_m_s2 * f,
+            a_lat_m_s2: s.a_lat_m_s2 * f,
+        }
+    }
+
+    fn run(settings: ParticleSettings, e: &MotionEstimate, seed: u64) -> TargetPrediction {
+        let mut pp = ParticlePredictor::new(settings).unwrap();
+        let mut out = TargetPrediction::default();
+        pp.predict(e, &mut ChaCha8Rng::seed_from_u64(seed), &mut out);
+        out
+    }
+
+    const CASES: [(f64, f64, f64, f64); 6] = [
+        (1.4, 0.3, 0.1, 0.2),    // walker
+        (1.4, 0.3, -0.5, 0.4),   // walker stopping at 2.8 s
+        (10.0, -2.0, 1.0, -2.0), // car
+        (0.0, 1.0, 0.3, 0.5),    // starting from rest
+        (0.0, 1.0, 0.0, 0.0),    // stationary
+        (0.3, 0.0, 0.0, 1.2),    // slow tight circle (polynomial range exceeded)
+    ];
+
+    #[test]
+    fn settings_validate() {
+        assert!(ParticleSettings::default().validate().is_ok());
+        let bad = ParticleSettings { n_particles: 0, ..Default::default() };
+        assert_eq!(ParticlePredictor::new(bad).unwrap_err().field, "n_particles");
+        let bad = ParticleSettings { horizon_steps: 0, ..Default::default() };
+        assert_eq!(bad.validate().unwrap_err().field, "horizon_steps");
+        let bad = ParticleSettings { dt_s: -0.2, ..Default::default() };
+        assert_eq!(bad.validate().unwrap_err().field, "dt_s");
+    }
+
+    #[test]
+    fn zero_sigma_mean_is_closed_form() {
+        // All sigmas 1e-12: every particle follows the nominal motion to ~1e-11 m, so the
+        // mean equals pos + displacement(k Δt) to 1e-9 m and the spread is below 1e-9 m.
+        let s = ParticleSettings::default();
+        let tiny =
+            MotionSigma { v0_m_s: 1e-12, psi0_rad: 1e-12, a_lon_m_s2: 1e-12, a_lat_m_s2: 1e-12 };
+        for &(v0, psi0, a, l) in &CASES {
+            let e = est(v0, psi0, a, l, tiny);
+            let out = run(s, &e, 1);
+            assert_eq!(out.len(), s.horizon_steps);
+            for k in 0..s.horizon_steps {
+                let d = displacement(&e.params, s.dt_s * (k + 1) as f64);
+                let m = out.mean_m[k];
+                let err = (m[0] - e.pos_m[0] - d[0]).hypot(m[1] - e.pos_m[1] - d[1]);
+                assert!(err <= 1e-9, "{:?} k={k}: err {err}", e.params);
+                assert!(out.spread_m(k).unwrap() <= 1e-9);
+            }
+        }
+    }
+
+    #[test]
+    fn matches_per_particle_closed_form() {
+        // Same draws, each particle evaluated one-shot with target_motion::displacement:
+        // mean and covariance agree to 1e-10 m / 1e-10 m² (the step-to-step polynomial
+        // kernel and the general fallback both reproduce the closed form).
+        let s = ParticleSettings { n_particles: 203, ..Default::default() }; // not ×LANES
+        for &(v0, psi0, a, l) in &CASES {
+            let e = est(v0, psi0, a, l, scaled(floors(), 2.0));
+            let out = run(s, &e, 42);
+            let mut rng = ChaCha8Rng::seed_from_u64(42);
+            let parts: Vec<MotionParams> = (0..s.n_particles)
+                .map(|_| {
+                    let z: [f64; 4] = std::array::from_fn(|_| rng.sample(StandardNormal));
+                    MotionParams {
+                        a_lon_m_s2: a + e.sigma.a_lon_m_s2 * z[0],
+                        a_lat_m_s2: l + e.sigma.a_lat_m_s2 * z[1],
+                        v0_m_s: v0 + e.sigma.v0_m_s * z[2],
+                        psi0_rad: psi0 + e.sigma.psi0_rad * z[3],
+                    }
+                })
+                .collect();
+            for k in 0..s.horizon_steps {
+                let t = s.dt_s * (k + 1) as f64;
+                let d: Vec<[f64; 2]> = parts.iter().map(|p| displacement(p, t)).collect();
+                let n = d.len() as f64;
+                let mx = d.iter().map(|q| q[0]).sum::<f64>() / n;
+                let my = d.iter().map(|q| q[1]).sum::<f64>() / n;
+                let cov = |f: &dyn Fn(&[f64; 2]) -> f64| d.iter().map(f).sum::<f64>() / (n - 1.0);
+                let cxx = cov(&|q| (q[0] - mx) * (q[0] - mx));
+                let cxy = cov(&|q| (q[0] - mx) * (q[1] - my));
+                let cyy = cov(&|q| (q[1] - my) * (q[1] - my));
+                let m = out.mean_m[k];
+                assert!((m[0] - e.pos_m[0] - mx).abs() <= 1e-10, "k={k} {:?}", e.params);
+                assert!((m[1] - e.pos_m[1] - my).abs() <= 1e-10, "k={k} {:?}", e.params);
+                let c = out.cov_m2[k];
+                assert!((c[0] - cxx).abs() <= 1e-10 && (c[1] - cxy).abs() <= 1e-10);
+                assert!((c[2] - cyy).abs() <= 1e-10, "k={k}");
+            }
+        }
+    }
+
+    #[test]
+    fn spread_grows_with_sigma_and_horizon() {
+        // Same seed, sigmas scaled 0.25…4: the final spread increases strictly with the
+        // scale; for each scale it increases strictly over the horizon.
+        let s = ParticleSettings::default();
+        let mut last = 0.0;
+        for &f in &[0.25, 0.5, 1.0, 2.0, 4.0] {
+            let out = run(s, &est(1.4, 0.3, 0.1, 0.2, scaled(floors(), f)), 3);
+            let spread: Vec<f64> = (0..s.horizon_steps).map(|k| out.spread_m(k).unwrap()).collect();
+            assert!(spread[s.horizon_steps - 1] > last, "scale {f}");
+            last = spread[s.horizon_steps - 1];
+            assert!(spread.windows(2).all(|w| w[1] > w[0]), "scale {f}: {spread:?}");
+        }
+    }
+
+    #[test]
+    fn covariance_psd() {
+        // Stored as [xx, xy, yy] (symmetric by construction); PSD to rounding:
+        // xx, yy ≥ 0 and xx yy − xy² ≥ −1e-12 (xx + yy)².
+        for &(v0, psi0, a, l) in &CASES {
+            let out = run(ParticleSettings::default(), &est(v0, psi0, a, l, floors()), 5);
+            for c in &out.cov_m2 {
+                assert!(c[0] >= 0.0 && c[2] >= 0.0);
+                assert!(c[0] * c[2] - c[1] * c[1] >= -1e-12 * (c[0] + c[2]).powi(2), "{c:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn deterministic_per_seed() {
+        let s = ParticleSettings::default();
+        let e = est(1.4, 0.3, 0.1, 0.2, floors());
+        assert_eq!(run(s, &e, 9), run(s, &e, 9)); // bit-identical
+        assert_ne!(run(s, &e, 9), run(s, &e, 10));
+        // Reusing the predictor and the output gives the same result too.
+        let mut pp = ParticlePredictor::new(s).unwrap();
+        let mut out = TargetPrediction::default();
+        pp.predict(&e, &mut ChaCha8Rng::seed_from_u64(9), &mut out);
+        pp.predict(&est(5.0, 0.0, 0.0, 0.0, floors()), &mut ChaCha8Rng::seed_from_u64(1), &mut out);
+        pp.predict(&e, &mut ChaCha8Rng::seed_from_u64(9), &mut out);
+        assert_eq!(out, run(s, &e, 9));
+    }
+
+    #[test]
+    fn single_particle_has_zero_covariance() {
+        let s = ParticleSettings { n_particles: 1, ..Default::default() };
+        let out = run(s, &est(1.4, 0.3, 0.1, 0.2, floors()), 2);
+        assert!(out.cov_m2.iter().all(|c| *c == [0.0; 3]));
+        assert!(out.spread_m(25).is_none());
+    }
+
+    #[test]
+    fn polynomials_match_libm() {
+        // Tolerance 1e-15 relative (a few ulp of result and reference) over the ranges
+        // where they are used.
+        for i in -500..=500 {
+            let d = DELTA_MAX * i as f64 / 500.0;
+            let (sn, cm) = sin_cosm1_poly(d);
+            let cm_ref = -2.0 * (0.5 * d).sin().powi(2);
+            assert!((sn - d.sin()).abs() <= 1e-15 * d.abs(), "sin {d}");
+            assert!((cm - cm_ref).abs() <= 1e-15 * cm_ref.abs(), "cosm1 {d}");
+            let s = S_MAX * i as f64 / 500.0;
+            let reference = if s == 0.0 { 1.0 } else { s.atanh() / s };
+            assert!(
+                (atanh_over_s_poly_f(F::splat(s * s)).0[0] - reference).abs() <= 1e-15,
+                "atanh {s}"
+            );
+        }
+    }
+
+    #[test]
+    fn block_step_fast_path_equals_general_step() {
+        // A block of ordinary walkers stays on the polynomial path; one step agrees with
+        // the general closed form (MotionState::advance) to 1e-14 m, 1e-14 rad.
+        let mut b = Block::default();
+        let sg = floors();
+        let p = MotionParams { v0_m_s: 1.4, psi0_rad: 0.3, a_lon_m_s2: 0.1, a_lat_m_s2: 0.2 };
+        let (wi, wr) = p.psi0_rad.sin_cos();
+        let zs = [[0.3, -1.0, 0.5, 1.2], [-0.7, 2.0, -0.4, 0.1], [1.5, 0.2, 0.0, -2.0], [0.0; 4]];
+        for l in 0..LANES {
+            init_lane(&mut b, l, &p, &sg, zs[l % zs.len()], 0.2, [wr, wi]);
+        }
+        let mut reference = b;
+        let mut coefs = [StepCoef::ZERO; 3];
+        block_coefs(&b, 0.2, &mut coefs);
+        let mut on_seq = [true; LANES];
+        for k in 0..3 {
+            let general = advance_block(&mut b, &coefs[k], &mut on_seq, 0.2);
+            assert_eq!(general, 0, "walkers must stay on the fast path");
+            for l in 0..LANES {
+                general_step(&mut reference, l, 0.2);
+                assert!((b.x[l] - reference.x[l]).abs() <= 1e-14, "k={k} l={l}");
+                assert!((b.y[l] - reference.y[l]).abs() <= 1e-14, "k={k} l={l}");
+                assert!((b.psi[l] - reference.psi[l]).abs() <= 1e-14);
+                assert!((b.w_re[l] - reference.w_re[l]).abs() <= 1e-14);
+                assert!((b.w_im[l] - reference.w_im[l]).abs() <= 1e-14);
+            }
+        }
+    }
+
+    /// Standard normal CDF via erfc (Abramowitz–Stegun 7.1.26, |error| ≤ 1.5e-7).
+    fn phi(x: f64) -> f64 {
+        let z = x.abs() / std::f64::consts::SQRT_2;
+        let t = 1.0 / (1.0 + 0.327_591_1 * z);
+        let poly = t
+            * (0.254_829_592
+                + t * (-0.284_496_736
+                    + t * (1.421_413_741 + t * (-1.453_152_027 + t * 1.061_405_429))));
+        let erfc = poly * (-z * z).exp();
+        if x >= 0.0 { 1.0 - 0.5 * erfc } else { 0.5 * erfc }
+    }
+
+    #[test]
+    fn fraction_stopping_within_horizon() {
+        // Walker v0 = 1.4 m/s, a_lon = 0, default floors σ_v = 0.1, σ_lon = 0.3: a particle
+        // stops within 5 s iff ṽ0 + 5 ã_lon ≤ 0, probability Φ(−1.4/√(0.1² + 25·0.3²)) ≈
+        // 0.176 (spec remark: ~16 %). 20 000 draws in the predictor's order must give
+        // that fraction within 4 binomial standard errors (≈ 0.011).
+        let e = est(1.4, 0.3, 0.0, 0.0, floors());
+        let n = 20_000;
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        let mut stopped = 0;
+        for _ in 0..n {
+            let z: [f64; 4] = std::array::from_fn(|_| rng.sample(StandardNormal));
+            let a = e.sigma.a_lon_m_s2 * z[0];
+            let v0 = 1.4 + e.sigma.v0_m_s * z[2];
+            stopped += usize::from(v0 + 5.0 * a <= 0.0);
+        }
+        let frac = stopped as f64 / n as f64;
+        let expect = phi(-1.4 / (0.01f64 + 25.0 * 0.09).sqrt());
+        let se = (expect * (1.0 - expect) / n as f64).sqrt();
+        eprintln!("fraction stopping within 5 s: {frac:.4} (expected {expect:.4})");
+        assert!((frac - expect).abs() <= 4.0 * se, "{frac} vs {expect}");
+    }
+}
