@@ -11,9 +11,18 @@ fn main() {
     let duration_s: f64 = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(120.0);
     println!(
         "{:<10} {:<8} {:>4} {:>12} {:>13} {:>10} {:>10} {:>8} {:>8}",
-        "camera", "targets", "n", "all-in-view", "min retention", "mean z m", "min z m", "ratio", "wall s"
+        "camera",
+        "targets",
+        "n",
+        "all-in-view",
+        "min retention",
+        "mean z m",
+        "min z m",
+        "ratio",
+        "wall s"
     );
-    for (mount, name) in [(CameraMount::Gimbaled, "gimbaled"), (CameraMount::FIXED_NADIR, "fixed")] {
+    for (mount, name) in [(CameraMount::Gimbaled, "gimbaled"), (CameraMount::FIXED_NADIR, "fixed")]
+    {
         for kind in [SyntheticKind::Walk, SyntheticKind::Bike, SyntheticKind::Car] {
             let mut s = ClosedLoopSettings { duration_s, ..ClosedLoopSettings::default() };
             s.tracker.camera.mount = mount;
@@ -28,7 +37,14 @@ fn main() {
                 }
             };
             let wall = t0.elapsed().as_secs_f64();
-            let sc = score(&result, &ScoreOptions { from_s: 10.0, z_floor_m: s.tracker.reference.z_min_m, ..ScoreOptions::default() });
+            let sc = score(
+                &result,
+                &ScoreOptions {
+                    from_s: 10.0,
+                    z_floor_m: s.tracker.reference.z_min_m,
+                    ..ScoreOptions::default()
+                },
+            );
             println!(
                 "{:<10} {:<8} {:>4} {:>11.1}% {:>12.1}% {:>10.1} {:>10.1} {:>8.2} {:>8.2}",
                 name,

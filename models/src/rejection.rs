@@ -217,7 +217,12 @@ impl Rejector {
             let (worst, score) = self.worst(settings, geom, cands, tracked, z_set);
             tracked[worst] = false;
             self.rejected.insert(cands[worst].id, Rejected { ok_since_s: None });
-            events.push(RejectionEvent::Rejected { id: cands[worst].id, t_s, score, z_required_m: z_set });
+            events.push(RejectionEvent::Rejected {
+                id: cands[worst].id,
+                t_s,
+                score,
+                z_required_m: z_set,
+            });
         }
     }
 

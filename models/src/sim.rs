@@ -19,7 +19,9 @@ use crate::camera::{CameraModel, CameraPose};
 use crate::error::{in_range, non_negative, positive};
 use crate::plant::{PlantCommand, PlantParams, PlantState, advance};
 use crate::reference::{GroundBox, required_altitude};
-use crate::targets::{Measurement, MeasurementModel, MeasurementSettings, TargetSource, TargetTruth};
+use crate::targets::{
+    Measurement, MeasurementModel, MeasurementSettings, TargetSource, TargetTruth,
+};
 use crate::tracker::{Tracker, TrackerError, TrackerOutput, TrackerSettings};
 
 /// Wind acting on the plant (inertial frame).
@@ -169,7 +171,10 @@ pub struct ClosedLoopResult {
 }
 
 /// Runs the closed loop with `targets` as ground truth.
-pub fn run(settings: &ClosedLoopSettings, targets: &mut dyn TargetSource) -> Result<ClosedLoopResult, SimError> {
+pub fn run(
+    settings: &ClosedLoopSettings,
+    targets: &mut dyn TargetSource,
+) -> Result<ClosedLoopResult, SimError> {
     settings.validate()?;
     let mut tracker = Tracker::new(settings.tracker.clone())?;
     let mut measure = MeasurementModel::new(settings.measurement)?;
@@ -183,9 +188,9 @@ pub fn run(settings: &ClosedLoopSettings, targets: &mut dyn TargetSource) -> Res
 
     let mut truth = Vec::new();
     targets.truth_at(0.0, &mut truth);
-    let mut vehicle = PlantState::hover_at(settings.initial_pos_m.unwrap_or_else(|| {
-        initial_position(&settings.tracker, &truth)
-    }));
+    let mut vehicle = PlantState::hover_at(
+        settings.initial_pos_m.unwrap_or_else(|| initial_position(&settings.tracker, &truth)),
+    );
     let mut command = PlantCommand::HOVER;
     let mut pending: Vec<Measurement> = Vec::new();
     let mut samples = Vec::with_capacity((n_steps / settings.record_every as u64 + 1) as usize);
@@ -202,9 +207,19 @@ pub fn run(settings: &ClosedLoopSettings, targets: &mut dyn TargetSource) -> Res
             command = out.command;
             outputs.push(out);
         }
-        let wind = [settings.wind.mean_m_s[0] + gust[0], settings.wind.mean_m_s[1] + gust[1], settings.wind.mean_m_s[2]];
+        let wind = [
+            settings.wind.mean_m_s[0] + gust[0],
+            settings.wind.mean_m_s[1] + gust[1],
+            settings.wind.mean_m_s[2],
+        ];
         if n % settings.record_every as u64 == 0 {
-            samples.push(Sample { t_s: t, vehicle, command, wind_m_s: wind, targets: truth.clone() });
+            samples.push(Sample {
+                t_s: t,
+                vehicle,
+                command,
+                wind_m_s: wind,
+                targets: truth.clone(),
+            });
         }
         if n == n_steps {
             break;
@@ -229,8 +244,9 @@ fn initial_position(ts: &TrackerSettings, truth: &[TargetTruth]) -> [f64; 3] {
     let Some(bbox) = GroundBox::of(valid.iter().copied()) else {
         return [0.0, 0.0, ts.reference.z_min_m];
     };
-    let z = required_altitude(&bbox, ts.reference.buffer_m, ts.camera.fov_x_rad, ts.camera.fov_y_rad)
-        .clamp(ts.reference.z_min_m, ts.reference.z_ceiling_m);
+    let z =
+        required_altitude(&bbox, ts.reference.buffer_m, ts.camera.fov_x_rad, ts.camera.fov_y_rad)
+            .clamp(ts.reference.z_min_m, ts.reference.z_ceiling_m);
     let c = bbox.center_m();
     [c[0], c[1], z]
 }
@@ -282,7 +298,8 @@ pub fn score(result: &ClosedLoopResult, opts: &ScoreOptions) -> Scores {
     let cam = &result.camera;
     let mut since: BTreeMap<u32, f64> = BTreeMap::new();
     let mut per: BTreeMap<u32, (usize, usize)> = BTreeMap::new();
-    let (mut n, mut all_ok, mut alt, mut min_alt, mut max_alt) = (0usize, 0usize, 0.0, 0.0, f64::NEG_INFINITY);
+    let (mut n, mut all_ok, mut alt, mut min_alt, mut max_alt) =
+        (0usize, 0usize, 0.0, 0.0, f64::NEG_INFINITY);
     for s in &result.samples {
         for t in &s.targets {
             if t.valid {
@@ -294,11 +311,19 @@ pub fn score(result: &ClosedLoopResult, opts: &ScoreOptions) -> Scores {
         if s.t_s < opts.from_s - 1e-9 {
             continue;
         }
-        let pose = CameraPose { pos_m: s.vehicle.pos_m, roll_rad: s.vehicle.roll_rad, pitch_rad: s.vehicle.pitch_rad };
+        let pose = CameraPose {
+            pos_m: s.vehicle.pos_m,
+            roll_rad: s.vehicle.roll_rad,
+            pitch_rad: s.vehicle.pitch_rad,
+        };
         let scored: Vec<&TargetTruth> = s
             .targets
             .iter()
-            .filter(|t| t.valid && !opts.exclude.contains(&t.id) && s.t_s - since[&t.id] >= opts.grace_s - 1e-9)
+            .filter(|t| {
+                t.valid
+                    && !opts.exclude.contains(&t.id)
+                    && s.t_s - since[&t.id] >= opts.grace_s - 1e-9
+            })
             .collect();
         let mut all = true;
         for t in &scored {
@@ -316,7 +341,8 @@ pub fn score(result: &ClosedLoopResult, opts: &ScoreOptions) -> Scores {
             .map_or(0.0, |b| required_altitude(&b, 0.0, cam.fov_x_rad, cam.fov_y_rad));
         min_alt += zmin.max(opts.z_floor_m);
     }
-    let retention: Vec<(u32, f64)> = per.iter().map(|(id, (i, c))| (*id, *i as f64 / *c as f64)).collect();
+    let retention: Vec<(u32, f64)> =
+        per.iter().map(|(id, (i, c))| (*id, *i as f64 / *c as f64)).collect();
     let nf = n.max(1) as f64;
     let mean_retention = retention.iter().map(|r| r.1).sum::<f64>() / retention.len().max(1) as f64;
     let min_retention = retention.iter().map(|r| r.1).fold(1.0, f64::min);

@@ -8,6 +8,16 @@
 //! The controller integrates its own commanded angles: the MPC's controls are the
 //! rates φ̇_c, θ̇_c (states 8–9 of the linear model are φ_c, θ_c), so after each
 //! solve φ_c ← φ_c + Δt·φ̇_c, θ_c ← θ_c + Δt·θ̇_c, and T̃_c = 1 + u₂ is sent with them.
+//!
+//! Wind (beyond the paper, whose linear model has none): the plant's drag acts on the
+//! air-relative velocity, v̇ = g θ − c̃ (v − w), so a steady wind leaves a hover
+//! controller with a standing position error — and a fixed camera with a standing
+//! footprint error, since holding station in wind takes tilt. The tracker estimates
+//! the horizontal wind ŵ with a disturbance observer (the one-step prediction error of
+//! the velocity, ŵ ← ŵ + γ e / (1 − e^{−c̃ Δt})) and plans in the air-mass frame:
+//! with ṽ = v − ŵ and x̃ = x − ŵ t the linear model is exactly wind-free, so the MPC
+//! is given ṽ as its velocity state and references shifted by −ŵ t_k. This is
+//! offset-free MPC for a constant wind; γ = 0 turns it off.
 
 use std::collections::BTreeMap;
 
@@ -23,7 +33,9 @@ use crate::linear::{AltitudeBands, NX, ix, output_count, output_matrix, zoh};
 use crate::mpc::{CondensedMpc, MpcLimits, MpcSettings, MpcStatus, MpcWeights};
 use crate::particles::{ParticlePredictor, ParticleSettings, TargetPrediction};
 use crate::plant::{PlantCommand, PlantParams, PlantState};
-use crate::reference::{ReferencePoint, ReferenceSettings, reference_point, write_output_reference};
+use crate::reference::{
+    ReferencePoint, ReferenceSettings, reference_point, write_output_reference,
+};
 use crate::rejection::{Candidate, Geometry, RejectionEvent, RejectionSettings, Rejector};
 use crate::targets::Measurement;
 
@@ -103,6 +115,16 @@ pub struct TrackerSettings {
     pub target_timeout_s: f64,
     /// Seed of the particle generator (default 1).
     pub seed: u64,
+    /// Gain γ of the wind observer per control step, in [0, 1] (default 0.3; 0 = off,
+    /// the MPC then assumes calm air like the paper's linear model).
+    pub wind_observer_gain: f64,
+    /// Largest wind speed the observer may estimate per axis, m/s (default 25).
+    pub wind_max_m_s: f64,
+    /// Reference roll/pitch = the steady attitude that flies the reference's
+    /// air-relative velocity, and for the fixed camera the position reference moved so
+    /// the tilted boresight lands on the box center (default true). False: the
+    /// paper's zero attitude reference.
+    pub attitude_feedforward: bool,
 }
 
 impl Default for TrackerSettings {
@@ -122,6 +144,9 @@ impl Default for TrackerSettings {
             altitude_bands: 10,
             target_timeout_s: 1.0,
             seed: 1,
+            wind_observer_gain: 0.3,
+            wind_max_m_s: 25.0,
+            attitude_feedforward: true,
         }
     }
 }
@@ -131,13 +156,25 @@ impl TrackerSettings {
     pub fn validate(&self) -> Result<(), SettingsError> {
         in_range("control_period_s", self.control_period_s, 1e-3, 10.0)?;
         if !(1..=200).contains(&self.horizon_steps) {
-            return Err(SettingsError::new("horizon_steps", self.horizon_steps, "must be in 1..=200"));
+            return Err(SettingsError::new(
+                "horizon_steps",
+                self.horizon_steps,
+                "must be in 1..=200",
+            ));
         }
         if !(1..=100_000).contains(&self.n_particles) {
-            return Err(SettingsError::new("n_particles", self.n_particles, "must be in 1..=100000"));
+            return Err(SettingsError::new(
+                "n_particles",
+                self.n_particles,
+                "must be in 1..=100000",
+            ));
         }
         if !(1..=100).contains(&self.altitude_bands) {
-            return Err(SettingsError::new("altitude_bands", self.altitude_bands, "must be in 1..=100"));
+            return Err(SettingsError::new(
+                "altitude_bands",
+                self.altitude_bands,
+                "must be in 1..=100",
+            ));
         }
         self.plant.validate()?;
         self.camera.validate()?;
@@ -148,6 +185,8 @@ impl TrackerSettings {
         in_range("rate_max_rad_s", self.rate_max_rad_s, 1e-3, 100.0)?;
         self.mpc.validate()?;
         positive("target_timeout_s", self.target_timeout_s)?;
+        in_range("wind_observer_gain", self.wind_observer_gain, 0.0, 1.0)?;
+        positive("wind_max_m_s", self.wind_max_m_s)?;
         self.particle_settings().validate()?;
         self.mpc_limits().validate()
     }
@@ -224,6 +263,8 @@ pub struct TrackerOutput {
     pub targets: Vec<TargetStatus>,
     /// Rejection events of this step.
     pub events: Vec<RejectionEvent>,
+    /// Estimated horizontal wind (east, north) the plan accounts for, m/s.
+    pub wind_estimate_m_s: [f64; 2],
 }
 
 struct Known {
@@ -248,6 +289,11 @@ pub struct Tracker {
     plan: Option<DVector<f64>>,
     y_ref: DVector<f64>,
     x0: DVector<f64>,
+    discrete: crate::linear::Discrete,
+    ref_points: Vec<ReferencePoint>,
+    wind_m_s: [f64; 2],
+    /// Model state and first control of the last step, for the wind observer.
+    last: Option<(f64, DVector<f64>, DVector<f64>)>,
 }
 
 impl Tracker {
@@ -264,7 +310,7 @@ impl Tracker {
         let ny = output_count(&mount);
         let weights = settings.weights.mpc_weights(ny);
         let limits = settings.mpc_limits();
-        let mut mpc_settings = settings.mpc.clone();
+        let mut mpc_settings = settings.mpc;
         mpc_settings.horizon_steps = settings.horizon_steps;
         // The gimbaled output matrix does not depend on altitude: one MPC serves all bands.
         let n_mpc = if mount.is_gimbaled() { 1 } else { bands.len() };
@@ -289,6 +335,10 @@ impl Tracker {
             plan: None,
             y_ref: DVector::zeros(ny * k),
             x0: DVector::zeros(NX),
+            discrete,
+            ref_points: Vec::with_capacity(k),
+            wind_m_s: [0.0; 2],
+            last: None,
             settings,
         })
     }
@@ -306,6 +356,31 @@ impl Tracker {
         self.known.clear();
         self.commanded = [0.0; 2];
         self.plan = None;
+        self.wind_m_s = [0.0; 2];
+        self.last = None;
+    }
+
+    /// Wind observer: corrects ŵ from the velocity the last step's plan predicted.
+    fn observe_wind(&mut self, t_s: f64, vehicle: &PlantState) {
+        let s = &self.settings;
+        let dt = s.control_period_s;
+        let Some((t_last, x_last, u_last)) = &self.last else { return };
+        if s.wind_observer_gain == 0.0 || ((t_s - t_last) - dt).abs() > 1e-6 * dt {
+            return;
+        }
+        let pred = &self.discrete.a * x_last + &self.discrete.b * u_last;
+        let drag = [s.plant.g_m_s2 * s.plant.c_dx_s_m, s.plant.g_m_s2 * s.plant.c_dy_s_m];
+        for (i, (ix_v, c)) in [(ix::VX, drag[0]), (ix::VY, drag[1])].into_iter().enumerate() {
+            let sensitivity = 1.0 - (-c * dt).exp();
+            if sensitivity <= 1e-9 {
+                continue; // no drag: the wind cannot be seen in the velocity
+            }
+            let error = vehicle.vel_m_s[i] - (pred[ix_v] + self.wind_m_s[i]);
+            let w = self.wind_m_s[i] + s.wind_observer_gain * error / sensitivity;
+            if w.is_finite() {
+                self.wind_m_s[i] = w.clamp(-s.wind_max_m_s, s.wind_max_m_s);
+            }
+        }
     }
 
     /// The altitude bands.
@@ -316,7 +391,13 @@ impl Tracker {
 
     /// One control step at time `t_s` with the vehicle state and the measurements
     /// received since the previous step (non-finite measurements are ignored).
-    pub fn step(&mut self, t_s: f64, vehicle: &PlantState, measurements: &[Measurement]) -> TrackerOutput {
+    pub fn step(
+        &mut self,
+        t_s: f64,
+        vehicle: &PlantState,
+        measurements: &[Measurement],
+    ) -> TrackerOutput {
+        self.observe_wind(t_s, vehicle);
         let s = &self.settings;
         // 1. Measurement history; forget targets not seen for a while.
         for m in measurements {
@@ -351,11 +432,19 @@ impl Tracker {
             fov_y_rad: s.camera.fov_y_rad,
             z_ceiling_m: s.reference.z_ceiling_m,
         };
-        let predicted: Vec<(u32, &TargetPrediction)> =
-            self.known.iter().filter(|(_, k)| k.estimate_pos_m.is_some()).map(|(id, k)| (*id, &k.prediction)).collect();
+        let predicted: Vec<(u32, &TargetPrediction)> = self
+            .known
+            .iter()
+            .filter(|(_, k)| k.estimate_pos_m.is_some())
+            .map(|(id, k)| (*id, &k.prediction))
+            .collect();
         let cands: Vec<Candidate<'_>> = predicted
             .iter()
-            .map(|(id, p)| Candidate { id: *id, mean_m: &p.mean_m, spread_end_m: p.spread_m(p.mean_m.len() - 1) })
+            .map(|(id, p)| Candidate {
+                id: *id,
+                mean_m: &p.mean_m,
+                spread_end_m: p.spread_m(p.mean_m.len() - 1).unwrap_or(0.0),
+            })
             .collect();
         let mut tracked = Vec::with_capacity(cands.len());
         let mut events = Vec::new();
@@ -365,8 +454,8 @@ impl Tracker {
         // 4. Reference over the horizon.
         let kh = s.horizon_steps;
         let ny = self.ny;
-        let mut first_ref = None;
         let any_tracked = tracked.iter().any(|t| *t);
+        self.ref_points.clear();
         for k in 0..kh {
             let point = if any_tracked {
                 let pts = cands.iter().zip(&tracked).filter(|(_, t)| **t).map(|(c, _)| c.mean_m[k]);
@@ -374,17 +463,48 @@ impl Tracker {
             } else {
                 None
             };
-            let point = point.unwrap_or(ReferencePoint {
+            self.ref_points.push(point.unwrap_or(ReferencePoint {
                 // Nothing to track: hold the current position (altitude within limits).
                 center_m: [vehicle.pos_m[0], vehicle.pos_m[1]],
                 z_m: vehicle.pos_m[2].clamp(s.reference.z_min_m, s.reference.z_ceiling_m),
                 z_required_m: 0.0,
-            });
-            if k == 0 && any_tracked {
-                first_ref = Some(point);
-            }
+            }));
+        }
+        let first_ref = any_tracked.then(|| self.ref_points[0]);
+        let dt = s.control_period_s;
+        for k in 0..kh {
+            let point = &self.ref_points[k];
             let seg = &mut self.y_ref.as_mut_slice()[k * ny..(k + 1) * ny];
-            write_output_reference(&point, seg);
+            write_output_reference(point, seg);
+            if s.attitude_feedforward && kh > 1 {
+                // Steady attitude for the reference's air-relative velocity ṽ:
+                // 0 = g θ − c̃_dx ṽx, 0 = −g φ − c̃_dy ṽy.
+                let (lo, hi) = (k.saturating_sub(1), (k + 1).min(kh - 1));
+                let span = (hi - lo) as f64 * dt;
+                let p = &self.ref_points;
+                let v_air = [
+                    (p[hi].center_m[0] - p[lo].center_m[0]) / span - self.wind_m_s[0],
+                    (p[hi].center_m[1] - p[lo].center_m[1]) / span - self.wind_m_s[1],
+                ];
+                let lim = s.plant.tilt_max_rad / 2.0;
+                let theta = (s.plant.c_dx_s_m * v_air[0]).clamp(-lim, lim);
+                let phi = (-s.plant.c_dy_s_m * v_air[1]).clamp(-lim, lim);
+                seg[3] = phi;
+                seg[4] = theta;
+                if ny == 7 {
+                    // Fixed camera: fly where the tilted boresight lands on the center.
+                    seg[0] += point.z_m * theta.tan();
+                    seg[1] -= point.z_m * phi.tan() / theta.cos();
+                }
+            }
+            // Air-mass frame: x̃ = x − ŵ t_k (the footprint outputs shift alike).
+            let t_k = (k + 1) as f64 * dt;
+            for (axis, w) in self.wind_m_s.iter().enumerate() {
+                seg[axis] -= w * t_k;
+                if ny == 7 {
+                    seg[5 + axis] -= w * t_k;
+                }
+            }
         }
 
         // 5. MPC in the band of the current altitude.
@@ -395,15 +515,15 @@ impl Tracker {
         x0[ix::Z] = vehicle.pos_m[2];
         x0[ix::PHI] = vehicle.roll_rad;
         x0[ix::THETA] = vehicle.pitch_rad;
-        x0[ix::VX] = vehicle.vel_m_s[0];
-        x0[ix::VY] = vehicle.vel_m_s[1];
+        x0[ix::VX] = vehicle.vel_m_s[0] - self.wind_m_s[0];
+        x0[ix::VY] = vehicle.vel_m_s[1] - self.wind_m_s[1];
         x0[ix::VZ] = vehicle.vel_m_s[2];
         x0[ix::PHI_C] = self.commanded[0];
         x0[ix::THETA_C] = self.commanded[1];
         x0[ix::THRUST] = vehicle.thrust - 1.0;
-        let mpc = &mut self.mpcs[band.min(self.mpcs.len() - 1)];
+        let mpc_index = band.min(self.mpcs.len() - 1);
+        let mpc = &mut self.mpcs[mpc_index];
         let sol = mpc.solve(&self.x0, &self.y_ref, self.plan.as_ref());
-        let dt = s.control_period_s;
         let tilt = s.plant.tilt_max_rad;
         self.commanded[0] = (self.commanded[0] + dt * sol.u[0]).clamp(-tilt, tilt);
         self.commanded[1] = (self.commanded[1] + dt * sol.u[1]).clamp(-tilt, tilt);
@@ -414,14 +534,22 @@ impl Tracker {
         };
 
         // 6. Diagnostics.
-        let pose = CameraPose { pos_m: vehicle.pos_m, roll_rad: vehicle.roll_rad, pitch_rad: vehicle.pitch_rad };
+        let pose = CameraPose {
+            pos_m: vehicle.pos_m,
+            roll_rad: vehicle.roll_rad,
+            pitch_rad: vehicle.pitch_rad,
+        };
         let mut targets = Vec::with_capacity(self.known.len());
         let mut ci = 0;
         for (id, k) in &self.known {
             let pos = k.estimate_pos_m.unwrap_or([f64::NAN; 2]);
             let (is_tracked, end_mean_m, end_spread_m) = if k.estimate_pos_m.is_some() {
                 let p = &k.prediction;
-                let r = (tracked[ci], *p.mean_m.last().expect("K >= 1"), p.spread_m(kh - 1));
+                let r = (
+                    tracked[ci],
+                    *p.mean_m.last().expect("K >= 1"),
+                    p.spread_m(kh - 1).unwrap_or(f64::NAN),
+                );
                 ci += 1;
                 r
             } else {
@@ -431,12 +559,15 @@ impl Tracker {
                 id: *id,
                 tracked: is_tracked,
                 rejected: self.rejector.is_rejected(*id),
-                predicted_in_view: pos[0].is_finite() && s.camera.in_view(&pose, [pos[0], pos[1], 0.0]),
+                predicted_in_view: pos[0].is_finite()
+                    && s.camera.in_view(&pose, [pos[0], pos[1], 0.0]),
                 pos_m: pos,
                 end_mean_m,
                 end_spread_m,
             });
         }
+        let u_first = DVector::from_column_slice(&sol.u.as_slice()[..3]);
+        self.last = Some((t_s, self.x0.clone(), u_first));
         self.plan = Some(sol.u.clone());
         TrackerOutput {
             t_s,
@@ -449,6 +580,7 @@ impl Tracker {
             z_required_m,
             targets,
             events,
+            wind_estimate_m_s: self.wind_m_s,
         }
     }
 }

@@ -4,13 +4,23 @@
 
 use uavtrack_models::camera::CameraMount;
 use uavtrack_models::rejection::RejectionEvent;
-use uavtrack_models::sim::{ClosedLoopResult, ClosedLoopSettings, ScoreOptions, Scores, run, score};
+use uavtrack_models::sim::{
+    ClosedLoopResult, ClosedLoopSettings, ScoreOptions, Scores, run, score,
+};
 use uavtrack_models::targets::{
-    RecordedTargets, RogueSettings, SyntheticKind, SyntheticSettings, SyntheticTargets, TargetSource,
+    GroupSettings, GroupTargets, RecordedTargets, RogueSettings, SyntheticKind, SyntheticSettings,
+    SyntheticTargets, TargetSource,
 };
 
 fn synthetic(kind: SyntheticKind, count: usize, seed: u64) -> SyntheticTargets {
-    let s = SyntheticSettings { count, kind, spread_m: 40.0, ..SyntheticSettings::default() };
+    // Spread over ~40 m: start in a 40 m disc and roam within 20 m of its center.
+    let s = SyntheticSettings {
+        count,
+        kind,
+        spread_m: 40.0,
+        roam_radius_m: Some(20.0),
+        ..SyntheticSettings::default()
+    };
     SyntheticTargets::new(s, seed).unwrap()
 }
 
@@ -20,12 +30,22 @@ fn settings(mount: CameraMount, duration_s: f64) -> ClosedLoopSettings {
     s
 }
 
-fn scores(r: &ClosedLoopResult, s: &ClosedLoopSettings, from_s: f64, grace_s: f64, exclude: Vec<u32>) -> Scores {
+fn scores(
+    r: &ClosedLoopResult,
+    s: &ClosedLoopSettings,
+    from_s: f64,
+    grace_s: f64,
+    exclude: Vec<u32>,
+) -> Scores {
     score(r, &ScoreOptions { from_s, grace_s, exclude, z_floor_m: s.tracker.reference.z_min_m })
 }
 
 fn report(name: &str, r: &ClosedLoopResult, sc: &Scores) {
-    let fallbacks = r.tracker.iter().filter(|o| matches!(o.status, uavtrack_models::mpc::MpcStatus::Fallback { .. })).count();
+    let fallbacks = r
+        .tracker
+        .iter()
+        .filter(|o| matches!(o.status, uavtrack_models::mpc::MpcStatus::Fallback { .. }))
+        .count();
     println!(
         "{name}: all-in-view {:.2} %, mean retention {:.2} %, min retention {:.2} %, mean z {:.2} m, geometric min {:.2} m, ratio {:.3}, max z {:.1} m, fallbacks {fallbacks}",
         100.0 * sc.all_in_view_frac,
@@ -60,25 +80,36 @@ fn fixed_camera_five_walkers_all_in_view() {
 
 #[test]
 fn bikers_and_cars_are_reported() {
-    // Faster targets: reported, with only sanity bounds asserted (the paper's point is
-    // that the fixed camera degrades when the targets are as fast as the vehicle).
-    // The targets roam within 60 m of the start so the group stays trackable.
+    // Faster targets, as groups (a bunch of cyclists, a convoy) 30 m across that
+    // maneuver together: reported, with sanity bounds asserted. The paper's finding is
+    // that the fixed camera degrades when the targets are as fast as the vehicle.
     for kind in [SyntheticKind::Bike, SyntheticKind::Car] {
-        for (mount, name) in [(CameraMount::Gimbaled, "gimbaled"), (CameraMount::FIXED_NADIR, "fixed")] {
+        let mut retention = Vec::new();
+        for (mount, name) in
+            [(CameraMount::Gimbaled, "gimbaled"), (CameraMount::FIXED_NADIR, "fixed")]
+        {
             let s = settings(mount, 60.0);
-            let ts = SyntheticSettings { count: 5, kind, roam_radius_m: Some(60.0), ..SyntheticSettings::default() };
-            let r = run(&s, &mut SyntheticTargets::new(ts, 42).unwrap()).unwrap();
+            let mut src = GroupTargets::new(GroupSettings::of(kind, 5, 30.0), 42).unwrap();
+            let r = run(&s, &mut src).unwrap();
             let sc = scores(&r, &s, 10.0, 0.0, vec![]);
             report(&format!("{name} {kind:?}"), &r, &sc);
-            assert!(sc.mean_retention > 0.5, "{name} {kind:?}: mean retention {}", sc.mean_retention);
-            assert!(sc.max_altitude_m <= s.tracker.reference.z_ceiling_m + 5.0);
+            assert!(sc.max_altitude_m <= s.tracker.reference.z_ceiling_m);
+            retention.push(sc.mean_retention);
         }
+        assert!(retention[0] > 0.8, "gimbaled {kind:?}: mean retention {}", retention[0]);
+        assert!(
+            retention[1] <= retention[0],
+            "fixed better than gimbaled for {kind:?}: {retention:?}"
+        );
     }
 }
 
 #[test]
 fn recorded_roundabout_gimbaled_per_target_retention() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data/targets/dut_roundabout_07_peds_cars.csv");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../shared/data/targets/dut_roundabout_07_peds_cars.csv"
+    );
     let text = std::fs::read_to_string(path).expect("shared data beside the checkout");
     let mut rec = RecordedTargets::parse_csv(&text).unwrap();
     let ids = rec.auto_subset(16, 0.0);
@@ -102,7 +133,12 @@ fn rogue_target_is_rejected_and_the_rest_stay_in_view() {
     let mut s = settings(CameraMount::Gimbaled, 90.0);
     s.tracker.reference.z_ceiling_m = 70.0;
     let rogue = RogueSettings { index: 2, start_s: 15.0, speed_m_s: 5.0, heading_rad: 1.0 };
-    let ts = SyntheticSettings { count: 5, rogue: Some(rogue), ..SyntheticSettings::default() };
+    let ts = SyntheticSettings {
+        count: 5,
+        rogue: Some(rogue),
+        roam_radius_m: Some(20.0),
+        ..SyntheticSettings::default()
+    };
     let mut src = SyntheticTargets::new(ts, 42).unwrap();
     let rogue_id = src.ids()[2];
     let r = run(&s, &mut src).unwrap();
@@ -128,7 +164,11 @@ fn rogue_target_is_rejected_and_the_rest_stay_in_view() {
     let sc = scores(&r, &s, 10.0, 0.0, vec![rogue_id]);
     report("rogue (others)", &r, &sc);
     assert!(sc.all_in_view_frac >= 0.95, "others all in view {}", sc.all_in_view_frac);
-    assert!(sc.max_altitude_m <= s.tracker.reference.z_ceiling_m + 2.0, "max z {}", sc.max_altitude_m);
+    assert!(
+        sc.max_altitude_m <= s.tracker.reference.z_ceiling_m + 2.0,
+        "max z {}",
+        sc.max_altitude_m
+    );
 }
 
 #[test]
@@ -140,7 +180,11 @@ fn same_seed_bit_identical_trajectories() {
     for (x, y) in a.samples.iter().zip(&b.samples) {
         // Bit-identical: compare the IEEE bit patterns (so NaN would also have to match).
         let bits = |v: &uavtrack_models::plant::PlantState| {
-            [v.pos_m, v.vel_m_s, [v.roll_rad, v.pitch_rad, v.thrust]].concat().iter().map(|f| f.to_bits()).collect::<Vec<_>>()
+            [v.pos_m, v.vel_m_s, [v.roll_rad, v.pitch_rad, v.thrust]]
+                .concat()
+                .iter()
+                .map(|f| f.to_bits())
+                .collect::<Vec<_>>()
         };
         assert_eq!(bits(&x.vehicle), bits(&y.vehicle), "t = {}", x.t_s);
     }

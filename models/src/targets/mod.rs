@@ -8,6 +8,8 @@
 //! - [`SyntheticTargets`]: the constant-acceleration target model of tracking.md §3
 //!   flown piecewise with random maneuvers, seeded, integrated at a fixed internal step
 //!   so the truth depends only on the seed and the query time;
+//! - [`GroupTargets`]: a group (convoy, bunch of cyclists) whose members keep slots in
+//!   a formation that maneuvers like one synthetic target;
 //! - [`RecordedTargets`]: replay of a recorded `t_s,target_id,x_m,y_m,kind` CSV text
 //!   (the caller reads the file; this crate does no I/O), linearly interpolated.
 //!
@@ -18,10 +20,12 @@
 //! Positions are on the ground plane z = 0 in I (x east, y north), m; headings ψ are
 //! measured from north (y) toward east (x), so the velocity is v (sin ψ, cos ψ).
 
+mod group;
 mod measurement;
 mod recorded;
 mod synthetic;
 
+pub use group::{GroupSettings, GroupTargets};
 pub use measurement::{Measurement, MeasurementModel, MeasurementSettings};
 pub use recorded::{RecordedTargets, TargetsError};
 pub use synthetic::{
