@@ -584,3 +584,105 @@ impl Tracker {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mpc::FallbackReason;
+
+    fn meas(id: u32, t_s: f64, x: f64, y: f64) -> Measurement {
+        Measurement { id, t_s, pos_m: [x, y] }
+    }
+
+    #[test]
+    fn validate_names_the_field() {
+        let bad = |s: TrackerSettings| Tracker::new(s).err().map(|e| e.to_string()).unwrap();
+        let d = TrackerSettings::default();
+        assert!(bad(TrackerSettings { n_particles: 0, ..d.clone() }).contains("`n_particles`"));
+        let mut s = d.clone();
+        s.plant.thrust_min = 1.5;
+        assert!(bad(s).contains("`thrust_min`"));
+        let mut s = d.clone();
+        s.reference.z_ceiling_m = 5.0;
+        assert!(bad(s).contains("z_ceiling_m"));
+        assert!(
+            bad(TrackerSettings { wind_observer_gain: 2.0, ..d }).contains("wind_observer_gain")
+        );
+    }
+
+    #[test]
+    fn without_targets_it_holds_position() {
+        let mut tr = Tracker::new(TrackerSettings::default()).unwrap();
+        let v = PlantState::hover_at([3.0, -4.0, 30.0]);
+        for k in 0..10 {
+            let out = tr.step(0.2 * f64::from(k), &v, &[]);
+            assert!(out.reference.is_none());
+            assert!(out.targets.is_empty());
+            assert_eq!(out.status, MpcStatus::Unconstrained);
+            // Hover is the exact optimum of the hold reference (tolerance 1e-9).
+            assert!(out.command.roll_rad.abs() < 1e-9 && out.command.pitch_rad.abs() < 1e-9);
+            assert!((out.command.thrust - 1.0).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn non_finite_measurements_are_ignored() {
+        let mut tr = Tracker::new(TrackerSettings::default()).unwrap();
+        let v = PlantState::hover_at([0.0, 0.0, 20.0]);
+        for k in 0..20 {
+            let t = 0.2 * f64::from(k);
+            let m = [
+                meas(1, t, 1.0 + 0.3 * t, 2.0),
+                meas(2, t, f64::NAN, 0.0),
+                meas(3, f64::INFINITY, 0.0, 0.0),
+            ];
+            let out = tr.step(t, &v, &m);
+            assert!(out.targets.iter().all(|s| s.id == 1), "{:?}", out.targets);
+            assert!(out.command.roll_rad.is_finite() && out.command.thrust.is_finite());
+        }
+    }
+
+    #[test]
+    fn a_solver_failure_is_reported_and_flying_goes_on() {
+        // Active set disabled and Clarabel limited to one iteration: a far reference
+        // needs constraints, so the solve fails; the tracker reports a fallback and
+        // sends a finite, saturated command.
+        let mut s = TrackerSettings::default();
+        s.mpc.active_set_enable = false;
+        s.mpc.clarabel_max_iter = 1;
+        let mut tr = Tracker::new(s).unwrap();
+        let v = PlantState::hover_at([0.0, 0.0, 20.0]);
+        let mut fallbacks = 0;
+        for k in 0..15 {
+            let t = 0.2 * f64::from(k);
+            let out = tr.step(t, &v, &[meas(1, t, 200.0, 150.0), meas(2, t, 260.0, 150.0)]);
+            if let MpcStatus::Fallback { reason } = out.status {
+                assert_eq!(reason, FallbackReason::IterationLimit);
+                fallbacks += 1;
+            }
+            let c = out.command;
+            assert!(c.roll_rad.abs() <= 0.5236 && c.pitch_rad.abs() <= 0.5236);
+            assert!((0.3..=2.0).contains(&c.thrust));
+        }
+        assert!(fallbacks > 0);
+    }
+
+    #[test]
+    fn reset_reproduces_the_run() {
+        let mut tr = Tracker::new(TrackerSettings::default()).unwrap();
+        let v = PlantState::hover_at([0.0, 0.0, 25.0]);
+        let run = |tr: &mut Tracker| {
+            (0..30)
+                .map(|k| {
+                    let t = 0.2 * f64::from(k);
+                    tr.step(t, &v, &[meas(1, t, 0.5 * t, 0.0), meas(2, t, 10.0, 0.8 * t)])
+                })
+                .collect::<Vec<_>>()
+        };
+        let a = run(&mut tr);
+        tr.reset();
+        let b = run(&mut tr);
+        assert_eq!(a, b);
+        assert!(a.last().unwrap().targets.iter().all(|t| t.tracked));
+    }
+}

@@ -5,7 +5,7 @@
 use uavtrack_models::camera::CameraMount;
 use uavtrack_models::rejection::RejectionEvent;
 use uavtrack_models::sim::{
-    ClosedLoopResult, ClosedLoopSettings, ScoreOptions, Scores, run, score,
+    ClosedLoopResult, ClosedLoopSettings, ScoreOptions, Scores, WindSettings, run, score,
 };
 use uavtrack_models::targets::{
     GroupSettings, GroupTargets, RecordedTargets, RogueSettings, SyntheticKind, SyntheticSettings,
@@ -194,4 +194,29 @@ fn same_seed_bit_identical_trajectories() {
     s2.tracker.seed += 1;
     let c = run(&s2, &mut synthetic(SyntheticKind::Mixed, 4, 3)).unwrap();
     assert_ne!(a.samples.last().unwrap().vehicle, c.samples.last().unwrap().vehicle);
+}
+
+#[test]
+fn wind_observer_finds_a_steady_wind_and_removes_the_offset() {
+    // Constant wind, no gusts, one static target: the estimate converges to the true
+    // wind (5 % tolerance: the linear model's drag at hover thrust) and the vehicle
+    // holds over the target (≤ 0.3 m); with the observer off it is blown off station.
+    let csv = "t_s,target_id,x_m,y_m,kind\n0,1,5,5,walk\n100,1,5,5,walk\n";
+    let mut errors = Vec::new();
+    for gain in [0.3, 0.0] {
+        let mut s = settings(CameraMount::Gimbaled, 60.0);
+        s.wind = WindSettings { mean_m_s: [4.0, -3.0, 0.0], gust_sigma_m_s: 0.0, gust_tau_s: 1.0 };
+        s.tracker.wind_observer_gain = gain;
+        let r = run(&s, &mut RecordedTargets::parse_csv(csv).unwrap()).unwrap();
+        let last = r.tracker.last().unwrap();
+        if gain > 0.0 {
+            let w = last.wind_estimate_m_s;
+            assert!((w[0] - 4.0).abs() < 0.2 && (w[1] + 3.0).abs() < 0.15, "estimate {w:?}");
+        }
+        let p = r.samples.last().unwrap().vehicle.pos_m;
+        errors.push((p[0] - 5.0).hypot(p[1] - 5.0));
+    }
+    println!("station-keeping error with / without the wind observer: {errors:?} m");
+    assert!(errors[0] < 0.3, "{errors:?}");
+    assert!(errors[1] > 1.0, "{errors:?}");
 }
