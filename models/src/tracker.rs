@@ -661,7 +661,8 @@ mod tests {
                 fallbacks += 1;
             }
             let c = out.command;
-            assert!(c.roll_rad.abs() <= 0.5236 && c.pitch_rad.abs() <= 0.5236);
+            let tilt = std::f64::consts::FRAC_PI_6 + 1e-12;
+            assert!(c.roll_rad.abs() <= tilt && c.pitch_rad.abs() <= tilt);
             assert!((0.3..=2.0).contains(&c.thrust));
         }
         assert!(fallbacks > 0);
