@@ -267,6 +267,7 @@ pub struct TrackerOutput {
     pub wind_estimate_m_s: [f64; 2],
 }
 
+#[derive(Debug, Clone)]
 struct Known {
     history: TargetHistory,
     last_seen_s: f64,
@@ -276,6 +277,8 @@ struct Known {
 }
 
 /// The controller. Owns its settings and all state; deterministic for a given seed.
+/// `Clone` copies the complete state (an FMU's get/set state relies on it).
+#[derive(Debug, Clone)]
 pub struct Tracker {
     settings: TrackerSettings,
     bands: AltitudeBands,
@@ -685,5 +688,21 @@ mod tests {
         let b = run(&mut tr);
         assert_eq!(a, b);
         assert!(a.last().unwrap().targets.iter().all(|t| t.tracked));
+    }
+
+    #[test]
+    fn a_clone_continues_bit_identically() {
+        let mut tr = Tracker::new(TrackerSettings::default()).unwrap();
+        let v = PlantState::hover_at([0.0, 0.0, 25.0]);
+        let ms = |t: f64| [meas(1, t, 0.5 * t, 0.0), meas(2, t, 10.0, 0.8 * t)];
+        for k in 0..12 {
+            let t = 0.2 * f64::from(k);
+            tr.step(t, &v, &ms(t));
+        }
+        let mut copy = tr.clone();
+        for k in 12..30 {
+            let t = 0.2 * f64::from(k);
+            assert_eq!(tr.step(t, &v, &ms(t)), copy.step(t, &v, &ms(t)));
+        }
     }
 }
