@@ -10,7 +10,8 @@ use uavtrack_fmu_export::{FmuModel, model_description_fmi2, model_description_fm
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
-    let target = std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from);
+    let target =
+        std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from);
     let lib = target.join("debug/libuavtrack_fmu_demo.so");
     uavtrack_fmu_export::validate_table::<Demo>()?;
     let id = Demo::INFO.model_identifier;

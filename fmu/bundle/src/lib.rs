@@ -129,7 +129,8 @@ mod tests {
         let out = dir.join("x.fmu");
         bundle_fmu(Layout::Fmi2, "x", &lib, "<x/>", &[("a/b.csv", b"1,2")], &[], &out).unwrap();
         let mut z = zip::ZipArchive::new(std::fs::File::open(&out).unwrap()).unwrap();
-        let names: Vec<String> = (0..z.len()).map(|i| z.by_index(i).unwrap().name().to_owned()).collect();
+        let names: Vec<String> =
+            (0..z.len()).map(|i| z.by_index(i).unwrap().name().to_owned()).collect();
         assert_eq!(names, ["modelDescription.xml", "binaries/linux64/x.so", "resources/a/b.csv"]);
         assert!(matches!(
             bundle_fmu(Layout::Fmi3, "x", &lib, "", &[("../e", b"")], &[], &out),

@@ -258,11 +258,8 @@ impl FmuModel for Demo {
     }
 
     fn exit_initialization(&mut self, log: &mut Logger) -> Result<(), String> {
-        if !(self.y_min < self.y_max) {
-            return Err(format!(
-                "y_min = {} must be below y_max = {}",
-                self.y_min, self.y_max
-            ));
+        if self.y_min >= self.y_max {
+            return Err(format!("y_min = {} must be below y_max = {}", self.y_min, self.y_max));
         }
         log.info(&format!("demo \"{}\" initialized: tau = {} s", self.label, self.tau_s));
         Ok(())
@@ -305,9 +302,11 @@ impl FmuModel for Demo {
         if bytes.len() < SERIAL_LEN {
             return Err(format!("{} bytes, expected at least {SERIAL_LEN}", bytes.len()));
         }
-        let f = |i: usize| f64::from_le_bytes(bytes[8 * i..8 * i + 8].try_into().unwrap_or_default());
+        let f =
+            |i: usize| f64::from_le_bytes(bytes[8 * i..8 * i + 8].try_into().unwrap_or_default());
         let i32_at = |o: usize| i32::from_le_bytes(bytes[o..o + 4].try_into().unwrap_or_default());
-        let len = u32::from_le_bytes(bytes[SERIAL_LEN - 4..SERIAL_LEN].try_into().unwrap_or_default());
+        let len =
+            u32::from_le_bytes(bytes[SERIAL_LEN - 4..SERIAL_LEN].try_into().unwrap_or_default());
         let label = bytes
             .get(SERIAL_LEN..)
             .filter(|rest| rest.len() == len as usize)

@@ -48,7 +48,9 @@ fn write_units(o: &mut String, units: &[&UnitDef]) {
     o.push_str("  <UnitDefinitions>\n");
     for u in units {
         let mut base = String::new();
-        for (name, e) in [("kg", u.kg), ("m", u.m), ("s", u.s), ("A", u.a), ("K", u.k), ("rad", u.rad)] {
+        for (name, e) in
+            [("kg", u.kg), ("m", u.m), ("s", u.s), ("A", u.a), ("K", u.k), ("rad", u.rad)]
+        {
             if e != 0 {
                 let _ = write!(base, " {name}=\"{e}\"");
             }
@@ -56,7 +58,11 @@ fn write_units(o: &mut String, units: &[&UnitDef]) {
         if u.factor != 1.0 {
             let _ = write!(base, " factor=\"{}\"", num(u.factor));
         }
-        let _ = writeln!(o, "    <Unit name=\"{}\">\n      <BaseUnit{base}/>\n    </Unit>", xml_escape(u.name));
+        let _ = writeln!(
+            o,
+            "    <Unit name=\"{}\">\n      <BaseUnit{base}/>\n    </Unit>",
+            xml_escape(u.name)
+        );
     }
     o.push_str("  </UnitDefinitions>\n");
 }
@@ -104,7 +110,12 @@ fn common_attrs(v: &Variable) -> String {
     if !v.description.is_empty() {
         let _ = write!(a, " description=\"{}\"", xml_escape(v.description));
     }
-    let _ = write!(a, " causality=\"{}\" variability=\"{}\"", v.causality.as_str(), v.variability.as_str());
+    let _ = write!(
+        a,
+        " causality=\"{}\" variability=\"{}\"",
+        v.causality.as_str(),
+        v.variability.as_str()
+    );
     a.push_str(&initial_attr(v));
     a
 }
@@ -141,7 +152,8 @@ fn type_attrs(v: &Variable, with_string_start: bool) -> String {
 /// Variables that are initial unknowns: outputs and derivatives/states with initial
 /// approx or calculated, and calculated parameters (FMI 3.0 §2.4.8, FMI 2.0 §2.2.8).
 fn is_initial_unknown(vars: &[Variable], v: &Variable) -> bool {
-    let approx_or_calc = matches!(v.effective_initial(), Some(Initial::Approx | Initial::Calculated));
+    let approx_or_calc =
+        matches!(v.effective_initial(), Some(Initial::Approx | Initial::Calculated));
     let is_derivative = v.derivative_of.is_some();
     let is_state = vars.iter().any(|d| d.derivative_of == Some(v.vr));
     (v.causality == Causality::Output && approx_or_calc)

@@ -18,10 +18,10 @@ macro_rules! export_fmu {
     ($m:ty) => {
         const _: () = {
             type M = $m;
+            use ::std::ffi::c_char;
             use $crate::__sys::fmi2 as f2;
             use $crate::__sys::fmi3 as f3;
             use $crate::{ffi2 as i2, ffi3 as i3};
-            use ::std::ffi::c_char;
             type Vr3 = *const f3::fmi3ValueReference;
             type Vr2 = *const f2::fmi2ValueReference;
 
@@ -31,29 +31,58 @@ macro_rules! export_fmu {
                 i3::get_version()
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetDebugLogging(i: f3::fmi3Instance, on: bool, n: usize, c: *const f3::fmi3String) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3SetDebugLogging(
+                i: f3::fmi3Instance,
+                on: bool,
+                n: usize,
+                c: *const f3::fmi3String,
+            ) -> f3::fmi3Status {
                 unsafe { i3::set_debug_logging::<M>(i, on, n, c) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3InstantiateModelExchange(
-                name: f3::fmi3String, token: f3::fmi3String, res: f3::fmi3String, vis: bool, log: bool,
-                env: f3::fmi3InstanceEnvironment, cb: f3::fmi3LogMessageCallback,
+                name: f3::fmi3String,
+                token: f3::fmi3String,
+                res: f3::fmi3String,
+                vis: bool,
+                log: bool,
+                env: f3::fmi3InstanceEnvironment,
+                cb: f3::fmi3LogMessageCallback,
             ) -> f3::fmi3Instance {
                 unsafe { i3::instantiate_me::<M>(name, token, res, vis, log, env, cb) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
-                name: f3::fmi3String, token: f3::fmi3String, res: f3::fmi3String, vis: bool, log: bool,
-                ev: bool, early: bool, req: Vr3, nreq: usize, env: f3::fmi3InstanceEnvironment,
-                cb: f3::fmi3LogMessageCallback, iu: f3::fmi3IntermediateUpdateCallback,
+                name: f3::fmi3String,
+                token: f3::fmi3String,
+                res: f3::fmi3String,
+                vis: bool,
+                log: bool,
+                ev: bool,
+                early: bool,
+                req: Vr3,
+                nreq: usize,
+                env: f3::fmi3InstanceEnvironment,
+                cb: f3::fmi3LogMessageCallback,
+                iu: f3::fmi3IntermediateUpdateCallback,
             ) -> f3::fmi3Instance {
-                unsafe { i3::instantiate_cs::<M>(name, token, res, vis, log, ev, early, req, nreq, env, cb, iu) }
+                unsafe {
+                    i3::instantiate_cs::<M>(
+                        name, token, res, vis, log, ev, early, req, nreq, env, cb, iu,
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
-                name: f3::fmi3String, token: f3::fmi3String, res: f3::fmi3String, vis: bool, log: bool,
-                env: f3::fmi3InstanceEnvironment, cb: f3::fmi3LogMessageCallback,
-                _cu: f3::fmi3ClockUpdateCallback, _lp: f3::fmi3LockPreemptionCallback,
+                name: f3::fmi3String,
+                token: f3::fmi3String,
+                res: f3::fmi3String,
+                vis: bool,
+                log: bool,
+                env: f3::fmi3InstanceEnvironment,
+                cb: f3::fmi3LogMessageCallback,
+                _cu: f3::fmi3ClockUpdateCallback,
+                _lp: f3::fmi3LockPreemptionCallback,
                 _up: f3::fmi3UnlockPreemptionCallback,
             ) -> f3::fmi3Instance {
                 unsafe { i3::instantiate_se::<M>(name, token, res, vis, log, env, cb) }
@@ -63,11 +92,20 @@ macro_rules! export_fmu {
                 unsafe { i3::free_instance::<M>(i) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3EnterInitializationMode(i: f3::fmi3Instance, td: bool, tol: f64, t0: f64, sd: bool, t1: f64) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3EnterInitializationMode(
+                i: f3::fmi3Instance,
+                td: bool,
+                tol: f64,
+                t0: f64,
+                sd: bool,
+                t1: f64,
+            ) -> f3::fmi3Status {
                 unsafe { i3::enter_initialization_mode::<M>(i, td, tol, t0, sd, t1) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3ExitInitializationMode(i: f3::fmi3Instance) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3ExitInitializationMode(
+                i: f3::fmi3Instance,
+            ) -> f3::fmi3Status {
                 unsafe { i3::exit_initialization_mode::<M>(i) }
             }
             #[unsafe(no_mangle)]
@@ -83,35 +121,83 @@ macro_rules! export_fmu {
                 unsafe { i3::reset::<M>(i) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetFloat64(i: f3::fmi3Instance, v: Vr3, n: usize, x: *mut f64, nx: usize) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3GetFloat64(
+                i: f3::fmi3Instance,
+                v: Vr3,
+                n: usize,
+                x: *mut f64,
+                nx: usize,
+            ) -> f3::fmi3Status {
                 unsafe { i3::get_float64::<M>(i, v, n, x, nx) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetFloat64(i: f3::fmi3Instance, v: Vr3, n: usize, x: *const f64, nx: usize) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3SetFloat64(
+                i: f3::fmi3Instance,
+                v: Vr3,
+                n: usize,
+                x: *const f64,
+                nx: usize,
+            ) -> f3::fmi3Status {
                 unsafe { i3::set_float64::<M>(i, v, n, x, nx) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetInt32(i: f3::fmi3Instance, v: Vr3, n: usize, x: *mut i32, nx: usize) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3GetInt32(
+                i: f3::fmi3Instance,
+                v: Vr3,
+                n: usize,
+                x: *mut i32,
+                nx: usize,
+            ) -> f3::fmi3Status {
                 unsafe { i3::get_int32::<M>(i, v, n, x, nx) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetInt32(i: f3::fmi3Instance, v: Vr3, n: usize, x: *const i32, nx: usize) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3SetInt32(
+                i: f3::fmi3Instance,
+                v: Vr3,
+                n: usize,
+                x: *const i32,
+                nx: usize,
+            ) -> f3::fmi3Status {
                 unsafe { i3::set_int32::<M>(i, v, n, x, nx) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetBoolean(i: f3::fmi3Instance, v: Vr3, n: usize, x: *mut bool, nx: usize) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3GetBoolean(
+                i: f3::fmi3Instance,
+                v: Vr3,
+                n: usize,
+                x: *mut bool,
+                nx: usize,
+            ) -> f3::fmi3Status {
                 unsafe { i3::get_boolean::<M>(i, v, n, x, nx) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetBoolean(i: f3::fmi3Instance, v: Vr3, n: usize, x: *const bool, nx: usize) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3SetBoolean(
+                i: f3::fmi3Instance,
+                v: Vr3,
+                n: usize,
+                x: *const bool,
+                nx: usize,
+            ) -> f3::fmi3Status {
                 unsafe { i3::set_boolean::<M>(i, v, n, x, nx) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetString(i: f3::fmi3Instance, v: Vr3, n: usize, x: *mut f3::fmi3String, nx: usize) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3GetString(
+                i: f3::fmi3Instance,
+                v: Vr3,
+                n: usize,
+                x: *mut f3::fmi3String,
+                nx: usize,
+            ) -> f3::fmi3Status {
                 unsafe { i3::get_string::<M>(i, v, n, x, nx) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetString(i: f3::fmi3Instance, v: Vr3, n: usize, x: *const f3::fmi3String, nx: usize) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3SetString(
+                i: f3::fmi3Instance,
+                v: Vr3,
+                n: usize,
+                x: *const f3::fmi3String,
+                nx: usize,
+            ) -> f3::fmi3Status {
                 unsafe { i3::set_string::<M>(i, v, n, x, nx) }
             }
             $crate::__fmu_no_type3! { M;
@@ -125,126 +211,261 @@ macro_rules! export_fmu {
                 fmi3GetUInt64, fmi3SetUInt64, u64, "UInt64";
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetBinary(i: f3::fmi3Instance, v: Vr3, n: usize, _s: *mut usize, _x: *mut f3::fmi3Binary, _nx: usize) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3GetBinary(
+                i: f3::fmi3Instance,
+                v: Vr3,
+                n: usize,
+                _s: *mut usize,
+                _x: *mut f3::fmi3Binary,
+                _nx: usize,
+            ) -> f3::fmi3Status {
                 unsafe { i3::no_type::<M>(i, "fmi3GetBinary", "Binary", v, n) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetBinary(i: f3::fmi3Instance, v: Vr3, n: usize, _s: *const usize, _x: *const f3::fmi3Binary, _nx: usize) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3SetBinary(
+                i: f3::fmi3Instance,
+                v: Vr3,
+                n: usize,
+                _s: *const usize,
+                _x: *const f3::fmi3Binary,
+                _nx: usize,
+            ) -> f3::fmi3Status {
                 unsafe { i3::no_type::<M>(i, "fmi3SetBinary", "Binary", v, n) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetClock(i: f3::fmi3Instance, v: Vr3, n: usize, _x: *mut bool) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3GetClock(
+                i: f3::fmi3Instance,
+                v: Vr3,
+                n: usize,
+                _x: *mut bool,
+            ) -> f3::fmi3Status {
                 unsafe { i3::no_type::<M>(i, "fmi3GetClock", "Clock", v, n) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetClock(i: f3::fmi3Instance, v: Vr3, n: usize, _x: *const bool) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3SetClock(
+                i: f3::fmi3Instance,
+                v: Vr3,
+                n: usize,
+                _x: *const bool,
+            ) -> f3::fmi3Status {
                 unsafe { i3::no_type::<M>(i, "fmi3SetClock", "Clock", v, n) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(i: f3::fmi3Instance, _v: u32, _n: *mut usize) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
+                i: f3::fmi3Instance,
+                _v: u32,
+                _n: *mut usize,
+            ) -> f3::fmi3Status {
                 unsafe { i3::unsupported::<M>(i, "fmi3GetNumberOfVariableDependencies") }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3GetVariableDependencies(
-                i: f3::fmi3Instance, _d: u32, _e: *mut usize, _ind: *mut u32, _ei: *mut usize,
-                _k: *mut f3::fmi3DependencyKind, _n: usize,
+                i: f3::fmi3Instance,
+                _d: u32,
+                _e: *mut usize,
+                _ind: *mut u32,
+                _ei: *mut usize,
+                _k: *mut f3::fmi3DependencyKind,
+                _n: usize,
             ) -> f3::fmi3Status {
                 unsafe { i3::unsupported::<M>(i, "fmi3GetVariableDependencies") }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetFMUState(i: f3::fmi3Instance, s: *mut f3::fmi3FMUState) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3GetFMUState(
+                i: f3::fmi3Instance,
+                s: *mut f3::fmi3FMUState,
+            ) -> f3::fmi3Status {
                 unsafe { i3::get_fmu_state::<M>(i, s) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetFMUState(i: f3::fmi3Instance, s: f3::fmi3FMUState) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3SetFMUState(
+                i: f3::fmi3Instance,
+                s: f3::fmi3FMUState,
+            ) -> f3::fmi3Status {
                 unsafe { i3::set_fmu_state::<M>(i, s) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3FreeFMUState(i: f3::fmi3Instance, s: *mut f3::fmi3FMUState) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3FreeFMUState(
+                i: f3::fmi3Instance,
+                s: *mut f3::fmi3FMUState,
+            ) -> f3::fmi3Status {
                 unsafe { i3::free_fmu_state::<M>(i, s) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SerializedFMUStateSize(i: f3::fmi3Instance, s: f3::fmi3FMUState, n: *mut usize) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
+                i: f3::fmi3Instance,
+                s: f3::fmi3FMUState,
+                n: *mut usize,
+            ) -> f3::fmi3Status {
                 unsafe { i3::serialized_fmu_state_size::<M>(i, s, n) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SerializeFMUState(i: f3::fmi3Instance, s: f3::fmi3FMUState, b: *mut u8, n: usize) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3SerializeFMUState(
+                i: f3::fmi3Instance,
+                s: f3::fmi3FMUState,
+                b: *mut u8,
+                n: usize,
+            ) -> f3::fmi3Status {
                 unsafe { i3::serialize_fmu_state::<M>(i, s, b, n) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3DeserializeFMUState(i: f3::fmi3Instance, b: *const u8, n: usize, s: *mut f3::fmi3FMUState) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3DeserializeFMUState(
+                i: f3::fmi3Instance,
+                b: *const u8,
+                n: usize,
+                s: *mut f3::fmi3FMUState,
+            ) -> f3::fmi3Status {
                 unsafe { i3::deserialize_fmu_state::<M>(i, b, n, s) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
-                i: f3::fmi3Instance, _u: Vr3, _nu: usize, _k: Vr3, _nk: usize, _s: *const f64, _ns: usize,
-                _o: *mut f64, _no: usize,
+                i: f3::fmi3Instance,
+                _u: Vr3,
+                _nu: usize,
+                _k: Vr3,
+                _nk: usize,
+                _s: *const f64,
+                _ns: usize,
+                _o: *mut f64,
+                _no: usize,
             ) -> f3::fmi3Status {
                 unsafe { i3::unsupported::<M>(i, "fmi3GetDirectionalDerivative") }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3GetAdjointDerivative(
-                i: f3::fmi3Instance, _u: Vr3, _nu: usize, _k: Vr3, _nk: usize, _s: *const f64, _ns: usize,
-                _o: *mut f64, _no: usize,
+                i: f3::fmi3Instance,
+                _u: Vr3,
+                _nu: usize,
+                _k: Vr3,
+                _nk: usize,
+                _s: *const f64,
+                _ns: usize,
+                _o: *mut f64,
+                _no: usize,
             ) -> f3::fmi3Status {
                 unsafe { i3::unsupported::<M>(i, "fmi3GetAdjointDerivative") }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3EnterConfigurationMode(i: f3::fmi3Instance) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3EnterConfigurationMode(
+                i: f3::fmi3Instance,
+            ) -> f3::fmi3Status {
                 unsafe { i3::unsupported::<M>(i, "fmi3EnterConfigurationMode") }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3ExitConfigurationMode(i: f3::fmi3Instance) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3ExitConfigurationMode(
+                i: f3::fmi3Instance,
+            ) -> f3::fmi3Status {
                 unsafe { i3::unsupported::<M>(i, "fmi3ExitConfigurationMode") }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetIntervalDecimal(i: f3::fmi3Instance, _v: Vr3, _n: usize, _x: *mut f64, _q: *mut f3::fmi3IntervalQualifier) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3GetIntervalDecimal(
+                i: f3::fmi3Instance,
+                _v: Vr3,
+                _n: usize,
+                _x: *mut f64,
+                _q: *mut f3::fmi3IntervalQualifier,
+            ) -> f3::fmi3Status {
                 unsafe { i3::unsupported::<M>(i, "fmi3GetIntervalDecimal") }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetIntervalFraction(i: f3::fmi3Instance, _v: Vr3, _n: usize, _c: *mut u64, _r: *mut u64, _q: *mut f3::fmi3IntervalQualifier) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3GetIntervalFraction(
+                i: f3::fmi3Instance,
+                _v: Vr3,
+                _n: usize,
+                _c: *mut u64,
+                _r: *mut u64,
+                _q: *mut f3::fmi3IntervalQualifier,
+            ) -> f3::fmi3Status {
                 unsafe { i3::unsupported::<M>(i, "fmi3GetIntervalFraction") }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetShiftDecimal(i: f3::fmi3Instance, _v: Vr3, _n: usize, _x: *mut f64) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3GetShiftDecimal(
+                i: f3::fmi3Instance,
+                _v: Vr3,
+                _n: usize,
+                _x: *mut f64,
+            ) -> f3::fmi3Status {
                 unsafe { i3::unsupported::<M>(i, "fmi3GetShiftDecimal") }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetShiftFraction(i: f3::fmi3Instance, _v: Vr3, _n: usize, _c: *mut u64, _r: *mut u64) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3GetShiftFraction(
+                i: f3::fmi3Instance,
+                _v: Vr3,
+                _n: usize,
+                _c: *mut u64,
+                _r: *mut u64,
+            ) -> f3::fmi3Status {
                 unsafe { i3::unsupported::<M>(i, "fmi3GetShiftFraction") }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetIntervalDecimal(i: f3::fmi3Instance, _v: Vr3, _n: usize, _x: *const f64) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3SetIntervalDecimal(
+                i: f3::fmi3Instance,
+                _v: Vr3,
+                _n: usize,
+                _x: *const f64,
+            ) -> f3::fmi3Status {
                 unsafe { i3::unsupported::<M>(i, "fmi3SetIntervalDecimal") }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetIntervalFraction(i: f3::fmi3Instance, _v: Vr3, _n: usize, _c: *const u64, _r: *const u64) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3SetIntervalFraction(
+                i: f3::fmi3Instance,
+                _v: Vr3,
+                _n: usize,
+                _c: *const u64,
+                _r: *const u64,
+            ) -> f3::fmi3Status {
                 unsafe { i3::unsupported::<M>(i, "fmi3SetIntervalFraction") }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetShiftDecimal(i: f3::fmi3Instance, _v: Vr3, _n: usize, _x: *const f64) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3SetShiftDecimal(
+                i: f3::fmi3Instance,
+                _v: Vr3,
+                _n: usize,
+                _x: *const f64,
+            ) -> f3::fmi3Status {
                 unsafe { i3::unsupported::<M>(i, "fmi3SetShiftDecimal") }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetShiftFraction(i: f3::fmi3Instance, _v: Vr3, _n: usize, _c: *const u64, _r: *const u64) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3SetShiftFraction(
+                i: f3::fmi3Instance,
+                _v: Vr3,
+                _n: usize,
+                _c: *const u64,
+                _r: *const u64,
+            ) -> f3::fmi3Status {
                 unsafe { i3::unsupported::<M>(i, "fmi3SetShiftFraction") }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(i: f3::fmi3Instance) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(
+                i: f3::fmi3Instance,
+            ) -> f3::fmi3Status {
                 unsafe { i3::unsupported::<M>(i, "fmi3EvaluateDiscreteStates") }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
-                i: f3::fmi3Instance, a: *mut bool, b: *mut bool, c: *mut bool, d: *mut bool, e: *mut bool, t: *mut f64,
+                i: f3::fmi3Instance,
+                a: *mut bool,
+                b: *mut bool,
+                c: *mut bool,
+                d: *mut bool,
+                e: *mut bool,
+                t: *mut f64,
             ) -> f3::fmi3Status {
                 unsafe { i3::update_discrete_states::<M>(i, a, b, c, d, e, t) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(i: f3::fmi3Instance) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(
+                i: f3::fmi3Instance,
+            ) -> f3::fmi3Status {
                 unsafe { i3::enter_continuous_time_mode::<M>(i) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3CompletedIntegratorStep(i: f3::fmi3Instance, p: bool, e: *mut bool, t: *mut bool) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
+                i: f3::fmi3Instance,
+                p: bool,
+                e: *mut bool,
+                t: *mut bool,
+            ) -> f3::fmi3Status {
                 unsafe { i3::completed_integrator_step::<M>(i, p, e, t) }
             }
             #[unsafe(no_mangle)]
@@ -252,31 +473,57 @@ macro_rules! export_fmu {
                 unsafe { i3::set_time::<M>(i, t) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetContinuousStates(i: f3::fmi3Instance, x: *const f64, n: usize) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3SetContinuousStates(
+                i: f3::fmi3Instance,
+                x: *const f64,
+                n: usize,
+            ) -> f3::fmi3Status {
                 unsafe { i3::set_continuous_states::<M>(i, x, n) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(i: f3::fmi3Instance, x: *mut f64, n: usize) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
+                i: f3::fmi3Instance,
+                x: *mut f64,
+                n: usize,
+            ) -> f3::fmi3Status {
                 unsafe { i3::get_continuous_state_derivatives::<M>(i, x, n) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetEventIndicators(i: f3::fmi3Instance, x: *mut f64, n: usize) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3GetEventIndicators(
+                i: f3::fmi3Instance,
+                x: *mut f64,
+                n: usize,
+            ) -> f3::fmi3Status {
                 unsafe { i3::get_event_indicators::<M>(i, x, n) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetContinuousStates(i: f3::fmi3Instance, x: *mut f64, n: usize) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3GetContinuousStates(
+                i: f3::fmi3Instance,
+                x: *mut f64,
+                n: usize,
+            ) -> f3::fmi3Status {
                 unsafe { i3::get_continuous_states::<M>(i, x, n) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(i: f3::fmi3Instance, x: *mut f64, n: usize) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
+                i: f3::fmi3Instance,
+                x: *mut f64,
+                n: usize,
+            ) -> f3::fmi3Status {
                 unsafe { i3::get_nominals_of_continuous_states::<M>(i, x, n) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(i: f3::fmi3Instance, n: *mut usize) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
+                i: f3::fmi3Instance,
+                n: *mut usize,
+            ) -> f3::fmi3Status {
                 unsafe { i3::get_number_of_event_indicators::<M>(i, n) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(i: f3::fmi3Instance, n: *mut usize) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
+                i: f3::fmi3Instance,
+                n: *mut usize,
+            ) -> f3::fmi3Status {
                 unsafe { i3::get_number_of_continuous_states::<M>(i, n) }
             }
             #[unsafe(no_mangle)]
@@ -284,17 +531,35 @@ macro_rules! export_fmu {
                 unsafe { i3::enter_step_mode::<M>(i) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetOutputDerivatives(i: f3::fmi3Instance, _v: Vr3, _n: usize, _o: *const i32, _x: *mut f64, _nx: usize) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3GetOutputDerivatives(
+                i: f3::fmi3Instance,
+                _v: Vr3,
+                _n: usize,
+                _o: *const i32,
+                _x: *mut f64,
+                _nx: usize,
+            ) -> f3::fmi3Status {
                 unsafe { i3::unsupported::<M>(i, "fmi3GetOutputDerivatives") }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3DoStep(
-                i: f3::fmi3Instance, t: f64, h: f64, p: bool, ev: *mut bool, term: *mut bool, early: *mut bool, last: *mut f64,
+                i: f3::fmi3Instance,
+                t: f64,
+                h: f64,
+                p: bool,
+                ev: *mut bool,
+                term: *mut bool,
+                early: *mut bool,
+                last: *mut f64,
             ) -> f3::fmi3Status {
                 unsafe { i3::do_step::<M>(i, t, h, p, ev, term, early, last) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3ActivateModelPartition(i: f3::fmi3Instance, _c: u32, _t: f64) -> f3::fmi3Status {
+            pub unsafe extern "C" fn fmi3ActivateModelPartition(
+                i: f3::fmi3Instance,
+                _c: u32,
+                _t: f64,
+            ) -> f3::fmi3Status {
                 unsafe { i3::unsupported::<M>(i, "fmi3ActivateModelPartition") }
             }
 
@@ -308,13 +573,23 @@ macro_rules! export_fmu {
                 i2::get_version()
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetDebugLogging(c: f2::fmi2Component, on: i32, n: usize, k: *const f2::fmi2String) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2SetDebugLogging(
+                c: f2::fmi2Component,
+                on: i32,
+                n: usize,
+                k: *const f2::fmi2String,
+            ) -> f2::fmi2Status {
                 unsafe { i2::set_debug_logging::<M>(c, on, n, k) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2Instantiate(
-                name: f2::fmi2String, ty: f2::fmi2Type, guid: f2::fmi2String, res: f2::fmi2String,
-                f: *const f2::fmi2CallbackFunctions, vis: i32, log: i32,
+                name: f2::fmi2String,
+                ty: f2::fmi2Type,
+                guid: f2::fmi2String,
+                res: f2::fmi2String,
+                f: *const f2::fmi2CallbackFunctions,
+                vis: i32,
+                log: i32,
             ) -> f2::fmi2Component {
                 unsafe { i2::instantiate::<M>(name, ty, guid, res, f, vis, log) }
             }
@@ -323,15 +598,26 @@ macro_rules! export_fmu {
                 unsafe { i2::free_instance::<M>(c) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetupExperiment(c: f2::fmi2Component, td: i32, tol: f64, t0: f64, sd: i32, t1: f64) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2SetupExperiment(
+                c: f2::fmi2Component,
+                td: i32,
+                tol: f64,
+                t0: f64,
+                sd: i32,
+                t1: f64,
+            ) -> f2::fmi2Status {
                 unsafe { i2::setup_experiment::<M>(c, td, tol, t0, sd, t1) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: f2::fmi2Component) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2EnterInitializationMode(
+                c: f2::fmi2Component,
+            ) -> f2::fmi2Status {
                 unsafe { i2::enter_initialization_mode::<M>(c) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: f2::fmi2Component) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2ExitInitializationMode(
+                c: f2::fmi2Component,
+            ) -> f2::fmi2Status {
                 unsafe { i2::exit_initialization_mode::<M>(c) }
             }
             #[unsafe(no_mangle)]
@@ -343,64 +629,133 @@ macro_rules! export_fmu {
                 unsafe { i2::reset::<M>(c) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetReal(c: f2::fmi2Component, v: Vr2, n: usize, x: *mut f64) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: f2::fmi2Component,
+                v: Vr2,
+                n: usize,
+                x: *mut f64,
+            ) -> f2::fmi2Status {
                 unsafe { i2::get_real::<M>(c, v, n, x) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetInteger(c: f2::fmi2Component, v: Vr2, n: usize, x: *mut i32) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: f2::fmi2Component,
+                v: Vr2,
+                n: usize,
+                x: *mut i32,
+            ) -> f2::fmi2Status {
                 unsafe { i2::get_integer::<M>(c, v, n, x) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetBoolean(c: f2::fmi2Component, v: Vr2, n: usize, x: *mut i32) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2GetBoolean(
+                c: f2::fmi2Component,
+                v: Vr2,
+                n: usize,
+                x: *mut i32,
+            ) -> f2::fmi2Status {
                 unsafe { i2::get_boolean::<M>(c, v, n, x) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetString(c: f2::fmi2Component, v: Vr2, n: usize, x: *mut f2::fmi2String) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2GetString(
+                c: f2::fmi2Component,
+                v: Vr2,
+                n: usize,
+                x: *mut f2::fmi2String,
+            ) -> f2::fmi2Status {
                 unsafe { i2::get_string::<M>(c, v, n, x) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetReal(c: f2::fmi2Component, v: Vr2, n: usize, x: *const f64) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: f2::fmi2Component,
+                v: Vr2,
+                n: usize,
+                x: *const f64,
+            ) -> f2::fmi2Status {
                 unsafe { i2::set_real::<M>(c, v, n, x) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetInteger(c: f2::fmi2Component, v: Vr2, n: usize, x: *const i32) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: f2::fmi2Component,
+                v: Vr2,
+                n: usize,
+                x: *const i32,
+            ) -> f2::fmi2Status {
                 unsafe { i2::set_integer::<M>(c, v, n, x) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetBoolean(c: f2::fmi2Component, v: Vr2, n: usize, x: *const i32) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2SetBoolean(
+                c: f2::fmi2Component,
+                v: Vr2,
+                n: usize,
+                x: *const i32,
+            ) -> f2::fmi2Status {
                 unsafe { i2::set_boolean::<M>(c, v, n, x) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetString(c: f2::fmi2Component, v: Vr2, n: usize, x: *const f2::fmi2String) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2SetString(
+                c: f2::fmi2Component,
+                v: Vr2,
+                n: usize,
+                x: *const f2::fmi2String,
+            ) -> f2::fmi2Status {
                 unsafe { i2::set_string::<M>(c, v, n, x) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetFMUstate(c: f2::fmi2Component, s: *mut f2::fmi2FMUstate) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2GetFMUstate(
+                c: f2::fmi2Component,
+                s: *mut f2::fmi2FMUstate,
+            ) -> f2::fmi2Status {
                 unsafe { i2::get_fmu_state::<M>(c, s) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetFMUstate(c: f2::fmi2Component, s: f2::fmi2FMUstate) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2SetFMUstate(
+                c: f2::fmi2Component,
+                s: f2::fmi2FMUstate,
+            ) -> f2::fmi2Status {
                 unsafe { i2::set_fmu_state::<M>(c, s) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(c: f2::fmi2Component, s: *mut f2::fmi2FMUstate) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2FreeFMUstate(
+                c: f2::fmi2Component,
+                s: *mut f2::fmi2FMUstate,
+            ) -> f2::fmi2Status {
                 unsafe { i2::free_fmu_state::<M>(c, s) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: f2::fmi2Component, s: f2::fmi2FMUstate, n: *mut usize) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: f2::fmi2Component,
+                s: f2::fmi2FMUstate,
+                n: *mut usize,
+            ) -> f2::fmi2Status {
                 unsafe { i2::serialized_fmu_state_size::<M>(c, s, n) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SerializeFMUstate(c: f2::fmi2Component, s: f2::fmi2FMUstate, b: *mut f2::fmi2Byte, n: usize) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: f2::fmi2Component,
+                s: f2::fmi2FMUstate,
+                b: *mut f2::fmi2Byte,
+                n: usize,
+            ) -> f2::fmi2Status {
                 unsafe { i2::serialize_fmu_state::<M>(c, s, b, n) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: f2::fmi2Component, b: *const f2::fmi2Byte, n: usize, s: *mut f2::fmi2FMUstate) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: f2::fmi2Component,
+                b: *const f2::fmi2Byte,
+                n: usize,
+                s: *mut f2::fmi2FMUstate,
+            ) -> f2::fmi2Status {
                 unsafe { i2::deserialize_fmu_state::<M>(c, b, n, s) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
-                c: f2::fmi2Component, _u: Vr2, _nu: usize, _k: Vr2, _nk: usize, _dk: *const f64, _du: *mut f64,
+                c: f2::fmi2Component,
+                _u: Vr2,
+                _nu: usize,
+                _k: Vr2,
+                _nk: usize,
+                _dk: *const f64,
+                _du: *mut f64,
             ) -> f2::fmi2Status {
                 unsafe { i2::unsupported::<M>(c, "fmi2GetDirectionalDerivative") }
             }
@@ -409,15 +764,25 @@ macro_rules! export_fmu {
                 unsafe { i2::enter_event_mode::<M>(c) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2NewDiscreteStates(c: f2::fmi2Component, e: *mut f2::fmi2EventInfo) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2NewDiscreteStates(
+                c: f2::fmi2Component,
+                e: *mut f2::fmi2EventInfo,
+            ) -> f2::fmi2Status {
                 unsafe { i2::new_discrete_states::<M>(c, e) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: f2::fmi2Component) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(
+                c: f2::fmi2Component,
+            ) -> f2::fmi2Status {
                 unsafe { i2::enter_continuous_time_mode::<M>(c) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(c: f2::fmi2Component, p: i32, e: *mut i32, t: *mut i32) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+                c: f2::fmi2Component,
+                p: i32,
+                e: *mut i32,
+                t: *mut i32,
+            ) -> f2::fmi2Status {
                 unsafe { i2::completed_integrator_step::<M>(c, p, e, t) }
             }
             #[unsafe(no_mangle)]
@@ -425,35 +790,72 @@ macro_rules! export_fmu {
                 unsafe { i2::set_time::<M>(c, t) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetContinuousStates(c: f2::fmi2Component, x: *const f64, n: usize) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2SetContinuousStates(
+                c: f2::fmi2Component,
+                x: *const f64,
+                n: usize,
+            ) -> f2::fmi2Status {
                 unsafe { i2::set_continuous_states::<M>(c, x, n) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetDerivatives(c: f2::fmi2Component, x: *mut f64, n: usize) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2GetDerivatives(
+                c: f2::fmi2Component,
+                x: *mut f64,
+                n: usize,
+            ) -> f2::fmi2Status {
                 unsafe { i2::get_derivatives::<M>(c, x, n) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetEventIndicators(c: f2::fmi2Component, x: *mut f64, n: usize) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2GetEventIndicators(
+                c: f2::fmi2Component,
+                x: *mut f64,
+                n: usize,
+            ) -> f2::fmi2Status {
                 unsafe { i2::get_event_indicators::<M>(c, x, n) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetContinuousStates(c: f2::fmi2Component, x: *mut f64, n: usize) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2GetContinuousStates(
+                c: f2::fmi2Component,
+                x: *mut f64,
+                n: usize,
+            ) -> f2::fmi2Status {
                 unsafe { i2::get_continuous_states::<M>(c, x, n) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: f2::fmi2Component, x: *mut f64, n: usize) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+                c: f2::fmi2Component,
+                x: *mut f64,
+                n: usize,
+            ) -> f2::fmi2Status {
                 unsafe { i2::get_nominals_of_continuous_states::<M>(c, x, n) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(c: f2::fmi2Component, _v: Vr2, _n: usize, _o: *const i32, _x: *const f64) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+                c: f2::fmi2Component,
+                _v: Vr2,
+                _n: usize,
+                _o: *const i32,
+                _x: *const f64,
+            ) -> f2::fmi2Status {
                 unsafe { i2::unsupported::<M>(c, "fmi2SetRealInputDerivatives") }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: f2::fmi2Component, _v: Vr2, _n: usize, _o: *const i32, _x: *mut f64) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+                c: f2::fmi2Component,
+                _v: Vr2,
+                _n: usize,
+                _o: *const i32,
+                _x: *mut f64,
+            ) -> f2::fmi2Status {
                 unsafe { i2::unsupported::<M>(c, "fmi2GetRealOutputDerivatives") }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2DoStep(c: f2::fmi2Component, t: f64, h: f64, p: i32) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2DoStep(
+                c: f2::fmi2Component,
+                t: f64,
+                h: f64,
+                p: i32,
+            ) -> f2::fmi2Status {
                 unsafe { i2::do_step::<M>(c, t, h, p) }
             }
             #[unsafe(no_mangle)]
@@ -461,23 +863,43 @@ macro_rules! export_fmu {
                 unsafe { i2::unsupported::<M>(c, "fmi2CancelStep") }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetStatus(c: f2::fmi2Component, k: f2::fmi2StatusKind, v: *mut f2::fmi2Status) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: f2::fmi2Component,
+                k: f2::fmi2StatusKind,
+                v: *mut f2::fmi2Status,
+            ) -> f2::fmi2Status {
                 unsafe { i2::get_status::<M>(c, k, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetRealStatus(c: f2::fmi2Component, k: f2::fmi2StatusKind, v: *mut f64) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: f2::fmi2Component,
+                k: f2::fmi2StatusKind,
+                v: *mut f64,
+            ) -> f2::fmi2Status {
                 unsafe { i2::get_real_status::<M>(c, k, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(c: f2::fmi2Component, k: f2::fmi2StatusKind, v: *mut i32) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(
+                c: f2::fmi2Component,
+                k: f2::fmi2StatusKind,
+                v: *mut i32,
+            ) -> f2::fmi2Status {
                 unsafe { i2::get_integer_status::<M>(c, k, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(c: f2::fmi2Component, k: f2::fmi2StatusKind, v: *mut i32) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: f2::fmi2Component,
+                k: f2::fmi2StatusKind,
+                v: *mut i32,
+            ) -> f2::fmi2Status {
                 unsafe { i2::get_boolean_status::<M>(c, k, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetStringStatus(c: f2::fmi2Component, k: f2::fmi2StatusKind, v: *mut f2::fmi2String) -> f2::fmi2Status {
+            pub unsafe extern "C" fn fmi2GetStringStatus(
+                c: f2::fmi2Component,
+                k: f2::fmi2StatusKind,
+                v: *mut f2::fmi2String,
+            ) -> f2::fmi2Status {
                 unsafe { i2::get_string_status::<M>(c, k, v) }
             }
         };

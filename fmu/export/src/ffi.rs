@@ -32,7 +32,11 @@ pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&
 ///
 /// # Safety
 /// As [`slice`], and the memory must be writable and not otherwise referenced.
-pub(crate) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
+pub(crate) unsafe fn slice_mut<'a, T>(
+    p: *mut T,
+    n: usize,
+    what: &str,
+) -> Result<&'a mut [T], String> {
     if n == 0 {
         return Ok(&mut []);
     }
@@ -93,7 +97,9 @@ pub(crate) unsafe fn instance<'a, M: FmuModel>(p: *mut c_void) -> Option<&'a mut
 /// # Safety
 /// A non-null aligned `p` must come from this crate's get/deserialize FMU state
 /// functions for the same `M` and not have been freed.
-pub(crate) unsafe fn snapshot<'a, M: FmuModel>(p: *mut c_void) -> Result<&'a mut Snapshot<M>, String> {
+pub(crate) unsafe fn snapshot<'a, M: FmuModel>(
+    p: *mut c_void,
+) -> Result<&'a mut Snapshot<M>, String> {
     let p = p.cast::<Snapshot<M>>();
     if p.is_null() || !p.is_aligned() {
         return Err("FMU state pointer is null or misaligned".to_owned());
@@ -157,7 +163,10 @@ pub(crate) fn into_raw<M: FmuModel>(i: Instance<M>) -> *mut c_void {
 ///
 /// # Safety
 /// `out` must be null or point to a writable pointer that is null or a live snapshot.
-pub(crate) unsafe fn store_snapshot<M: FmuModel>(out: *mut *mut c_void, s: Snapshot<M>) -> Result<(), String> {
+pub(crate) unsafe fn store_snapshot<M: FmuModel>(
+    out: *mut *mut c_void,
+    s: Snapshot<M>,
+) -> Result<(), String> {
     if out.is_null() || !out.is_aligned() {
         return Err("FMU state output pointer is null or misaligned".to_owned());
     }

@@ -6,11 +6,11 @@
 use std::ffi::c_char;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
+use fmi_sys::fmi2 as c;
 pub use fmi_sys::fmi2::{
     fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2EventInfo, fmi2FMUstate,
     fmi2Integer, fmi2Real, fmi2Status, fmi2StatusKind, fmi2String, fmi2Type, fmi2ValueReference,
 };
-use fmi_sys::fmi2 as c;
 
 use crate::ffi::{self, c_str, run, slice, slice_mut, write_out};
 use crate::instance::Instance;
@@ -59,31 +59,34 @@ pub unsafe fn instantiate<M: FmuModel>(
         // the standard allows the master to free it after the call).
         let cbs = unsafe { *functions };
         // SAFETY: NUL-terminated or null.
-        let name_str = unsafe { c_str(name, "instanceName") }.ok().flatten().unwrap_or("").to_owned();
+        let name_str =
+            unsafe { c_str(name, "instanceName") }.ok().flatten().unwrap_or("").to_owned();
         let cname = std::ffi::CString::new(name_str.clone()).unwrap_or_default();
         let mut log = Logger::new(
             Sink::Fmi2 { cb: cbs.logger, env: cbs.componentEnvironment, name: cname },
             logging_on != 0,
             M::INFO.log_categories,
         );
-        let made = (|| -> Result<(String, String, InterfaceType, Option<std::path::PathBuf>), String> {
-            let name = unsafe { c_str(name, "instanceName") }?
-                .ok_or_else(|| "instanceName is null".to_owned())?;
-            let guid = unsafe { c_str(guid, "fmuGUID") }?.ok_or_else(|| "fmuGUID is null".to_owned())?;
-            let interface = match fmu_type {
-                c::fmi2Type_fmi2CoSimulation => InterfaceType::CoSimulation,
-                c::fmi2Type_fmi2ModelExchange => InterfaceType::ModelExchange,
-                other => return Err(format!("unknown fmuType {other}")),
-            };
-            let resource_dir = match unsafe { c_str(resource_location, "fmuResourceLocation") }? {
-                None | Some("") => None,
-                Some(uri) => Some(
-                    ffi::decode_file_uri(uri)
-                        .ok_or_else(|| format!("fmuResourceLocation \"{uri}\" is not a local file URI"))?,
-                ),
-            };
-            Ok((name.to_owned(), guid.to_owned(), interface, resource_dir))
-        })();
+        let made =
+            (|| -> Result<(String, String, InterfaceType, Option<std::path::PathBuf>), String> {
+                let name = unsafe { c_str(name, "instanceName") }?
+                    .ok_or_else(|| "instanceName is null".to_owned())?;
+                let guid = unsafe { c_str(guid, "fmuGUID") }?
+                    .ok_or_else(|| "fmuGUID is null".to_owned())?;
+                let interface = match fmu_type {
+                    c::fmi2Type_fmi2CoSimulation => InterfaceType::CoSimulation,
+                    c::fmi2Type_fmi2ModelExchange => InterfaceType::ModelExchange,
+                    other => return Err(format!("unknown fmuType {other}")),
+                };
+                let resource_dir = match unsafe { c_str(resource_location, "fmuResourceLocation") }?
+                {
+                    None | Some("") => None,
+                    Some(uri) => Some(ffi::decode_file_uri(uri).ok_or_else(|| {
+                        format!("fmuResourceLocation \"{uri}\" is not a local file URI")
+                    })?),
+                };
+                Ok((name.to_owned(), guid.to_owned(), interface, resource_dir))
+            })();
         let (name, guid, interface, resource_dir) = match made {
             Ok(x) => x,
             Err(e) => {
@@ -91,7 +94,12 @@ pub unsafe fn instantiate<M: FmuModel>(
                 return std::ptr::null_mut();
             }
         };
-        let ctx = InstantiateContext { instance_name: name, resource_dir, interface, fmi_version: FmiVersion::Fmi2 };
+        let ctx = InstantiateContext {
+            instance_name: name,
+            resource_dir,
+            interface,
+            fmi_version: FmiVersion::Fmi2,
+        };
         match Instance::<M>::instantiate(ctx, &guid, log) {
             Ok(i) => ffi::into_raw(i),
             Err((mut log, e)) => {
@@ -107,14 +115,23 @@ pub unsafe fn free_instance<M: FmuModel>(i: Comp) {
     unsafe { ffi::free::<M>(i) }
 }
 
-pub unsafe fn set_debug_logging<M: FmuModel>(i: Comp, on: fmi2Boolean, n: usize, cats: *const fmi2String) -> fmi2Status {
+pub unsafe fn set_debug_logging<M: FmuModel>(
+    i: Comp,
+    on: fmi2Boolean,
+    n: usize,
+    cats: *const fmi2String,
+) -> fmi2Status {
     let f = "fmi2SetDebugLogging";
     status2(unsafe {
         run::<M>(i, f, |inst| {
             let cats = slice(cats, n, "categories")?;
             let mut names = Vec::with_capacity(n);
             for &p in cats {
-                names.push(c_str(p, "category")?.ok_or_else(|| "null category name".to_owned())?.to_owned());
+                names.push(
+                    c_str(p, "category")?
+                        .ok_or_else(|| "null category name".to_owned())?
+                        .to_owned(),
+                );
             }
             inst.set_debug_logging(f, on != 0, &names)
         })
@@ -130,7 +147,9 @@ pub unsafe fn setup_experiment<M: FmuModel>(
     stop: fmi2Real,
 ) -> fmi2Status {
     let f = "fmi2SetupExperiment";
-    status2(unsafe { run::<M>(i, f, |inst| inst.setup_experiment(f, start, (stop_defined != 0).then_some(stop))) })
+    status2(unsafe {
+        run::<M>(i, f, |inst| inst.setup_experiment(f, start, (stop_defined != 0).then_some(stop)))
+    })
 }
 
 pub unsafe fn enter_initialization_mode<M: FmuModel>(i: Comp) -> fmi2Status {
@@ -182,7 +201,12 @@ get_set! {
     get_integer, set_integer, i32, "fmi2GetInteger", "fmi2SetInteger", get_i32, set_i32;
 }
 
-pub unsafe fn get_boolean<M: FmuModel>(i: Comp, vr: Vr, nvr: usize, v: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe fn get_boolean<M: FmuModel>(
+    i: Comp,
+    vr: Vr,
+    nvr: usize,
+    v: *mut fmi2Boolean,
+) -> fmi2Status {
     let f = "fmi2GetBoolean";
     status2(unsafe {
         run::<M>(i, f, |inst| {
@@ -198,7 +222,12 @@ pub unsafe fn get_boolean<M: FmuModel>(i: Comp, vr: Vr, nvr: usize, v: *mut fmi2
     })
 }
 
-pub unsafe fn set_boolean<M: FmuModel>(i: Comp, vr: Vr, nvr: usize, v: *const fmi2Boolean) -> fmi2Status {
+pub unsafe fn set_boolean<M: FmuModel>(
+    i: Comp,
+    vr: Vr,
+    nvr: usize,
+    v: *const fmi2Boolean,
+) -> fmi2Status {
     let f = "fmi2SetBoolean";
     status2(unsafe {
         run::<M>(i, f, |inst| {
@@ -209,7 +238,12 @@ pub unsafe fn set_boolean<M: FmuModel>(i: Comp, vr: Vr, nvr: usize, v: *const fm
     })
 }
 
-pub unsafe fn get_string<M: FmuModel>(i: Comp, vr: Vr, nvr: usize, v: *mut fmi2String) -> fmi2Status {
+pub unsafe fn get_string<M: FmuModel>(
+    i: Comp,
+    vr: Vr,
+    nvr: usize,
+    v: *mut fmi2String,
+) -> fmi2Status {
     let f = "fmi2GetString";
     status2(unsafe {
         run::<M>(i, f, |inst| {
@@ -220,7 +254,12 @@ pub unsafe fn get_string<M: FmuModel>(i: Comp, vr: Vr, nvr: usize, v: *mut fmi2S
     })
 }
 
-pub unsafe fn set_string<M: FmuModel>(i: Comp, vr: Vr, nvr: usize, v: *const fmi2String) -> fmi2Status {
+pub unsafe fn set_string<M: FmuModel>(
+    i: Comp,
+    vr: Vr,
+    nvr: usize,
+    v: *const fmi2String,
+) -> fmi2Status {
     let f = "fmi2SetString";
     status2(unsafe {
         run::<M>(i, f, |inst| {
@@ -241,7 +280,12 @@ pub unsafe fn unsupported<M: FmuModel>(i: Comp, fname: &'static str) -> fmi2Stat
 
 /// fmi2DoStep. A model that asks to terminate makes the step return Discard, and
 /// `fmi2GetBooleanStatus(fmi2Terminated)` then reports true (FMI 2.0 §4.2.3).
-pub unsafe fn do_step<M: FmuModel>(i: Comp, t: fmi2Real, h: fmi2Real, _no_set_prior: fmi2Boolean) -> fmi2Status {
+pub unsafe fn do_step<M: FmuModel>(
+    i: Comp,
+    t: fmi2Real,
+    h: fmi2Real,
+    _no_set_prior: fmi2Boolean,
+) -> fmi2Status {
     let f = "fmi2DoStep";
     status2(unsafe {
         run::<M>(i, f, |inst| {
@@ -251,7 +295,11 @@ pub unsafe fn do_step<M: FmuModel>(i: Comp, t: fmi2Real, h: fmi2Real, _no_set_pr
     })
 }
 
-pub unsafe fn get_status<M: FmuModel>(i: Comp, _kind: fmi2StatusKind, _v: *mut fmi2Status) -> fmi2Status {
+pub unsafe fn get_status<M: FmuModel>(
+    i: Comp,
+    _kind: fmi2StatusKind,
+    _v: *mut fmi2Status,
+) -> fmi2Status {
     status2(unsafe {
         run::<M>(i, "fmi2GetStatus", |inst| {
             inst.log.info("fmi2GetStatus: no asynchronous step, no status available");
@@ -260,7 +308,11 @@ pub unsafe fn get_status<M: FmuModel>(i: Comp, _kind: fmi2StatusKind, _v: *mut f
     })
 }
 
-pub unsafe fn get_real_status<M: FmuModel>(i: Comp, kind: fmi2StatusKind, v: *mut fmi2Real) -> fmi2Status {
+pub unsafe fn get_real_status<M: FmuModel>(
+    i: Comp,
+    kind: fmi2StatusKind,
+    v: *mut fmi2Real,
+) -> fmi2Status {
     status2(unsafe {
         run::<M>(i, "fmi2GetRealStatus", |inst| {
             if kind == c::fmi2StatusKind_fmi2LastSuccessfulTime {
@@ -273,7 +325,11 @@ pub unsafe fn get_real_status<M: FmuModel>(i: Comp, kind: fmi2StatusKind, v: *mu
     })
 }
 
-pub unsafe fn get_boolean_status<M: FmuModel>(i: Comp, kind: fmi2StatusKind, v: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe fn get_boolean_status<M: FmuModel>(
+    i: Comp,
+    kind: fmi2StatusKind,
+    v: *mut fmi2Boolean,
+) -> fmi2Status {
     status2(unsafe {
         run::<M>(i, "fmi2GetBooleanStatus", |inst| {
             if kind == c::fmi2StatusKind_fmi2Terminated {
@@ -286,11 +342,19 @@ pub unsafe fn get_boolean_status<M: FmuModel>(i: Comp, kind: fmi2StatusKind, v: 
     })
 }
 
-pub unsafe fn get_integer_status<M: FmuModel>(i: Comp, _kind: fmi2StatusKind, _v: *mut fmi2Integer) -> fmi2Status {
+pub unsafe fn get_integer_status<M: FmuModel>(
+    i: Comp,
+    _kind: fmi2StatusKind,
+    _v: *mut fmi2Integer,
+) -> fmi2Status {
     status2(unsafe { run::<M>(i, "fmi2GetIntegerStatus", |_| Ok(Status::Discard)) })
 }
 
-pub unsafe fn get_string_status<M: FmuModel>(i: Comp, _kind: fmi2StatusKind, _v: *mut fmi2String) -> fmi2Status {
+pub unsafe fn get_string_status<M: FmuModel>(
+    i: Comp,
+    _kind: fmi2StatusKind,
+    _v: *mut fmi2String,
+) -> fmi2Status {
     status2(unsafe { run::<M>(i, "fmi2GetStringStatus", |_| Ok(Status::Discard)) })
 }
 
@@ -319,7 +383,11 @@ pub unsafe fn free_fmu_state<M: FmuModel>(i: Comp, state: *mut fmi2FMUstate) -> 
     })
 }
 
-pub unsafe fn serialized_fmu_state_size<M: FmuModel>(i: Comp, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+pub unsafe fn serialized_fmu_state_size<M: FmuModel>(
+    i: Comp,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     status2(unsafe {
         run::<M>(i, "fmi2SerializedFMUstateSize", |inst| {
             let s = ffi::snapshot::<M>(state)?;
@@ -329,7 +397,12 @@ pub unsafe fn serialized_fmu_state_size<M: FmuModel>(i: Comp, state: fmi2FMUstat
     })
 }
 
-pub unsafe fn serialize_fmu_state<M: FmuModel>(i: Comp, state: fmi2FMUstate, buf: *mut fmi2Byte, size: usize) -> fmi2Status {
+pub unsafe fn serialize_fmu_state<M: FmuModel>(
+    i: Comp,
+    state: fmi2FMUstate,
+    buf: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
     status2(unsafe {
         run::<M>(i, "fmi2SerializeFMUstate", |inst| {
             let s = ffi::snapshot::<M>(state)?;
@@ -343,7 +416,12 @@ pub unsafe fn serialize_fmu_state<M: FmuModel>(i: Comp, state: fmi2FMUstate, buf
     })
 }
 
-pub unsafe fn deserialize_fmu_state<M: FmuModel>(i: Comp, buf: *const fmi2Byte, size: usize, out: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe fn deserialize_fmu_state<M: FmuModel>(
+    i: Comp,
+    buf: *const fmi2Byte,
+    size: usize,
+    out: *mut fmi2FMUstate,
+) -> fmi2Status {
     let f = "fmi2DeSerializeFMUstate";
     status2(unsafe {
         run::<M>(i, f, |inst| {
@@ -362,7 +440,10 @@ pub unsafe fn new_discrete_states<M: FmuModel>(i: Comp, info: *mut fmi2EventInfo
     status2(unsafe {
         run::<M>(i, f, |inst| {
             let (s, term) = inst.update_discrete_states(f)?;
-            let ev = fmi2EventInfo { terminateSimulation: fmi2Boolean::from(term), ..fmi2EventInfo::default() };
+            let ev = fmi2EventInfo {
+                terminateSimulation: fmi2Boolean::from(term),
+                ..fmi2EventInfo::default()
+            };
             write_out(info, ev, "eventInfo")?;
             Ok(s)
         })

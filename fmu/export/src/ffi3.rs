@@ -8,12 +8,12 @@
 use std::ffi::c_char;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
+use fmi_sys::fmi3 as c;
 pub use fmi_sys::fmi3::{
     fmi3Boolean, fmi3Byte, fmi3FMUState, fmi3Float64, fmi3Instance, fmi3InstanceEnvironment,
     fmi3Int32, fmi3IntermediateUpdateCallback, fmi3LogMessageCallback, fmi3Status, fmi3String,
     fmi3ValueReference,
 };
-use fmi_sys::fmi3 as c;
 
 use crate::ffi::{self, c_str, run, slice, slice_mut, write_out};
 use crate::instance::Instance;
@@ -169,7 +169,9 @@ pub unsafe fn instantiate_se<M: FmuModel>(
 ) -> Inst {
     let _ = catch_unwind(|| {
         let mut log = Logger::new(Sink::Fmi3 { cb, env }, logging_on, M::INFO.log_categories);
-        log.error("fmi3InstantiateScheduledExecution: Scheduled Execution is not supported by this FMU");
+        log.error(
+            "fmi3InstantiateScheduledExecution: Scheduled Execution is not supported by this FMU",
+        );
     });
     std::ptr::null_mut()
 }
@@ -190,7 +192,9 @@ pub unsafe fn set_debug_logging<M: FmuModel>(
             let mut names = Vec::with_capacity(n);
             for &p in cats {
                 names.push(
-                    c_str(p, "category")?.ok_or_else(|| "null category name".to_owned())?.to_owned(),
+                    c_str(p, "category")?
+                        .ok_or_else(|| "null category name".to_owned())?
+                        .to_owned(),
                 );
             }
             inst.set_debug_logging("fmi3SetDebugLogging", on, &names)
@@ -208,7 +212,9 @@ pub unsafe fn enter_initialization_mode<M: FmuModel>(
 ) -> fmi3Status {
     let f = "fmi3EnterInitializationMode";
     status3(unsafe {
-        run::<M>(i, f, |inst| inst.enter_initialization(f, Some((start, stop_defined.then_some(stop)))))
+        run::<M>(i, f, |inst| {
+            inst.enter_initialization(f, Some((start, stop_defined.then_some(stop))))
+        })
     })
 }
 
@@ -270,7 +276,13 @@ get_set! {
     get_int32, set_int32, i32, "fmi3GetInt32", "fmi3SetInt32", get_i32, set_i32;
 }
 
-pub unsafe fn get_boolean<M: FmuModel>(i: Inst, vr: Vr, nvr: usize, v: *mut bool, nv: usize) -> fmi3Status {
+pub unsafe fn get_boolean<M: FmuModel>(
+    i: Inst,
+    vr: Vr,
+    nvr: usize,
+    v: *mut bool,
+    nv: usize,
+) -> fmi3Status {
     let f = "fmi3GetBoolean";
     status3(unsafe {
         run::<M>(i, f, |inst| {
@@ -281,7 +293,13 @@ pub unsafe fn get_boolean<M: FmuModel>(i: Inst, vr: Vr, nvr: usize, v: *mut bool
     })
 }
 
-pub unsafe fn set_boolean<M: FmuModel>(i: Inst, vr: Vr, nvr: usize, v: *const bool, nv: usize) -> fmi3Status {
+pub unsafe fn set_boolean<M: FmuModel>(
+    i: Inst,
+    vr: Vr,
+    nvr: usize,
+    v: *const bool,
+    nv: usize,
+) -> fmi3Status {
     let f = "fmi3SetBoolean";
     status3(unsafe {
         run::<M>(i, f, |inst| {
@@ -294,7 +312,13 @@ pub unsafe fn set_boolean<M: FmuModel>(i: Inst, vr: Vr, nvr: usize, v: *const bo
     })
 }
 
-pub unsafe fn get_string<M: FmuModel>(i: Inst, vr: Vr, nvr: usize, v: *mut fmi3String, nv: usize) -> fmi3Status {
+pub unsafe fn get_string<M: FmuModel>(
+    i: Inst,
+    vr: Vr,
+    nvr: usize,
+    v: *mut fmi3String,
+    nv: usize,
+) -> fmi3Status {
     let f = "fmi3GetString";
     status3(unsafe {
         run::<M>(i, f, |inst| {
@@ -305,7 +329,13 @@ pub unsafe fn get_string<M: FmuModel>(i: Inst, vr: Vr, nvr: usize, v: *mut fmi3S
     })
 }
 
-pub unsafe fn set_string<M: FmuModel>(i: Inst, vr: Vr, nvr: usize, v: *const fmi3String, nv: usize) -> fmi3Status {
+pub unsafe fn set_string<M: FmuModel>(
+    i: Inst,
+    vr: Vr,
+    nvr: usize,
+    v: *const fmi3String,
+    nv: usize,
+) -> fmi3Status {
     let f = "fmi3SetString";
     status3(unsafe {
         run::<M>(i, f, |inst| {
@@ -321,7 +351,13 @@ pub unsafe fn set_string<M: FmuModel>(i: Inst, vr: Vr, nvr: usize, v: *const fmi
 }
 
 /// Getters/setters of a type no variable has (Float32, Int8, ..., Binary, Clock).
-pub unsafe fn no_type<M: FmuModel>(i: Inst, fname: &'static str, ty: &'static str, vr: Vr, nvr: usize) -> fmi3Status {
+pub unsafe fn no_type<M: FmuModel>(
+    i: Inst,
+    fname: &'static str,
+    ty: &'static str,
+    vr: Vr,
+    nvr: usize,
+) -> fmi3Status {
     status3(unsafe {
         run::<M>(i, fname, |inst| {
             let vrs = slice(vr, nvr, "valueReferences")?;
@@ -390,7 +426,11 @@ pub unsafe fn free_fmu_state<M: FmuModel>(i: Inst, state: *mut fmi3FMUState) -> 
     })
 }
 
-pub unsafe fn serialized_fmu_state_size<M: FmuModel>(i: Inst, state: fmi3FMUState, size: *mut usize) -> fmi3Status {
+pub unsafe fn serialized_fmu_state_size<M: FmuModel>(
+    i: Inst,
+    state: fmi3FMUState,
+    size: *mut usize,
+) -> fmi3Status {
     let f = "fmi3SerializedFMUStateSize";
     status3(unsafe {
         run::<M>(i, f, |inst| {
@@ -401,7 +441,12 @@ pub unsafe fn serialized_fmu_state_size<M: FmuModel>(i: Inst, state: fmi3FMUStat
     })
 }
 
-pub unsafe fn serialize_fmu_state<M: FmuModel>(i: Inst, state: fmi3FMUState, buf: *mut fmi3Byte, size: usize) -> fmi3Status {
+pub unsafe fn serialize_fmu_state<M: FmuModel>(
+    i: Inst,
+    state: fmi3FMUState,
+    buf: *mut fmi3Byte,
+    size: usize,
+) -> fmi3Status {
     let f = "fmi3SerializeFMUState";
     status3(unsafe {
         run::<M>(i, f, |inst| {
@@ -416,7 +461,12 @@ pub unsafe fn serialize_fmu_state<M: FmuModel>(i: Inst, state: fmi3FMUState, buf
     })
 }
 
-pub unsafe fn deserialize_fmu_state<M: FmuModel>(i: Inst, buf: *const fmi3Byte, size: usize, out: *mut fmi3FMUState) -> fmi3Status {
+pub unsafe fn deserialize_fmu_state<M: FmuModel>(
+    i: Inst,
+    buf: *const fmi3Byte,
+    size: usize,
+    out: *mut fmi3FMUState,
+) -> fmi3Status {
     let f = "fmi3DeserializeFMUState";
     status3(unsafe {
         run::<M>(i, f, |inst| {

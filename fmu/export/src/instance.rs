@@ -208,15 +208,21 @@ impl<M: FmuModel> Instance<M> {
             return Err((log, format!("invalid variable table: {e}")));
         }
         if ctx.interface == InterfaceType::ModelExchange && !M::INFO.supports_model_exchange {
-            return Err((log, format!("model {} has no Model Exchange interface", M::INFO.model_name)));
+            return Err((
+                log,
+                format!("model {} has no Model Exchange interface", M::INFO.model_name),
+            ));
         }
         let model = match std::panic::catch_unwind(|| M::new(&ctx)) {
             Ok(Ok(m)) => m,
             Ok(Err(e)) => return Err((log, format!("model creation failed: {e}"))),
-            Err(p) => return Err((log, format!("panic in model creation: {}", panic_message(&*p)))),
+            Err(p) => {
+                return Err((log, format!("panic in model creation: {}", panic_message(&*p))));
+            }
         };
         let vars = M::variables();
-        let mut index: Vec<(ValueRef, usize)> = vars.iter().enumerate().map(|(i, v)| (v.vr, i)).collect();
+        let mut index: Vec<(ValueRef, usize)> =
+            vars.iter().enumerate().map(|(i, v)| (v.vr, i)).collect();
         index.sort_unstable();
         let derivatives: Vec<ValueRef> =
             vars.iter().filter(|v| v.derivative_of.is_some()).map(|v| v.vr).collect();
@@ -354,7 +360,10 @@ impl<M: FmuModel> Instance<M> {
             Causality::Parameter => match v.variability {
                 Variability::Fixed => matches!(st, S::Instantiated | S::InitializationMode),
                 Variability::Tunable => {
-                    matches!(st, S::Instantiated | S::InitializationMode | S::StepMode | S::EventMode)
+                    matches!(
+                        st,
+                        S::Instantiated | S::InitializationMode | S::StepMode | S::EventMode
+                    )
                 }
                 _ => false,
             },
@@ -439,7 +448,12 @@ impl<M: FmuModel> Instance<M> {
     ///
     /// # Errors
     /// Illegal state, unknown reference, wrong type, length mismatch.
-    pub fn get_f64(&mut self, fname: &str, vrs: &[ValueRef], out: &mut [f64]) -> Result<Status, String> {
+    pub fn get_f64(
+        &mut self,
+        fname: &str,
+        vrs: &[ValueRef],
+        out: &mut [f64],
+    ) -> Result<Status, String> {
         self.require(fname, StateSet::ANY)?;
         Self::check_lengths(vrs.len(), out.len())?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
@@ -459,7 +473,12 @@ impl<M: FmuModel> Instance<M> {
     ///
     /// # Errors
     /// As [`Self::get_f64`].
-    pub fn get_i32(&mut self, fname: &str, vrs: &[ValueRef], out: &mut [i32]) -> Result<Status, String> {
+    pub fn get_i32(
+        &mut self,
+        fname: &str,
+        vrs: &[ValueRef],
+        out: &mut [i32],
+    ) -> Result<Status, String> {
         self.require(fname, StateSet::ANY)?;
         Self::check_lengths(vrs.len(), out.len())?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
@@ -476,7 +495,12 @@ impl<M: FmuModel> Instance<M> {
     ///
     /// # Errors
     /// As [`Self::get_f64`].
-    pub fn get_bool(&mut self, fname: &str, vrs: &[ValueRef], out: &mut [bool]) -> Result<Status, String> {
+    pub fn get_bool(
+        &mut self,
+        fname: &str,
+        vrs: &[ValueRef],
+        out: &mut [bool],
+    ) -> Result<Status, String> {
         self.require(fname, StateSet::ANY)?;
         Self::check_lengths(vrs.len(), out.len())?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
@@ -529,7 +553,12 @@ impl<M: FmuModel> Instance<M> {
     ///
     /// # Errors
     /// The first violation, naming the variable and the value.
-    pub fn set_f64(&mut self, fname: &str, vrs: &[ValueRef], vals: &[f64]) -> Result<Status, String> {
+    pub fn set_f64(
+        &mut self,
+        fname: &str,
+        vrs: &[ValueRef],
+        vals: &[f64],
+    ) -> Result<Status, String> {
         self.require(fname, StateSet::NOT_ERROR)?;
         Self::check_lengths(vrs.len(), vals.len())?;
         for (vr, x) in vrs.iter().zip(vals) {
@@ -548,7 +577,12 @@ impl<M: FmuModel> Instance<M> {
     ///
     /// # Errors
     /// The first violation.
-    pub fn set_i32(&mut self, fname: &str, vrs: &[ValueRef], vals: &[i32]) -> Result<Status, String> {
+    pub fn set_i32(
+        &mut self,
+        fname: &str,
+        vrs: &[ValueRef],
+        vals: &[i32],
+    ) -> Result<Status, String> {
         self.require(fname, StateSet::NOT_ERROR)?;
         Self::check_lengths(vrs.len(), vals.len())?;
         for (vr, x) in vrs.iter().zip(vals) {
@@ -567,7 +601,12 @@ impl<M: FmuModel> Instance<M> {
     ///
     /// # Errors
     /// The first violation.
-    pub fn set_bool(&mut self, fname: &str, vrs: &[ValueRef], vals: &[bool]) -> Result<Status, String> {
+    pub fn set_bool(
+        &mut self,
+        fname: &str,
+        vrs: &[ValueRef],
+        vals: &[bool],
+    ) -> Result<Status, String> {
         self.require(fname, StateSet::NOT_ERROR)?;
         Self::check_lengths(vrs.len(), vals.len())?;
         for vr in vrs {
@@ -585,7 +624,12 @@ impl<M: FmuModel> Instance<M> {
     ///
     /// # Errors
     /// The first violation.
-    pub fn set_str(&mut self, fname: &str, vrs: &[ValueRef], vals: &[&str]) -> Result<Status, String> {
+    pub fn set_str(
+        &mut self,
+        fname: &str,
+        vrs: &[ValueRef],
+        vals: &[&str],
+    ) -> Result<Status, String> {
         self.require(fname, StateSet::NOT_ERROR)?;
         Self::check_lengths(vrs.len(), vals.len())?;
         for vr in vrs {
@@ -605,7 +649,12 @@ impl<M: FmuModel> Instance<M> {
     ///
     /// # Errors
     /// Illegal state, non-finite times, stop before start.
-    pub fn setup_experiment(&mut self, fname: &str, start_s: f64, stop_s: Option<f64>) -> Result<Status, String> {
+    pub fn setup_experiment(
+        &mut self,
+        fname: &str,
+        start_s: f64,
+        stop_s: Option<f64>,
+    ) -> Result<Status, String> {
         self.require(fname, StateSet::of(&[State::Instantiated]))?;
         self.set_times(start_s, stop_s)?;
         Ok(self.done())
@@ -635,7 +684,11 @@ impl<M: FmuModel> Instance<M> {
     ///
     /// # Errors
     /// Illegal state, bad times, model refusal.
-    pub fn enter_initialization(&mut self, fname: &str, times: Option<(f64, Option<f64>)>) -> Result<Status, String> {
+    pub fn enter_initialization(
+        &mut self,
+        fname: &str,
+        times: Option<(f64, Option<f64>)>,
+    ) -> Result<Status, String> {
         self.require(fname, StateSet::of(&[State::Instantiated]))?;
         if let Some((start, stop)) = times {
             self.set_times(start, stop)?;
@@ -691,7 +744,10 @@ impl<M: FmuModel> Instance<M> {
         let terminate = outcome == StepOutcome::Terminate;
         self.layer.terminate_requested = terminate;
         if terminate {
-            self.log.info(&format!("{fname}: the model asks to terminate at t = {}", fmt_f64(t_s + h_s)));
+            self.log.info(&format!(
+                "{fname}: the model asks to terminate at t = {}",
+                fmt_f64(t_s + h_s)
+            ));
         }
         Ok((self.done(), terminate))
     }
@@ -732,7 +788,12 @@ impl<M: FmuModel> Instance<M> {
     ///
     /// # Errors
     /// An unknown category.
-    pub fn set_debug_logging(&mut self, fname: &str, on: bool, categories: &[String]) -> Result<Status, String> {
+    pub fn set_debug_logging(
+        &mut self,
+        fname: &str,
+        on: bool,
+        categories: &[String],
+    ) -> Result<Status, String> {
         self.require(fname, StateSet::ANY)?;
         self.log.set_debug_logging(on, categories)?;
         Ok(self.done())
@@ -798,7 +859,11 @@ impl<M: FmuModel> Instance<M> {
     ///
     /// # Errors
     /// Any malformed input (never panics on garbage).
-    pub fn deserialize_snapshot(&mut self, fname: &str, bytes: &[u8]) -> Result<Snapshot<M>, String> {
+    pub fn deserialize_snapshot(
+        &mut self,
+        fname: &str,
+        bytes: &[u8],
+    ) -> Result<Snapshot<M>, String> {
         self.require(fname, StateSet::ANY)?;
         if bytes.len() < 8 + 8 {
             return Err(format!("serialized FMU state too short ({} bytes)", bytes.len()));
@@ -899,7 +964,8 @@ impl<M: FmuModel> Instance<M> {
 
     fn read_vrs(&self, vrs: &[ValueRef], out: &mut [f64]) -> Result<(), String> {
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            *o = self.model.get_f64(*vr).ok_or_else(|| format!("model has no value for vr {vr}"))?;
+            *o =
+                self.model.get_f64(*vr).ok_or_else(|| format!("model has no value for vr {vr}"))?;
         }
         Ok(())
     }
@@ -1004,7 +1070,12 @@ impl<M: FmuModel> Instance<M> {
     ///
     /// # Errors
     /// Any reference (there is no variable of that type), or an illegal state.
-    pub fn no_variables_of_type(&mut self, fname: &str, ty: &str, vrs: &[ValueRef]) -> Result<Status, String> {
+    pub fn no_variables_of_type(
+        &mut self,
+        fname: &str,
+        ty: &str,
+        vrs: &[ValueRef],
+    ) -> Result<Status, String> {
         self.require(fname, StateSet::ANY)?;
         match vrs.first() {
             None => Ok(self.done()),
@@ -1014,7 +1085,9 @@ impl<M: FmuModel> Instance<M> {
                     v.name,
                     v.ty.fmi3_name()
                 )),
-                Err(_) => Err(format!("unknown value reference {vr} (this FMU has no {ty} variables)")),
+                Err(_) => {
+                    Err(format!("unknown value reference {vr} (this FMU has no {ty} variables)"))
+                }
             },
         }
     }

@@ -80,7 +80,13 @@ fn c_string(s: &str) -> CString {
 
 impl Logger {
     pub(crate) fn new(sink: Sink, logging_on: bool, categories: &'static [LogCategory]) -> Self {
-        Self { sink, logging_on, enabled: vec![true; categories.len()], categories, worst: Status::Ok }
+        Self {
+            sink,
+            logging_on,
+            enabled: vec![true; categories.len()],
+            categories,
+            worst: Status::Ok,
+        }
     }
 
     /// A logger that keeps every message (debug logging on, all categories) in memory.
@@ -108,7 +114,11 @@ impl Logger {
     ///
     /// # Errors
     /// The name of a category that the model does not declare.
-    pub(crate) fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), String> {
+    pub(crate) fn set_debug_logging(
+        &mut self,
+        on: bool,
+        categories: &[String],
+    ) -> Result<(), String> {
         if let Some(bad) =
             categories.iter().find(|c| !self.categories.iter().any(|k| k.name == c.as_str()))
         {

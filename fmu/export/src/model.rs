@@ -559,7 +559,11 @@ pub trait FmuModel: Clone + Send + 'static {
     ///
     /// # Errors
     /// A message that fails the call.
-    fn enter_initialization(&mut self, _start_time_s: f64, _log: &mut Logger) -> Result<(), String> {
+    fn enter_initialization(
+        &mut self,
+        _start_time_s: f64,
+        _log: &mut Logger,
+    ) -> Result<(), String> {
         Ok(())
     }
 

@@ -87,7 +87,10 @@ pub fn validate_table<M: FmuModel>() -> Result<(), String> {
     let vars = M::variables();
     let info = M::INFO;
     if !is_c_identifier(info.model_identifier) {
-        return Err(format!("model identifier \"{}\" is not a C identifier", info.model_identifier));
+        return Err(format!(
+            "model identifier \"{}\" is not a C identifier",
+            info.model_identifier
+        ));
     }
     let mut names: Vec<&str> = vars.iter().map(|v| v.name).collect();
     names.sort_unstable();
@@ -121,8 +124,8 @@ pub fn validate_table<M: FmuModel>() -> Result<(), String> {
         if v.ty != VarType::Float64 && v.variability == Variability::Continuous {
             return Err(format!("\"{n}\": only Float64 variables can be continuous"));
         }
-        let needs_start =
-            matches!(init, Some(Initial::Exact | Initial::Approx)) || v.causality == Causality::Input;
+        let needs_start = matches!(init, Some(Initial::Exact | Initial::Approx))
+            || v.causality == Causality::Input;
         let forbids_start = init == Some(Initial::Calculated) || init.is_none();
         match (v.start, needs_start, forbids_start) {
             (None, true, _) => return Err(format!("\"{n}\" needs a start value")),
@@ -133,17 +136,22 @@ pub fn validate_table<M: FmuModel>() -> Result<(), String> {
             (_, None) => None,
             (VarType::Float64, Some(Start::Float64(x))) => Some(x),
             (VarType::Int32, Some(Start::Int32(x))) => Some(f64::from(x)),
-            (VarType::Boolean, Some(Start::Boolean(_))) | (VarType::String, Some(Start::String(_))) => {
-                None
+            (VarType::Boolean, Some(Start::Boolean(_)))
+            | (VarType::String, Some(Start::String(_))) => None,
+            _ => {
+                return Err(format!(
+                    "\"{n}\": start value type does not match {}",
+                    v.ty.fmi3_name()
+                ));
             }
-            _ => return Err(format!("\"{n}\": start value type does not match {}", v.ty.fmi3_name())),
         };
-        if matches!(v.ty, VarType::Boolean | VarType::String) && (v.min.is_some() || v.max.is_some())
+        if matches!(v.ty, VarType::Boolean | VarType::String)
+            && (v.min.is_some() || v.max.is_some())
         {
             return Err(format!("\"{n}\": min/max only for Float64 and Int32"));
         }
         if let (Some(lo), Some(hi)) = (v.min, v.max) {
-            if !(lo <= hi) {
+            if lo.partial_cmp(&hi).is_none_or(|o| o.is_gt()) {
                 return Err(format!("\"{n}\": min {lo} > max {hi}"));
             }
         }

@@ -42,7 +42,11 @@ impl FmuModel for T {
         instantiation_token: "{t}",
         description: "test",
         generation_tool: "tests",
-        default_experiment: DefaultExperiment { start_time_s: 0.0, stop_time_s: 1.0, step_size_s: 0.1 },
+        default_experiment: DefaultExperiment {
+            start_time_s: 0.0,
+            stop_time_s: 1.0,
+            step_size_s: 0.1,
+        },
         can_handle_variable_step: true,
         supports_model_exchange: true,
         log_categories: STANDARD_LOG_CATEGORIES,
@@ -51,7 +55,16 @@ impl FmuModel for T {
         VARS
     }
     fn new(_: &InstantiateContext) -> Result<Self, String> {
-        Ok(Self { k: 0.0, u: 0.0, x: 0.0, n: 0, flag: false, name: String::new(), lo: 0.0, hi: 0.0 })
+        Ok(Self {
+            k: 0.0,
+            u: 0.0,
+            x: 0.0,
+            n: 0,
+            flag: false,
+            name: String::new(),
+            lo: 0.0,
+            hi: 0.0,
+        })
     }
     fn get_f64(&self, vr: ValueRef) -> Option<f64> {
         Some(match vr {
@@ -97,7 +110,11 @@ impl FmuModel for T {
         Ok(())
     }
     fn exit_initialization(&mut self, _: &mut Logger) -> Result<(), String> {
-        if self.lo < self.hi { Ok(()) } else { Err(format!("lo = {} must be below hi = {}", self.lo, self.hi)) }
+        if self.lo < self.hi {
+            Ok(())
+        } else {
+            Err(format!("lo = {} must be below hi = {}", self.lo, self.hi))
+        }
     }
     fn do_step(&mut self, _t: f64, h: f64, _: &mut Logger) -> Result<StepOutcome, String> {
         assert!(!self.flag, "forced panic");
@@ -127,8 +144,12 @@ fn ctx(interface: InterfaceType) -> InstantiateContext {
 }
 
 fn cs() -> Instance<T> {
-    Instance::<T>::instantiate(ctx(InterfaceType::CoSimulation), "{t}", Logger::capture(STANDARD_LOG_CATEGORIES))
-        .unwrap()
+    Instance::<T>::instantiate(
+        ctx(InterfaceType::CoSimulation),
+        "{t}",
+        Logger::capture(STANDARD_LOG_CATEGORIES),
+    )
+    .unwrap()
 }
 
 fn get(i: &mut Instance<T>, vr: u32) -> f64 {
@@ -316,8 +337,13 @@ fn model_descriptions_contain_the_table_and_are_deterministic() {
         assert!(x.contains("<Unit name=\"1/s\">\n      <BaseUnit s=\"-1\"/>"));
         assert!(!x.contains("name=\"rad\""), "unused units are not listed");
         assert!(x.contains("<Category name=\"logStatusError\""));
-        assert!(x.contains("<DefaultExperiment startTime=\"0.0\" stopTime=\"1.0\" stepSize=\"0.1\"/>"));
-        assert!(x.contains("canGetAndSet") && x.contains("canHandleVariableCommunicationStepSize=\"true\""));
+        assert!(
+            x.contains("<DefaultExperiment startTime=\"0.0\" stopTime=\"1.0\" stepSize=\"0.1\"/>")
+        );
+        assert!(
+            x.contains("canGetAndSet")
+                && x.contains("canHandleVariableCommunicationStepSize=\"true\"")
+        );
         assert!(x.contains("a&amp;b"), "escaped string start");
     }
     assert!(x3.contains("instantiationToken=\"{t}\""));
@@ -365,11 +391,13 @@ fn invalid_tables_are_refused() {
         }
     }
     assert!(validate_table::<Bad>().unwrap_err().contains("value reference 1 is not unique"));
-    let e = Instance::<Bad>::instantiate(ctx(InterfaceType::CoSimulation), "{t}", Logger::silent(&[]))
-        .unwrap_err();
+    let e =
+        Instance::<Bad>::instantiate(ctx(InterfaceType::CoSimulation), "{t}", Logger::silent(&[]))
+            .unwrap_err();
     assert!(e.1.contains("invalid variable table"));
-    let e = Instance::<T>::instantiate(ctx(InterfaceType::CoSimulation), "{x}", Logger::silent(&[]))
-        .unwrap_err();
+    let e =
+        Instance::<T>::instantiate(ctx(InterfaceType::CoSimulation), "{x}", Logger::silent(&[]))
+            .unwrap_err();
     assert!(e.1.contains("does not match"));
 }
 
@@ -385,7 +413,12 @@ fn file_uris_are_decoded() {
 
 // ----------------------------------------------------------------- through the C entry points
 
-unsafe extern "C" fn collect(env: *mut c_void, _status: u32, _cat: *const c_char, msg: *const c_char) {
+unsafe extern "C" fn collect(
+    env: *mut c_void,
+    _status: u32,
+    _cat: *const c_char,
+    msg: *const c_char,
+) {
     // SAFETY: env is the Vec<String> passed at instantiation; msg is a C string.
     let v = unsafe { &mut *env.cast::<Vec<String>>() };
     v.push(unsafe { CStr::from_ptr(msg) }.to_string_lossy().into_owned());
