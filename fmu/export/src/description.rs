@@ -296,3 +296,42 @@ pub fn model_description_fmi2<M: FmuModel>() -> String {
     o.push_str("  </ModelStructure>\n</fmiModelDescription>\n");
     o
 }
+
+/// The committed modelDescription files of a model, for a drift test in the model's
+/// crate: `(generated, path, committed)` for FMI 3.0 and FMI 2.0, where `path` is
+/// `<dir>/<modelIdentifier>.fmi3.xml` / `.fmi2.xml` and `committed` is its content
+/// (empty when the file is missing).
+#[must_use]
+pub fn committed_descriptions<M: FmuModel>(
+    dir: &std::path::Path,
+) -> Vec<(String, std::path::PathBuf, String)> {
+    let id = M::INFO.model_identifier;
+    [(model_description_fmi3::<M>(), "fmi3"), (model_description_fmi2::<M>(), "fmi2")]
+        .into_iter()
+        .map(|(xml, v)| {
+            let path = dir.join(format!("{id}.{v}.xml"));
+            let committed = std::fs::read_to_string(&path).unwrap_or_default();
+            (xml, path, committed)
+        })
+        .collect()
+}
+
+/// `main` of a model crate's `describe-<model>` binary: prints the FMI 3.0 or 2.0
+/// modelDescription (argument `fmi3` or `fmi2`) of `M` on standard output, after
+/// validating its variable table. Returns the process exit code.
+#[must_use]
+pub fn describe_main<M: FmuModel>() -> i32 {
+    if let Err(e) = crate::validate_table::<M>() {
+        eprintln!("invalid variable table: {e}");
+        return 1;
+    }
+    match std::env::args().nth(1).as_deref() {
+        Some("fmi3") => print!("{}", model_description_fmi3::<M>()),
+        Some("fmi2") => print!("{}", model_description_fmi2::<M>()),
+        _ => {
+            eprintln!("usage: describe-{} fmi3|fmi2", M::INFO.model_identifier);
+            return 2;
+        }
+    }
+    0
+}

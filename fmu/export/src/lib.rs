@@ -66,7 +66,10 @@ pub mod log;
 mod model;
 mod table;
 
-pub use description::{model_description_fmi2, model_description_fmi3, xml_escape};
+pub use description::{
+    committed_descriptions, describe_main, model_description_fmi2, model_description_fmi3,
+    xml_escape,
+};
 pub use ffi::decode_file_uri;
 pub use instance::{Instance, Snapshot, State, StateSet, TIME_TOLERANCE, panic_message};
 pub use log::{LogRecord, Logger, Status};

@@ -41,6 +41,7 @@ pub const KNOWN_UNITS: &[UnitDef] = &[
     unit("1/s", 0, 0, -1, 0),
     unit("N", 1, 1, -2, 0),
     unit("m2", 0, 2, 0, 0),
+    unit("s/m", 0, -1, 1, 0),
     unit("kg.m2", 1, 2, 0, 0),
     unit("px", 0, 0, 0, 0),
 ];

@@ -1,0 +1,108 @@
+//! Project automation (`cargo xtask …`, an alias in `.cargo/config.toml`).
+//!
+//! - `cargo xtask fmu [--release]`: builds every FMU crate as a shared library, bundles
+//!   each into `target/fmu/fmi3/<name>.fmu` and `target/fmu/fmi2/<name>.fmu` (one binary
+//!   exporting both APIs, two modelDescriptions), and rewrites the committed
+//!   `modelDescription/<name>.fmi3.xml` and `<name>.fmi2.xml`.
+//!
+//! The drift check lives in each FMU crate (`committed_model_descriptions_are_current`).
+
+use std::path::PathBuf;
+use std::process::Command;
+
+use anyhow::{Context, Result, bail};
+use uavtrack_fmu_bundle::{Layout, bundle_fmu};
+
+/// One FMU: its crate, the shared library's file stem, its modelIdentifier.
+struct Fmu {
+    package: &'static str,
+    lib: &'static str,
+    identifier: &'static str,
+}
+
+/// Every FMU. Each crate has a `describe-<identifier>` binary printing its
+/// modelDescription (the FMU crates cannot be linked together: each exports the FMI
+/// symbols).
+const FMUS: &[Fmu] = &[
+    Fmu { package: "uavtrack-fmu-multirotor", lib: "multirotor", identifier: "multirotor" },
+    Fmu { package: "uavtrack-fmu-targets", lib: "targets", identifier: "targets" },
+    Fmu { package: "uavtrack-fmu-tracker", lib: "tracker", identifier: "tracker" },
+    Fmu { package: "uavtrack-fmu-demo", lib: "uavtrack_fmu_demo", identifier: "demo" },
+];
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+fn target_dir() -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root().join("target"), PathBuf::from)
+}
+
+fn description_path(id: &str, version: &str) -> PathBuf {
+    root().join("modelDescription").join(format!("{id}.{version}.xml"))
+}
+
+fn build_fmus(release: bool) -> Result<()> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let mut cmd = Command::new(&cargo);
+    cmd.current_dir(root()).args(["build", "--locked", "--lib", "--bins"]);
+    if release {
+        cmd.arg("--release");
+    }
+    for f in FMUS {
+        cmd.args(["-p", f.package]);
+    }
+    let status = cmd.status().context("running cargo build")?;
+    if !status.success() {
+        bail!("cargo build of the FMU crates failed");
+    }
+    let profile = if release { "release" } else { "debug" };
+    for f in FMUS {
+        let describe = target_dir().join(profile).join(format!("describe-{}", f.identifier));
+        let xml = |version: &str| -> Result<String> {
+            let out = Command::new(&describe)
+                .arg(version)
+                .output()
+                .with_context(|| format!("running {}", describe.display()))?;
+            if !out.status.success() {
+                bail!("{} {version}: {}", describe.display(), String::from_utf8_lossy(&out.stderr));
+            }
+            Ok(String::from_utf8(out.stdout)?)
+        };
+        let lib = target_dir().join(profile).join(format!("lib{}.so", f.lib));
+        let readme = format!(
+            "{id}: an FMU of uavtrack (FMI 3.0 and 2.0 from one binary).\n\
+             Parameters, inputs and outputs: modelDescription.xml (units, ranges, descriptions).\n",
+            id = f.identifier
+        );
+        for (layout, dir) in [(Layout::Fmi3, "fmi3"), (Layout::Fmi2, "fmi2")] {
+            let xml = xml(dir)?;
+            let out = target_dir().join("fmu").join(dir).join(format!("{}.fmu", f.identifier));
+            bundle_fmu(
+                layout,
+                f.identifier,
+                &lib,
+                &xml,
+                &[],
+                &[("readme.txt", readme.as_bytes())],
+                &out,
+            )
+            .with_context(|| format!("bundling {}", out.display()))?;
+            std::fs::write(description_path(f.identifier, dir), &xml)?;
+            println!("{}", out.display());
+        }
+    }
+    Ok(())
+}
+
+fn main() -> Result<()> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let flag = |f: &str| args.iter().any(|a| a == f);
+    match args.first().map(String::as_str) {
+        Some("fmu") => build_fmus(flag("--release")),
+        _ => {
+            eprintln!("usage: cargo xtask fmu [--release]");
+            std::process::exit(2)
+        }
+    }
+}
