@@ -1,21 +1,17 @@
 #!/usr/bin/env bash
-# The whole test suite: formatting, lints, unit/property/closed-loop tests, doc tests.
-# Usage: scripts/test.sh            (run from anywhere; installs nothing it does not need)
+# The whole test suite: formatting, lints, Rust unit/property/closed-loop tests, doc
+# tests, then the FMUs built and exercised through fmpy (Python tests in tests/).
+# Usage: scripts/test.sh   — installs what it needs: Debian's libclang-dev (bindgen of
+# fmi-sys) if missing, and the pinned Python tools of tests/requirements.txt into .venv.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/setup.sh
 
-# Tests read the shared data set beside the checkout (../shared/data).
-if [ ! -d ../shared/data ]; then
-  echo "error: ../shared/data not found beside the checkout ($(pwd)/..)" >&2
-  exit 1
-fi
-
-export CARGO_TERM_COLOR="${CARGO_TERM_COLOR:-never}"
 echo "== cargo fmt --check"
 cargo fmt --all --check
 echo "== cargo clippy -D warnings"
 cargo clippy --workspace --all-targets --locked -- -D warnings
-echo "== tests"
+echo "== Rust tests"
 if cargo nextest --version >/dev/null 2>&1; then
   cargo nextest run --workspace --locked --no-fail-fast
 else
@@ -23,3 +19,5 @@ else
 fi
 echo "== doc tests"
 cargo test --workspace --locked --doc
+echo "== FMUs through fmpy (pytest)"
+.venv/bin/python -m pytest

@@ -4,8 +4,8 @@ Run from the repository root:
 
     .venv/bin/python -m pytest tests/fmu/probe_demo.py
 
-The session fixture builds the cdylib (`cargo build -p uavtrack-fmu-demo`) and bundles
-`target/fmu/fmi{3,2}/demo.fmu` (`cargo run -p uavtrack-fmu-bundle --example bundle_demo`).
+The session fixture `built_fmus` (conftest.py) runs `cargo xtask fmu`, which builds and
+bundles `target/fmu/fmi{3,2}/demo.fmu` with the other FMUs.
 Every misuse probe runs in its own Python process (this file run as a script), so a
 crash of the FMU shows up as a failed test instead of killing pytest.
 """
@@ -380,11 +380,7 @@ PROBES = [name[len("probe_"):] for name in list(globals()) if name.startswith("p
 
 
 @pytest.fixture(scope="session")
-def fmus():
-    subprocess.run(["cargo", "build", "-q", "-p", "uavtrack-fmu-demo"], cwd=ROOT, check=True)
-    subprocess.run(
-        ["cargo", "run", "-q", "-p", "uavtrack-fmu-bundle", "--example", "bundle_demo"], cwd=ROOT, check=True
-    )
+def fmus(built_fmus):
     return FMUS
 
 
