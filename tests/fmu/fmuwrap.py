@@ -1,0 +1,196 @@
+"""A thin uniform wrapper over fmpy's low-level Co-Simulation API, FMI 3.0 and FMI 2.0.
+
+Used by the closed loop (test_closed_loop.py) and the misuse probes (probe_fmus.py).
+Everything goes through fmpy's `FMU3Slave` / `FMU2Slave`; nothing of the project's own
+code is imported. Every getter and setter takes a list of value references so a master
+can move many values per FMI call (fmpy's per-call overhead dominates a closed loop).
+"""
+
+import struct
+from ctypes import byref
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+
+# Status codes of both FMI versions.
+OK, WARNING, DISCARD, ERROR, FATAL = range(5)
+
+
+def fmu_path(name, version):
+    """target/fmu/fmi<version>/<name>.fmu."""
+    return ROOT / "target" / "fmu" / f"fmi{version}" / f"{name}.fmu"
+
+
+class Slave:
+    """One Co-Simulation instance of the FMU `name` ("multirotor", "targets", ...),
+    FMI 3.0 (`version` 3) or FMI 2.0 (`version` 2), recording its log messages."""
+
+    _unzipped = {}
+
+    def __init__(self, name, version, instance="a", logging=True):
+        from fmpy import extract, read_model_description
+
+        self.name = name
+        self.v = version
+        self.log = []
+        path = str(fmu_path(name, version))
+        if path not in Slave._unzipped:
+            md = read_model_description(path)
+            Slave._unzipped[path] = (md, extract(path))
+        self.md, unzip = Slave._unzipped[path]
+        # name -> (value reference, type name of the variable)
+        self.vars = {sv.name: (sv.valueReference, sv.type) for sv in self.md.modelVariables}
+        if version == 3:
+            from fmpy.fmi3 import FMU3Slave
+
+            self.fmu = FMU3Slave(
+                guid=self.md.guid, unzipDirectory=unzip, modelIdentifier=name, instanceName=instance
+            )
+            self.fmu.instantiate(loggingOn=logging, logMessage=self._log3)
+            f = self.fmu
+            self._get = {"f64": f.getFloat64, "i32": f.getInt32, "bool": f.getBoolean, "str": f.getString}
+            self._set = {"f64": f.setFloat64, "i32": f.setInt32, "bool": f.setBoolean, "str": f.setString}
+        else:
+            from fmpy.fmi2 import (
+                FMU2Slave,
+                calloc,
+                fmi2CallbackAllocateMemoryTYPE,
+                fmi2CallbackFreeMemoryTYPE,
+                fmi2CallbackFunctions,
+                fmi2CallbackLoggerTYPE,
+                free,
+            )
+            from fmpy.logging import addLoggerProxy
+
+            cb = fmi2CallbackFunctions()
+            cb.logger = fmi2CallbackLoggerTYPE(self._log2)
+            cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+            cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+            addLoggerProxy(byref(cb))  # formats the variadic message natively
+            self._cb = cb  # keep the callbacks alive
+            self.fmu = FMU2Slave(
+                guid=self.md.guid, unzipDirectory=unzip, modelIdentifier=name, instanceName=instance
+            )
+            self.fmu.instantiate(callbacks=cb, loggingOn=logging)
+            f = self.fmu
+            self._get = {"f64": f.getReal, "i32": f.getInteger, "bool": f.getBoolean, "str": f.getString}
+            self._set = {"f64": f.setReal, "i32": f.setInteger, "bool": f.setBoolean, "str": f.setString}
+        self.t = 0.0
+        self.n = 0  # communication steps done (time = n * h for a fixed h)
+
+    def _log3(self, env, status, category, message):
+        self.log.append((status, message.decode()))
+
+    def _log2(self, env, name, status, category, message):
+        self.log.append((status, message.decode()))
+
+    def last(self):
+        """The newest log message ("" if none)."""
+        return self.log[-1][1] if self.log else ""
+
+    def fname(self, f3, f2):
+        return f3 if self.v == 3 else f2
+
+    def vr(self, name):
+        return self.vars[name][0]
+
+    # ---- values: lists of value references, one FMI call per list
+
+    def get_f64(self, vrs):
+        return self._get["f64"](vrs)
+
+    def set_f64(self, vrs, xs):
+        self._set["f64"](vrs, xs)
+
+    def get_i32(self, vrs):
+        return self._get["i32"](vrs)
+
+    def set_i32(self, vrs, xs):
+        self._set["i32"](vrs, xs)
+
+    def get_bool(self, vrs):
+        return [bool(b) for b in self._get["bool"](vrs)]
+
+    def set_bool(self, vrs, xs):
+        self._set["bool"](vrs, xs)
+
+    def get_str(self, vrs):
+        return [s.decode() if isinstance(s, bytes) else s for s in self._get["str"](vrs)]
+
+    def set_str(self, vrs, xs):
+        self._set["str"](vrs, xs)
+
+    def set(self, **values):
+        """Sets variables by name (one call per variable), typed from the modelDescription."""
+        for name, x in values.items():
+            self.set_named(name, x)
+
+    def set_named(self, name, x):
+        vr, ty = self.vars[name]
+        kind = {"Float64": "f64", "Real": "f64", "Int32": "i32", "Integer": "i32",
+                "Boolean": "bool", "String": "str"}[ty]
+        self._set[kind]([vr], [x])
+
+    def get_named(self, name):
+        vr, ty = self.vars[name]
+        kind = {"Float64": "f64", "Real": "f64", "Int32": "i32", "Integer": "i32",
+                "Boolean": "bool", "String": "str"}[ty]
+        return {"f64": self.get_f64, "i32": self.get_i32, "bool": self.get_bool,
+                "str": self.get_str}[kind]([vr])[0]
+
+    # ---- life cycle
+
+    def enter_init(self):
+        if self.v == 2:
+            self.fmu.setupExperiment(startTime=0.0)
+        self.fmu.enterInitializationMode()
+
+    def init(self, **values):
+        """Sets `values` by name, then enters and leaves initialization mode."""
+        self.set(**values)
+        self.enter_init()
+        self.fmu.exitInitializationMode()
+        self.t = 0.0
+        self.n = 0
+
+    def step(self, h):
+        """doStep(n·h, h): time kept as a multiple of the step, never accumulated."""
+        self.fmu.doStep(currentCommunicationPoint=self.t, communicationStepSize=h)
+        self.n += 1
+        self.t = self.n * h
+
+    def get_state(self):
+        return self.fmu.getFMUState() if self.v == 3 else self.fmu.getFMUstate()
+
+    def set_state(self, s):
+        (self.fmu.setFMUState if self.v == 3 else self.fmu.setFMUstate)(s)
+
+    def free_state(self, s):
+        (self.fmu.freeFMUState if self.v == 3 else self.fmu.freeFMUstate)(s)
+
+    def serialize(self, s):
+        return (self.fmu.serializeFMUState if self.v == 3 else self.fmu.serializeFMUstate)(s)
+
+    def deserialize(self, b):
+        return (self.fmu.deserializeFMUState if self.v == 3 else self.fmu.deSerializeFMUstate)(b)
+
+    def free(self):
+        self.fmu.terminate()
+        self.fmu.freeInstance()
+
+
+def expect_error(fn, *args):
+    """Calls fn(*args), which must fail with status Error (fmpy raises FMICallException)."""
+    from fmpy.fmi1 import FMICallException
+
+    with pytest.raises(FMICallException) as e:
+        fn(*args)
+    assert e.value.status == ERROR, e.value
+    return e.value
+
+
+def bits(xs):
+    """Exact bit patterns of floats, for bit-identity comparisons (NaN-safe)."""
+    return b"".join(struct.pack("<d", x) for x in xs)
