@@ -28,6 +28,8 @@ class Slave:
     FMI 3.0 (`version` 3) or FMI 2.0 (`version` 2), recording its log messages."""
 
     _unzipped = {}
+    _by_env = {}  # FMI 2.0 environment pointer -> instance
+    _next_env = 0
 
     def __init__(self, name, version, instance="a", logging=True):
         from fmpy import extract, read_model_description
@@ -68,7 +70,17 @@ class Slave:
             cb.logger = fmi2CallbackLoggerTYPE(self._log2)
             cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
             cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-            addLoggerProxy(byref(cb))  # formats the variadic message natively
+            # fmpy's native proxy (it formats the variadic message) keeps the Python
+            # logger in one process-wide slot: the last instance's logger receives every
+            # instance's messages. The FMU passes back each instance's environment
+            # pointer, so the logger dispatches on it to the instance it belongs to.
+            # `_by_env` also keeps every instance's callbacks alive for the process's
+            # life: the proxy's slot may still point at an older instance's logger.
+            Slave._next_env += 1
+            self._env = Slave._next_env
+            Slave._by_env[self._env] = self
+            cb.componentEnvironment = self._env
+            addLoggerProxy(byref(cb))
             self._cb = cb  # keep the callbacks alive
             self.fmu = FMU2Slave(
                 guid=self.md.guid, unzipDirectory=unzip, modelIdentifier=name, instanceName=instance
@@ -84,7 +96,11 @@ class Slave:
         self.log.append((status, message.decode()))
 
     def _log2(self, env, name, status, category, message):
-        self.log.append((status, message.decode()))
+        owner = Slave._by_env.get(env)
+        if owner is None:  # a wrong environment pointer: keep the message, marked
+            self.log.append((status, f"[unknown environment {env}] {message.decode()}"))
+        else:
+            owner.log.append((status, message.decode()))
 
     def last(self):
         """The newest log message ("" if none)."""

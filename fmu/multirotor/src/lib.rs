@@ -378,6 +378,15 @@ impl FmuModel for Multirotor {
     }
 
     fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), String> {
+        let p = &self.params;
+        // The pair first: each bound alone passes its [min, max], and
+        // `PlantParams::validate` would name only thrust_max for thrust_min = thrust_max = 1.
+        if p.thrust_min >= p.thrust_max {
+            return Err(format!(
+                "thrust_min = {} must be below thrust_max = {}",
+                p.thrust_min, p.thrust_max
+            ));
+        }
         self.params.validate().map_err(|e| e.to_string())?;
         if !self.state.is_finite() {
             return Err("the initial state (start values of x_m … thrust) must be finite".into());

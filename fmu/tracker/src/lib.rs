@@ -366,6 +366,13 @@ impl Defaults {
         s.seed = self.i32[3] as u64;
         s.rejection.enabled = self.bool[0];
         s.attitude_feedforward = self.bool[1];
+        // The pair first, as in the multirotor FMU: name both bounds.
+        if s.plant.thrust_min >= s.plant.thrust_max {
+            return Err(format!(
+                "thrust_min = {} must be below thrust_max = {}",
+                s.plant.thrust_min, s.plant.thrust_max
+            ));
+        }
         s.validate().map_err(|e| e.to_string())?;
         Ok(s)
     }
