@@ -6,7 +6,10 @@ code is imported. Every getter and setter takes a list of value references so a 
 can move many values per FMI call (fmpy's per-call overhead dominates a closed loop).
 """
 
+import atexit
+import shutil
 import struct
+import tempfile
 from ctypes import byref
 from pathlib import Path
 
@@ -40,7 +43,9 @@ class Slave:
         path = str(fmu_path(name, version))
         if path not in Slave._unzipped:
             md = read_model_description(path)
-            Slave._unzipped[path] = (md, extract(path))
+            unzip = tempfile.mkdtemp(prefix=f"uavtrack-{name}-fmi{version}-")
+            atexit.register(shutil.rmtree, unzip, ignore_errors=True)
+            Slave._unzipped[path] = (md, extract(path, unzipdir=unzip))
         self.md, unzip = Slave._unzipped[path]
         # name -> (value reference, type name of the variable)
         self.vars = {sv.name: (sv.valueReference, sv.type) for sv in self.md.modelVariables}

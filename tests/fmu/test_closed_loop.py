@@ -147,13 +147,20 @@ def run_loop(version, wind=WIND):
     return rec
 
 
-def all_in_view(rec):
-    """Per sample: every valid target is inside the gimbaled nadir camera's square FOV."""
+def view_ratio(rec):
+    """Per sample and slot: max(|x_t − x|, |y_t − y|) / (z · tan 30°) of the gimbaled nadir
+    camera; ≤ 1 is in view. Invalid slots are 0, a vehicle at or below ground is inf."""
     x, y, z = (rec["vehicle"][:, i : i + 1] for i in range(3))
     tx, ty = rec["target_xy"][:, :, 0], rec["target_xy"][:, :, 1]
-    lim = math.tan(HALF_FOV)
-    inside = (np.abs(tx - x) / z <= lim) & (np.abs(ty - y) / z <= lim) & (z > 0)
-    return np.all(inside | ~rec["valid"], axis=1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        r = np.maximum(np.abs(tx - x), np.abs(ty - y)) / (z * math.tan(HALF_FOV))
+    r = np.where(z > 0, r, np.inf)
+    return np.where(rec["valid"], r, 0.0)
+
+
+def all_in_view(rec):
+    """Per sample: every valid target is inside the gimbaled nadir camera's square FOV."""
+    return np.all(view_ratio(rec) <= 1.0, axis=1)
 
 
 def summary(rec):
@@ -161,6 +168,7 @@ def summary(rec):
     z = rec["vehicle"][scored, 2]
     return {
         "fraction_all_in_view": float(all_in_view(rec)[scored].mean()),
+        "worst_view_ratio": float(view_ratio(rec)[scored].max()),  # ≤ 1: in view
         "scored_samples": int(scored.sum()),
         "valid_targets_min": int(rec["valid"][scored].sum(axis=1).min()),
         "mean_altitude_m": float(z.mean()),
