@@ -10,9 +10,12 @@ Every misuse probe runs in its own Python process (this file run as a script), s
 crash of the FMU shows up as a failed test instead of killing pytest.
 """
 
+import atexit
 import math
+import shutil
 import subprocess
 import sys
+import tempfile
 import threading
 from ctypes import byref
 from pathlib import Path
@@ -40,7 +43,9 @@ class Demo:
         self.log = []
         path = str(FMUS[version])
         if version not in Demo._unzipped:
-            Demo._unzipped[version] = (read_model_description(path), extract(path))
+            unzip = tempfile.mkdtemp(prefix=f"uavtrack-demo-fmi{version}-")
+            atexit.register(shutil.rmtree, unzip, ignore_errors=True)
+            Demo._unzipped[version] = (read_model_description(path), extract(path, unzipdir=unzip))
         md, unzip = Demo._unzipped[version]
         if version == 3:
             from fmpy.fmi3 import FMU3Slave
