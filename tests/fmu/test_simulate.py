@@ -207,18 +207,20 @@ def test_multirotor_me(fmus, multirotor_csv, tmp_path, version):
 
 # ------------------------------------------------------------------ targets
 
+# (start values, communication step): the last case's step is off the 5 Hz sample grid.
 TARGET_CASES = {
-    "bike": {"seed": 7, "count": 3, "kind": "bike", "noise_sigma_m": 0.5, "dropout_prob": 0.2,
-             "measurement_seed": 11, "spread_m": 30.0, "center_x_m": 5.0},
-    "group_rogue": {"source": "group", "seed": 5, "count": 4, "kind": "walk", "rate_hz": 2.5,
-                    "rogue_index": 1, "rogue_start_s": 4.0, "roam_radius_m": 0.0},
+    "bike": ({"seed": 7, "count": 3, "kind": "bike", "noise_sigma_m": 0.5, "dropout_prob": 0.2,
+              "measurement_seed": 11, "spread_m": 30.0, "center_x_m": 5.0}, 0.1),
+    "group_rogue": ({"source": "group", "seed": 5, "count": 4, "kind": "walk", "rate_hz": 2.5,
+                     "rogue_index": 1, "rogue_start_s": 4.0, "roam_radius_m": 0.0}, 0.1),
+    "mixed_offgrid": ({"seed": 9, "count": 6, "kind": "mixed", "noise_sigma_m": 0.3}, 0.25),
 }
 
 
 @pytest.mark.parametrize("version", [3, 2])
 @pytest.mark.parametrize("case", list(TARGET_CASES))
 def test_targets_cs(fmus, tmp_path, version, case):
-    start, step, stop = TARGET_CASES[case], 0.1, 20.0
+    (start, step), stop = TARGET_CASES[case], 20.0
     names, ref = reference("targets", None, start, step, stop, tmp_path / "ref.csv")
     r = simulate(fmus("targets", version), "CoSimulation", None, start, step, stop, names[1:])
     compare(r, names, ref, CS_TOL, f"targets[{case}] FMI {version}.0 CS")

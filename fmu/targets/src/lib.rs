@@ -4,7 +4,12 @@
 //! noise, dropouts), in `N_SLOTS` fixed slots.
 //!
 //! The outputs read after `doStep(t, h)` are the truth at t + h and the newest
-//! measurement of each slot taken at or before t + h (measurement times k / rate_hz).
+//! measurement of each slot taken at or before t + h. Measurements are sampled at the
+//! communication points only: with communication points on the grid k / rate_hz (a
+//! step that divides 1 / rate_hz) they are taken at t_k = k / rate_hz; otherwise at
+//! most one is taken per step, at the first communication point at or after a due
+//! sample time, and stamped with that point's time (e.g. rate 5 Hz, step 0.25 s:
+//! measurements at 0.25, 0.5, 0.75 … s).
 //! A CSV path that is relative is looked up in the FMU's resources directory first,
 //! then in the working directory of the process.
 //!
