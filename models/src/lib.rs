@@ -51,6 +51,7 @@ pub mod particles;
 pub mod plant;
 pub mod reference;
 pub mod rejection;
+pub mod servo;
 pub mod sim;
 pub mod target_motion;
 pub mod targets;
