@@ -27,7 +27,10 @@ impl Pose {
     /// World points expressed in the camera frame: m̄ = Rᵀ (P − p).
     #[must_use]
     pub fn points_in_camera(&self, points_w_m: &[Vector3<f64>]) -> Vec<Vector3<f64>> {
-        points_w_m.iter().map(|p| self.world_from_camera.transpose() * (p - self.position_w_m)).collect()
+        points_w_m
+            .iter()
+            .map(|p| self.world_from_camera.transpose() * (p - self.position_w_m))
+            .collect()
     }
 
     /// This pose moved by a displacement expressed in its own frame: rotation
@@ -137,7 +140,10 @@ mod tests {
     /// steps are first-order accurate per step but exact for a constant twist too).
     #[test]
     fn exact_twist_integration() {
-        let pose = Pose { world_from_camera: exp_so3(&Vector3::new(0.2, -0.1, 0.3)), position_w_m: Vector3::new(1.0, 2.0, 3.0) };
+        let pose = Pose {
+            world_from_camera: exp_so3(&Vector3::new(0.2, -0.1, 0.3)),
+            position_w_m: Vector3::new(1.0, 2.0, 3.0),
+        };
         let v = Vector3::new(0.3, -0.2, 0.5);
         let w = Vector3::new(0.4, 0.1, -0.7);
         let mut one = CameraBody::new(BodySettings::default(), pose).unwrap();

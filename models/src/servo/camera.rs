@@ -39,8 +39,7 @@ impl Intrinsics {
     pub fn validate(&self) -> Result<(), SettingsError> {
         positive("fx_px", self.fx_px)?;
         positive("fy_px", self.fy_px)?;
-        for (name, v) in [("skew_px", self.skew_px), ("cx_px", self.cx_px), ("cy_px", self.cy_px)]
-        {
+        for (name, v) in [("skew_px", self.skew_px), ("cx_px", self.cx_px), ("cy_px", self.cy_px)] {
             if !v.is_finite() {
                 return Err(SettingsError::new(name, v, "must be finite"));
             }

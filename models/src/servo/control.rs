@@ -293,10 +293,17 @@ pub struct ServoController {
 
 impl ServoController {
     /// A controller for the reference image `reference_px` (p*, the last taught frame).
-    pub fn new(settings: ServoSettings, reference_px: Vec<[f64; 2]>) -> Result<Self, SettingsError> {
+    pub fn new(
+        settings: ServoSettings,
+        reference_px: Vec<[f64; 2]>,
+    ) -> Result<Self, SettingsError> {
         settings.validate()?;
         if reference_px.len() < 4 {
-            return Err(SettingsError::new("reference_px", reference_px.len(), "needs >= 4 points"));
+            return Err(SettingsError::new(
+                "reference_px",
+                reference_px.len(),
+                "needs >= 4 points",
+            ));
         }
         let n_features = reference_px.len();
         Ok(Self {
@@ -383,7 +390,8 @@ impl ServoController {
         diag.live_pure_rotation = lv.decomposition.pure_rotation;
 
         let lw = l_omega(&lv.e_w);
-        if !(lw.determinant().abs() > s.singular_det) {
+        let det = lw.determinant().abs();
+        if det.is_nan() || det <= s.singular_det {
             return Err(ServoStatus::SingularLw);
         }
         let lw_inv = lw.try_inverse().ok_or(ServoStatus::SingularLw)?;
@@ -410,8 +418,13 @@ mod tests {
     /// Body pose relative to F*: orientation R_sF (columns = F axes in F*) and origin
     /// p_s; a fixed point m̄* in F* is m̄ = R_sFᵀ (m̄* − p_s) in F. The decomposed
     /// rotation (F to F*) is R = R_sF.
-    fn advance(r: &Matrix3<f64>, p: &Vector3<f64>, v: &Vector3<f64>, w: &Vector3<f64>, h: f64)
-        -> (Matrix3<f64>, Vector3<f64>) {
+    fn advance(
+        r: &Matrix3<f64>,
+        p: &Vector3<f64>,
+        v: &Vector3<f64>,
+        w: &Vector3<f64>,
+        h: f64,
+    ) -> (Matrix3<f64>, Vector3<f64>) {
         (r * exp_so3(&(w * h)), p + r * (v * h))
     }
 
@@ -523,10 +536,11 @@ mod tests {
         behind[2].pixel_px = None;
         let mut outside = good.clone();
         outside[1].in_image = false;
-        let collinear: Vec<Feature> = [[100.0, 100.0], [200.0, 200.0], [300.0, 300.0], [400.0, 100.0]]
-            .iter()
-            .map(|p| Feature { pixel_px: Some(*p), in_image: true })
-            .collect();
+        let collinear: Vec<Feature> =
+            [[100.0, 100.0], [200.0, 200.0], [300.0, 300.0], [400.0, 100.0]]
+                .iter()
+                .map(|p| Feature { pixel_px: Some(*p), in_image: true })
+                .collect();
         let nan_rates = DesiredRates { de_wd_dt: Vector3::new(f64::NAN, 0.0, 0.0), ..rates };
         let cases = [
             (c.step(0.0, &behind, &refpx, &rates), ServoStatus::FeatureBehindCamera { index: 2 }),

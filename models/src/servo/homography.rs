@@ -198,7 +198,7 @@ pub fn decompose(
     let svd = SVD::new(*h, false, true);
     let Some(vt) = svd.v_t else { return Vec::new() };
     let sv = svd.singular_values;
-    if !(sv[1] > 0.0) {
+    if sv[1].is_nan() || sv[1] <= 0.0 {
         return Vec::new();
     }
     let h = h / sv[1];
@@ -234,10 +234,17 @@ pub fn decompose(
     out
 }
 
+/// Below this ‖x_h‖ the parallax is too weak for the normal (and so the positive-depth
+/// test) to be trusted under noise: if no candidate passes the test, those with
+/// ‖x_h‖ below it are used instead.
+pub const WEAK_PARALLAX: f64 = 0.05;
+
 /// Picks one of `candidates`: only those with n̂ᵀ m̂_i > 0 for every point `m_from`
-/// (points in front of F; pure-rotation solutions always pass); then, if `previous` is
-/// given, the one closest to it (‖R − R_prev‖_F + ‖n − n_prev‖), otherwise the one whose
-/// normal in F*, R n, is closest to `approx_normal_to`. `None` if none passes.
+/// (points in front of F; pure-rotation solutions always pass), or if there are none,
+/// those with ‖x_h‖ < [`WEAK_PARALLAX`] (near pure rotation, where noise makes the
+/// normal arbitrary); then, if `previous` is given, the one closest to it
+/// (‖R − R_prev‖_F + ‖n − n_prev‖), otherwise the one whose normal in F*, R n, is closest
+/// to `approx_normal_to`. `None` if none qualifies.
 #[must_use]
 pub fn select(
     candidates: &[Decomposition],
@@ -245,9 +252,12 @@ pub fn select(
     approx_normal_to: &Vector3<f64>,
     previous: Option<&Decomposition>,
 ) -> Option<Decomposition> {
+    let visible =
+        |c: &&Decomposition| c.pure_rotation || m_from.iter().all(|m| c.normal.dot(m) > 0.0);
+    let any_visible = candidates.iter().any(|c| visible(&c));
     let valid = candidates
         .iter()
-        .filter(|c| c.pure_rotation || m_from.iter().all(|m| c.normal.dot(m) > 0.0));
+        .filter(|c| if any_visible { visible(c) } else { c.x_h.norm() < WEAK_PARALLAX });
     let score = |c: &Decomposition| match previous {
         Some(p) => (c.rotation - p.rotation).norm() + (c.normal - p.normal).norm(),
         None => -(c.rotation * c.normal).dot(approx_normal_to),
@@ -327,10 +337,7 @@ mod tests {
     }
 
     fn case() -> impl Strategy<Value = Case> {
-        (
-            (-0.3..0.3f64, -0.3..0.3f64, -0.4..0.4f64),
-            (-0.3..0.3f64, -0.3..0.3f64, -0.6..0.5f64),
-        )
+        ((-0.3..0.3f64, -0.3..0.3f64, -0.4..0.4f64), (-0.3..0.3f64, -0.3..0.3f64, -0.6..0.5f64))
             .prop_map(|((a, b, c), (x, y, z))| Case {
                 r: exp_so3(&Vector3::new(a, b, c)),
                 x_f: Vector3::new(x, y, z),
@@ -420,7 +427,8 @@ mod tests {
     #[test]
     fn four_solutions_two_visible() {
         let k = cam_a();
-        let c = Case { r: exp_so3(&Vector3::new(0.2, 0.1, -0.3)), x_f: Vector3::new(0.2, -0.1, 0.3) };
+        let c =
+            Case { r: exp_so3(&Vector3::new(0.2, 0.1, -0.3)), x_f: Vector3::new(0.2, -0.1, 0.3) };
         let pts_ref = plane_points_ref();
         let live = c.live_points(&pts_ref);
         let tol = HomographyTolerances::default();
@@ -430,10 +438,8 @@ mod tests {
         for s in &sols {
             assert!((s.rotation + s.x_h * s.normal.transpose() - eh.h).norm() < 1e-9);
         }
-        let visible = sols
-            .iter()
-            .filter(|s| eh.m_from.iter().all(|m| s.normal.dot(m) > 0.0))
-            .count();
+        let visible =
+            sols.iter().filter(|s| eh.m_from.iter().all(|m| s.normal.dot(m) > 0.0)).count();
         assert_eq!(visible, 2);
     }
 

@@ -190,7 +190,13 @@ mod tests {
             let mut acc = Matrix3::zeros();
             for i in 0..=n {
                 let s = i as f64 / n as f64;
-                let w = if i == 0 || i == n { 1.0 } else if i % 2 == 1 { 4.0 } else { 2.0 };
+                let w = if i == 0 || i == n {
+                    1.0
+                } else if i % 2 == 1 {
+                    4.0
+                } else {
+                    2.0
+                };
                 acc += exp_so3(&(phi * s)) * w;
             }
             acc /= 3.0 * n as f64;

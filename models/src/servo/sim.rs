@@ -149,7 +149,13 @@ pub struct ClosedLoopResult {
 pub fn run(settings: &ClosedLoopSettings, scene: &Scene) -> Result<ClosedLoopResult, SimError> {
     settings.validate()?;
     let mut rng = ChaCha8Rng::seed_from_u64(settings.seed);
-    let seq = teach(&settings.teach, &scene.reference, &settings.teach_camera, &scene.points_w_m, &mut rng)?;
+    let seq = teach(
+        &settings.teach,
+        &scene.reference,
+        &settings.teach_camera,
+        &scene.points_w_m,
+        &mut rng,
+    )?;
     let teach_end_s = seq.end_s();
     let track = DesiredTrack::new(seq, &settings.servo)?;
     let mut ctrl = ServoController::new(settings.servo, track.sequence().reference_px().to_vec())?;
@@ -162,10 +168,12 @@ pub fn run(settings: &ClosedLoopSettings, scene: &Scene) -> Result<ClosedLoopRes
     let mut records = Vec::with_capacity(n + 1);
     for k in 0..=n {
         let t = k as f64 * settings.dt_s;
-        let feats = settings.live_camera.project(&body.pose.points_in_camera(&scene.points_w_m), &mut rng);
+        let feats =
+            settings.live_camera.project(&body.pose.points_in_camera(&scene.points_w_m), &mut rng);
         let desired = track.sample(t);
         let out = ctrl.step(t, &feats, &desired.pixels_px, &desired.rates);
-        let (rot_err_rad, pos_err_m) = body.pose.error_to(&settings.teach.pose_at(t, &scene.reference));
+        let (rot_err_rad, pos_err_m) =
+            body.pose.error_to(&settings.teach.pose_at(t, &scene.reference));
         records.push(StepRecord {
             t_s: t,
             e_v_norm: out.diagnostics.e_v.norm(),
@@ -214,7 +222,8 @@ mod tests {
     #[test]
     fn fit_recovers_rate() {
         let t: Vec<f64> = (0..100).map(|k| k as f64 * 0.1).collect();
-        let e: Vec<f64> = t.iter().map(|t| 3.0 * (-0.7 * t).exp() + if *t > 8.0 { 1.0 } else { 0.0 }).collect();
+        let e: Vec<f64> =
+            t.iter().map(|t| 3.0 * (-0.7 * t).exp() + if *t > 8.0 { 1.0 } else { 0.0 }).collect();
         let k = fit_decay_rate(&t, &e, 0.0, 1e-6, 0.5).unwrap();
         assert!((k - 0.7).abs() < 1e-12, "{k}");
         assert_eq!(fit_decay_rate(&t, &e, 20.0, 0.0, 1.0), None);

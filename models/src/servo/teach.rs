@@ -66,7 +66,8 @@ impl TeachSettings {
     pub fn validate(&self) -> Result<(), SettingsError> {
         non_negative("duration_s", self.duration_s)?;
         positive("frame_dt_s", self.frame_dt_s)?;
-        let all = [self.start_rot_rad, self.start_offset_m, self.wiggle_rot_rad, self.wiggle_offset_m];
+        let all =
+            [self.start_rot_rad, self.start_offset_m, self.wiggle_rot_rad, self.wiggle_offset_m];
         let names = ["start_rot_rad", "start_offset_m", "wiggle_rot_rad", "wiggle_offset_m"];
         for (v, name) in all.iter().zip(names) {
             if let Some(x) = v.iter().find(|x| !x.is_finite() || x.abs() > 10.0) {
@@ -295,7 +296,8 @@ mod tests {
         };
         assert_eq!(s.pose_at(s.duration_s, &reference), reference);
         let start = s.pose_at(0.0, &reference);
-        let want = reference.compose_local(&Vector3::from(s.start_rot_rad), &Vector3::from(s.start_offset_m));
+        let want = reference
+            .compose_local(&Vector3::from(s.start_rot_rad), &Vector3::from(s.start_offset_m));
         assert!((start.position_w_m - want.position_w_m).norm() < 1e-15);
         let (dr, dp) = s.pose_at(s.duration_s - 1e-6, &reference).error_to(&reference);
         assert!(dr < 1e-9 && dp < 1e-9);
