@@ -335,3 +335,38 @@ pub fn describe_main<M: FmuModel>() -> i32 {
     }
     0
 }
+
+/// Panics with a message telling what to run when a committed modelDescription of `M`
+/// under `dir` differs from what the code generates (the body of every FMU crate's
+/// drift test, see [`crate::model_description_drift_test!`]).
+pub fn assert_descriptions_current<M: FmuModel>(dir: &std::path::Path) {
+    for (generated, path, committed) in committed_descriptions::<M>(dir) {
+        assert!(
+            generated == committed,
+            "{} is stale: run `cargo xtask fmu` and commit modelDescription/",
+            path.display()
+        );
+    }
+}
+
+/// Emits the drift test of an FMU crate: the committed
+/// `<workspace>/modelDescription/<id>.fmi{3,2}.xml` must equal the generated ones.
+/// Use it in the crate root, after the model type: `model_description_drift_test!(MyModel);`.
+#[macro_export]
+macro_rules! model_description_drift_test {
+    ($model:ty) => {
+        #[cfg(test)]
+        mod model_description_drift {
+            #[allow(unused_imports)]
+            use super::*;
+
+            /// The committed `modelDescription/` files are what this code generates.
+            #[test]
+            fn committed_model_descriptions_are_current() {
+                let dir = ::std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                    .join("../../modelDescription");
+                $crate::assert_descriptions_current::<$model>(&dir);
+            }
+        }
+    };
+}

@@ -67,8 +67,8 @@ mod model;
 mod table;
 
 pub use description::{
-    committed_descriptions, describe_main, model_description_fmi2, model_description_fmi3,
-    xml_escape,
+    assert_descriptions_current, committed_descriptions, describe_main, model_description_fmi2,
+    model_description_fmi3, xml_escape,
 };
 pub use ffi::decode_file_uri;
 pub use instance::{Instance, Snapshot, State, StateSet, TIME_TOLERANCE, panic_message};

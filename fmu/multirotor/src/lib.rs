@@ -466,20 +466,4 @@ impl FmuModel for Multirotor {
 
 export_fmu!(Multirotor);
 
-#[cfg(test)]
-mod drift {
-    /// The committed `modelDescription/` files are what this code generates.
-    #[test]
-    fn committed_model_descriptions_are_current() {
-        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modelDescription");
-        for (generated, path, committed) in
-            uavtrack_fmu_export::committed_descriptions::<super::Multirotor>(&dir)
-        {
-            assert!(
-                generated == committed,
-                "{} is stale: run `cargo xtask fmu` and commit modelDescription/",
-                path.display()
-            );
-        }
-    }
-}
+uavtrack_fmu_export::model_description_drift_test!(Multirotor);

@@ -827,20 +827,4 @@ impl Reader<'_> {
 
 export_fmu!(TrackerFmu);
 
-#[cfg(test)]
-mod drift {
-    /// The committed `modelDescription/` files are what this code generates.
-    #[test]
-    fn committed_model_descriptions_are_current() {
-        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modelDescription");
-        for (generated, path, committed) in
-            uavtrack_fmu_export::committed_descriptions::<super::TrackerFmu>(&dir)
-        {
-            assert!(
-                generated == committed,
-                "{} is stale: run `cargo xtask fmu` and commit modelDescription/",
-                path.display()
-            );
-        }
-    }
-}
+uavtrack_fmu_export::model_description_drift_test!(TrackerFmu);
