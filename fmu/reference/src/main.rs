@@ -5,6 +5,7 @@
 //! ```text
 //! fmu-reference multirotor|targets|tracker [--input in.csv] [--set name=value]…
 //!               --step S --stop T [--output out.csv]
+//! fmu-reference homography [--input cases.json] [--output out.json]
 //! ```
 //!
 //! - `--input`: fmpy's input format (a `time` column, then input variable names);
@@ -15,12 +16,16 @@
 //! - output: CSV (stdout by default), `time` then every output variable of the FMU,
 //!   one row per communication point.
 //!
+//! `homography` is not an FMU: it writes the servo's homography estimate and every
+//! decomposition for JSON cases, for the comparison with OpenCV (see [`homography`]).
+//!
 //! Architecture invariant: this crate depends on `uavtrack-models` only, never on the
 //! FMU crates or the export layer, so a bug in an FMU's variable table or glue shows
 //! up as a difference instead of being shared by both sides. It restates each FMU's
 //! documented semantics (the crate docs of `fmu/{multirotor,targets,tracker}`) in its
 //! own code.
 
+mod homography;
 mod io;
 mod multirotor;
 mod targets;
@@ -40,11 +45,15 @@ pub struct Case {
 }
 
 const USAGE: &str = "usage: fmu-reference multirotor|targets|tracker [--input in.csv] \
-                     [--set name=value]... --step S --stop T [--output out.csv]";
+                     [--set name=value]... --step S --stop T [--output out.csv]\n       \
+                     fmu-reference homography [--input cases.json] [--output out.json]";
 
 fn run() -> Result<(), String> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let (model, rest) = args.split_first().ok_or(USAGE)?;
+    if model == "homography" {
+        return homography::run(rest);
+    }
     let (mut input, mut sets, mut step, mut stop, mut output) =
         (None, Vec::new(), None, None, None);
     let mut it = rest.iter();
