@@ -8,7 +8,7 @@ import pytest
 from fmpy import read_model_description
 from fmpy.validation import validate_fmu
 
-NAMES = ["multirotor", "targets", "tracker", "demo"]
+NAMES = ["multirotor", "targets", "tracker", "demo", "camera", "servo"]
 
 
 @pytest.mark.parametrize("version", [3, 2])

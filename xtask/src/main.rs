@@ -28,6 +28,8 @@ const FMUS: &[Fmu] = &[
     Fmu { package: "uavtrack-fmu-targets", lib: "targets", identifier: "targets" },
     Fmu { package: "uavtrack-fmu-tracker", lib: "tracker", identifier: "tracker" },
     Fmu { package: "uavtrack-fmu-demo", lib: "uavtrack_fmu_demo", identifier: "demo" },
+    Fmu { package: "uavtrack-fmu-camera", lib: "camera_fmu", identifier: "camera" },
+    Fmu { package: "uavtrack-fmu-servo", lib: "servo_fmu", identifier: "servo" },
 ];
 
 fn root() -> PathBuf {

@@ -44,6 +44,7 @@ pub const KNOWN_UNITS: &[UnitDef] = &[
     unit("s/m", 0, -1, 1, 0),
     unit("kg.m2", 1, 2, 0, 0),
     unit("px", 0, 0, 0, 0),
+    unit("px/s", 0, 0, -1, 0),
 ];
 
 /// The definition of `name`, if known.

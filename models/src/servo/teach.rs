@@ -142,6 +142,90 @@ impl TaughtSequence {
     pub fn end_s(&self) -> f64 {
         (self.frames_px.len().saturating_sub(1)) as f64 * self.frame_dt_s
     }
+
+    /// Pixel rates dp_d/dt of every frame, px/s: central differences over neighbouring
+    /// frames, one-sided at the two ends, zero for a single frame (the rule of the
+    /// desired-signal rates, applied to the pixels).
+    #[must_use]
+    pub fn pixel_rates(&self) -> Vec<Vec<[f64; 2]>> {
+        let f = &self.frames_px;
+        let n = f.len();
+        let dt = self.frame_dt_s;
+        let diff = |a: &[[f64; 2]], b: &[[f64; 2]], h: f64| -> Vec<[f64; 2]> {
+            a.iter().zip(b).map(|(a, b)| [(b[0] - a[0]) / h, (b[1] - a[1]) / h]).collect()
+        };
+        (0..n)
+            .map(|k| match (k, n) {
+                (_, 1) => vec![[0.0; 2]; f[0].len()],
+                (0, _) => diff(&f[0], &f[1], dt),
+                (k, n) if k == n - 1 => diff(&f[n - 2], &f[n - 1], dt),
+                (k, _) => diff(&f[k - 1], &f[k + 1], 2.0 * dt),
+            })
+            .collect()
+    }
+
+    /// Where `t_s` falls in the sequence (the interpolation rule of
+    /// [`DesiredTrack::sample`]).
+    #[must_use]
+    pub fn position(&self, t_s: f64) -> FramePosition {
+        let last = self.frames_px.len().saturating_sub(1);
+        let u = (t_s / self.frame_dt_s).max(0.0);
+        // Snap to a frame within round-off, so that t = k Δt reads frame k exactly.
+        let ur = u.round();
+        let u = if (u - ur).abs() < 1e-9 { ur } else { u };
+        if u > last as f64 {
+            FramePosition::After
+        } else if u == last as f64 {
+            FramePosition::Last
+        } else {
+            let k = u.floor() as usize;
+            FramePosition::Between { k, f: u - k as f64 }
+        }
+    }
+
+    /// p_d(t) and dp_d/dt(t) for the rates `rates` of [`Self::pixel_rates`]: linear
+    /// interpolation between frames; at the last frame its one-sided rate; after it p*
+    /// and zero rates.
+    #[must_use]
+    pub fn sample_pixels(
+        &self,
+        rates: &[Vec<[f64; 2]>],
+        t_s: f64,
+    ) -> (Vec<[f64; 2]>, Vec<[f64; 2]>) {
+        let last = self.frames_px.len() - 1;
+        let lerp = |a: &[[f64; 2]], b: &[[f64; 2]], f: f64| -> Vec<[f64; 2]> {
+            a.iter()
+                .zip(b)
+                .map(|(a, b)| [a[0] * (1.0 - f) + b[0] * f, a[1] * (1.0 - f) + b[1] * f])
+                .collect()
+        };
+        match self.position(t_s) {
+            FramePosition::After => {
+                (self.frames_px[last].clone(), vec![[0.0; 2]; self.frames_px[last].len()])
+            }
+            FramePosition::Last => (self.frames_px[last].clone(), rates[last].clone()),
+            FramePosition::Between { k, f } => (
+                lerp(&self.frames_px[k], &self.frames_px[k + 1], f),
+                lerp(&rates[k], &rates[k + 1], f),
+            ),
+        }
+    }
+}
+
+/// Where a time falls in a taught sequence.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum FramePosition {
+    /// Between frame `k` and `k + 1`, at fraction `f` in [0, 1) (frame k exactly at 0).
+    Between {
+        /// Frame index.
+        k: usize,
+        /// Fraction of the way to frame k + 1.
+        f: f64,
+    },
+    /// Exactly at the last frame.
+    Last,
+    /// After the last frame.
+    After,
 }
 
 /// Flies the script with `camera` (intrinsics A_d, its noise drawn from `rng`) looking
@@ -236,20 +320,17 @@ impl DesiredTrack {
     pub fn sample(&self, t_s: f64) -> DesiredSample {
         let seq = &self.sequence;
         let last = seq.frames_px.len() - 1;
-        let u = (t_s / seq.frame_dt_s).max(0.0);
-        // Snap to a frame within round-off, so that t = k Δt reads frame k exactly.
-        let ur = u.round();
-        let u = if (u - ur).abs() < 1e-9 { ur } else { u };
-        if u >= last as f64 {
-            let rates = if u > last as f64 {
-                DesiredRates::default()
-            } else {
-                DesiredRates { de_wd_dt: self.de_wd_dt[last], dm_ed_dt: self.dm_ed_dt[last] }
-            };
-            return DesiredSample { pixels_px: seq.frames_px[last].clone(), rates };
-        }
-        let k = u.floor() as usize;
-        let f = u - k as f64;
+        let (k, f) = match seq.position(t_s) {
+            FramePosition::Between { k, f } => (k, f),
+            at_end => {
+                let rates = if at_end == FramePosition::After {
+                    DesiredRates::default()
+                } else {
+                    DesiredRates { de_wd_dt: self.de_wd_dt[last], dm_ed_dt: self.dm_ed_dt[last] }
+                };
+                return DesiredSample { pixels_px: seq.frames_px[last].clone(), rates };
+            }
+        };
         let lerp = |a: &Vector3<f64>, b: &Vector3<f64>| a * (1.0 - f) + b * f;
         let pixels_px = seq.frames_px[k]
             .iter()
@@ -284,6 +365,31 @@ mod tests {
         assert!((d[0] - Vector3::new(dt, 1.0, 0.0)).norm() < 1e-12);
         assert!((d[4] - Vector3::new(2.0 * 0.4 - dt, 1.0, 0.0)).norm() < 1e-12);
         assert_eq!(differences(&x[..1], dt), vec![Vector3::zeros()]);
+    }
+
+    /// Pixel rates: a sequence whose pixels move linearly in time (1 px per frame in u,
+    /// −2 in v, Δt = 0.01 s) has rates (100, −200) px/s at every frame to 1e-9, also at
+    /// the ends; samples interpolate between frames, read frame k at t = kΔt, and give p*
+    /// with zero rates after the last frame.
+    #[test]
+    fn pixel_rates_and_samples() {
+        let frames: Vec<Vec<[f64; 2]>> =
+            (0..5).map(|k| vec![[10.0 + k as f64, 20.0 - 2.0 * k as f64]; 4]).collect();
+        let seq = TaughtSequence { frame_dt_s: 0.01, frames_px: frames, poses: Vec::new() };
+        let r = seq.pixel_rates();
+        for fr in &r {
+            assert!((fr[0][0] - 100.0).abs() < 1e-9 && (fr[3][1] + 200.0).abs() < 1e-9);
+        }
+        let (p, d) = seq.sample_pixels(&r, 0.025);
+        assert!((p[1][0] - 12.5).abs() < 1e-12 && (d[1][0] - 100.0).abs() < 1e-9);
+        let (p, _) = seq.sample_pixels(&r, 3.0 * 0.01);
+        assert_eq!(p[0], [13.0, 14.0]);
+        let (p, d) = seq.sample_pixels(&r, 0.04);
+        assert_eq!((p[0], d[0][0] != 0.0), ([14.0, 12.0], true));
+        let (p, d) = seq.sample_pixels(&r, 0.05);
+        assert_eq!((p[0], d[0]), ([14.0, 12.0], [0.0, 0.0]));
+        let single = TaughtSequence { frames_px: vec![vec![[1.0, 2.0]; 4]], ..seq };
+        assert_eq!(single.pixel_rates(), vec![vec![[0.0; 2]; 4]]);
     }
 
     /// The script starts at the offset and ends exactly at F*; it is continuous.
