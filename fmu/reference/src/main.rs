@@ -3,7 +3,7 @@
 //! against.
 //!
 //! ```text
-//! fmu-reference multirotor|targets|tracker [--input in.csv] [--set name=value]…
+//! fmu-reference multirotor|targets|tracker|servo-loop [--input in.csv] [--set name=value]…
 //!               --step S --stop T [--output out.csv]
 //! ```
 //!
@@ -23,6 +23,7 @@
 
 mod io;
 mod multirotor;
+mod servo_loop;
 mod targets;
 mod tracker;
 
@@ -39,7 +40,7 @@ pub struct Case {
     pub grid: Vec<f64>,
 }
 
-const USAGE: &str = "usage: fmu-reference multirotor|targets|tracker [--input in.csv] \
+const USAGE: &str = "usage: fmu-reference multirotor|targets|tracker|servo-loop [--input in.csv] \
                      [--set name=value]... --step S --stop T [--output out.csv]";
 
 fn run() -> Result<(), String> {
@@ -73,6 +74,7 @@ fn run() -> Result<(), String> {
         "multirotor" => multirotor::run(&case)?,
         "targets" => targets::run(&case)?,
         "tracker" => tracker::run(&case)?,
+        "servo-loop" => servo_loop::run(&case)?,
         other => return Err(format!("unknown model `{other}`\n{USAGE}")),
     };
     match output {
