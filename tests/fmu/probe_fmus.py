@@ -1,4 +1,5 @@
-"""Misuse and state probes of the three tracking FMUs (multirotor, targets, tracker)
+"""Misuse and state probes of the tracking FMUs (multirotor, targets, tracker) and the
+visual servo FMUs (camera in servo and teach mode, servo)
 through fmpy's low-level API, FMI 3.0 and FMI 2.0.
 
 Run from the repository root:
@@ -15,8 +16,10 @@ process survives and the instance recovers through reset).
 State probes (get/set, serialize, reset, two instances, threads) run on four
 scenarios: the multirotor with varying commands and wind, the targets FMU synthetic
 (with noise and dropouts, so its random generator is part of the state) and replaying
-a CSV file, and the tracker fed a moving vehicle and five circling targets for a few
-seconds (so particles, accumulator and MPC warm start are non-trivial state).
+a CSV file, the tracker fed a moving vehicle and five circling targets for a few
+seconds (so particles, accumulator and MPC warm start are non-trivial state), the
+camera in servo mode with pixel noise and in teach mode, and the servo fed moving live
+and desired images (selection continuity is state).
 """
 
 import math
@@ -124,8 +127,91 @@ class Tracker:
         return f.get_f64(cls.OUT_F64) + f.get_i32(cls.OUT_I32) + f.get_bool(cls.OUT_BOOL)
 
 
+class CameraServo:
+    """The camera FMU in servo mode with pixel noise (its generator is part of the state)."""
+
+    fmu, h, warm, n = "camera", 0.01, 40, 40
+    F64 = list(range(200, 232)) + list(range(260, 276)) + list(range(280, 287))
+    BOOL = list(range(240, 248)) + list(range(250, 258))
+
+    @staticmethod
+    def params(variant=0):
+        return {"noise_std_px": 0.5, "seed": 7} if variant == 0 else {"noise_std_px": 0.3, "seed": 9}
+
+    @staticmethod
+    def drive(f, k):
+        f.set_f64(list(range(100, 106)), [0.1 * math.sin(0.1 * k), -0.05, 0.02 * math.cos(0.2 * k),
+                                          0.1, -0.2 * math.sin(0.05 * k), 0.05])
+
+    @classmethod
+    def out(cls, f):
+        return f.get_f64(cls.F64) + f.get_bool(cls.BOOL)
+
+
+class CameraTeach(CameraServo):
+    """The camera FMU in teach mode: a noisy taught sequence, played back."""
+
+    @staticmethod
+    def params(variant=0):
+        if variant == 0:
+            return {"mode": "teach", "teach_duration_s": 1.0, "teach_start_rot_z_rad": 0.2,
+                    "noise_std_px": 0.2}
+        return {"mode": "teach", "teach_duration_s": 0.6, "teach_start_offset_x_m": 0.1}
+
+    @staticmethod
+    def drive(f, k):
+        pass  # teach mode ignores v_c, w_c
+
+
+def similarity(px, a, s, du, dv):
+    """Pixels `px` turned by `a` and scaled by `s` about the image centre, then shifted:
+    the image of an in-plane camera rotation and a depth change (a valid homography)."""
+    c, sn = math.cos(a), math.sin(a)
+    out = []
+    for u, v in px:
+        x, y = u - 320.0, v - 240.0
+        out.append((320.0 + s * (c * x - sn * y) + du, 240.0 + s * (sn * x + c * y) + dv))
+    return out
+
+
+class Servo:
+    """The servo FMU fed a moving live image and a moving desired image with its rates
+    (the selection continuity of both views is part of the state)."""
+
+    fmu, h, warm, n = "servo", 0.01, 40, 40
+    REF = [(213.33, 160.0), (453.33, 133.33), (426.67, 357.33), (202.67, 336.0)]  # default scene at F*
+    F64 = list(range(300, 323))
+    I32 = list(range(330, 337))
+
+    @staticmethod
+    def params(variant=0):
+        return {"k_v": 0.8, "k_w": 1.3} if variant == 0 else {"k_v": 0.5, "z1_star_hat_m": 2.0}
+
+    @classmethod
+    def drive(cls, f, k):
+        t = k * cls.h
+        live = similarity(cls.REF, 0.2 - 0.1 * t, 1.0 - 0.05 * math.cos(t), 5.0 * math.sin(t), 3.0)
+        a, s = 0.1 * math.sin(t), 1.0 + 0.02 * t
+        des = similarity(cls.REF, a, s, 0.0, 0.0)
+        eps = 1e-6  # pixel rates by a central difference of the same motion
+        p = similarity(cls.REF, 0.1 * math.sin(t + eps), 1.0 + 0.02 * (t + eps), 0.0, 0.0)
+        m = similarity(cls.REF, 0.1 * math.sin(t - eps), 1.0 + 0.02 * (t - eps), 0.0, 0.0)
+        vrs, xs = [], []
+        for i in range(4):
+            vrs += [100 + 4 * i, 101 + 4 * i, 140 + 4 * i, 141 + 4 * i, 142 + 4 * i, 143 + 4 * i,
+                    180 + 2 * i, 181 + 2 * i]
+            xs += [*live[i], *des[i], (p[i][0] - m[i][0]) / (2 * eps), (p[i][1] - m[i][1]) / (2 * eps),
+                   *cls.REF[i]]
+        f.set_f64(vrs, xs)
+
+    @classmethod
+    def out(cls, f):
+        return f.get_f64(cls.F64) + f.get_i32(cls.I32) + f.get_bool([340])
+
+
 SCENARIOS = {"multirotor": Multirotor, "targets_synthetic": TargetsSynthetic,
-             "targets_csv": TargetsCsv, "tracker": Tracker}
+             "targets_csv": TargetsCsv, "tracker": Tracker, "camera_servo": CameraServo,
+             "camera_teach": CameraTeach, "servo": Servo}
 
 
 def make(sc, v, name="a", variant=0, init=True):
@@ -327,6 +413,23 @@ def probe_nan_inf_input(v):
     t.step(0.2)
     assert t.get_f64([602]) == [1.0]  # hover thrust with no targets
     t.free()
+    # Servo live, desired and reference pixels.
+    sv = Slave("servo", v)
+    sv.init()
+    for name in ["feature[0].u_px", "desired[2].du_px_s", "reference[3].v_px"]:
+        vr = sv.vr(name)
+        for bad in [math.nan, math.inf, -math.inf]:
+            before = sv.get_f64([vr])
+            expect_error(sv.set_f64, [vr], [bad])
+            assert f'"{name}"' in sv.last() and "not finite" in sv.last(), sv.last()
+            assert sv.get_f64([vr]) == before
+            sv.fmu.reset()
+            sv.init()
+    Servo.drive(sv, 0)
+    sv.step(0.01)
+    assert sv.get_i32([330]) == [0]
+    assert all(math.isfinite(x) for x in sv.get_f64(list(range(300, 323))))
+    sv.free()
 
 
 def probe_out_of_range_parameter(v):
