@@ -215,6 +215,10 @@ CASES = {
         teach=intrinsics("", *A_D),
         servo={**intrinsics("a_hat_", *A_HAT), **intrinsics("a_d_hat_", *A_D_HAT)},
     ),
+    # 0.5 px Gaussian pixel noise on the live camera, exact calibration: the errors
+    # settle at a noise floor (not compared with sim::run, whose generator is shared
+    # between teaching and the live camera).
+    "noise": dict(duration=15.0, live=dict(noise_std_px=0.5)),
 }
 
 
@@ -276,6 +280,30 @@ def test_uncalibrated_converges(runs, version):
     assert rec["rot_err"][-1] < 0.1 and rec["pos_err"][-1] < 0.5
 
 
+@pytest.mark.parametrize("version", [3, 2])
+def test_pixel_noise_settles_at_a_floor(runs, version):
+    rec = runs["noise", version]
+    assert (rec["status"][:, 0] == 0).all()
+    s, t = rec["servo"], rec["t"]
+    late = t >= 10.0
+    floor_v, floor_w = (np.sqrt(np.mean(s[late, c] ** 2)) for c in (12, 13))
+    rot, pos = np.sqrt(np.mean(rec["rot_err"][late] ** 2)), np.sqrt(np.mean(rec["pos_err"][late] ** 2))
+    print(
+        f"\nFMI {version}.0 0.5 px noise: RMS over t >= 10 s |e_v| {floor_v:.2e}, |e_wn| {floor_w:.2e}, "
+        f"pose {rot:.2e} rad, {pos:.2e} m (from |e_v| {s[0, 12]:.2e}, |e_wn| {s[0, 13]:.2e})"
+    )
+    # Converged from the initial error down to a floor set by the noise, not by time:
+    # the first and second halves of the late window have the same level (within 2x).
+    assert floor_v < 0.05 * s[0, 12] and floor_w < 0.2 * s[0, 13]
+    half = t >= 12.5
+    early_v = np.sqrt(np.mean(s[late & ~half, 12] ** 2))
+    late_v = np.sqrt(np.mean(s[half, 12] ** 2))
+    assert 0.5 < late_v / early_v < 2.0
+    assert rot < 1e-2 and pos < 1e-2
+    # The noise is there: the floor is far above the noise-free run's.
+    assert floor_v > 100 * runs["exact", version]["servo"][-1, 12]
+
+
 @pytest.mark.parametrize("case", list(CASES))
 def test_fmi3_and_fmi2_identical(runs, case):
     a, b = runs[case, 3], runs[case, 2]
@@ -303,7 +331,7 @@ def reference(case):
 AGREEMENT = {"exact": 0.0, "uncalibrated": 0.0, "tracking_on": 1e-4, "tracking_off": 1e-4}
 
 
-@pytest.mark.parametrize("case", list(CASES))
+@pytest.mark.parametrize("case", list(AGREEMENT))
 def test_matches_sim_run(runs, case):
     ref = reference(case)
     rec = runs[case, 3]
