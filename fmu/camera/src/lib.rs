@@ -50,8 +50,8 @@ use nalgebra::{Matrix3, Quaternion, Rotation3, UnitQuaternion, Vector3};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use uavtrack_fmu_export::{
-    DefaultExperiment, FmuModel, InstantiateContext, Logger, ModelInfo, STANDARD_LOG_CATEGORIES,
-    StepOutcome, ValueRef, Variable, export_fmu,
+    ByteReader, DefaultExperiment, FmuModel, InstantiateContext, Logger, ModelInfo,
+    STANDARD_LOG_CATEGORIES, StepOutcome, ValueRef, Variable, export_fmu,
 };
 use uavtrack_models::servo::body::{BodySettings, CameraBody, Pose};
 use uavtrack_models::servo::camera::{Feature, Intrinsics, PinholeCamera};
@@ -262,7 +262,7 @@ impl Params {
         b.push(u8::from(self.mode == "teach"));
     }
 
-    fn deserialize(r: &mut Reader<'_>) -> Result<Self, String> {
+    fn deserialize(r: &mut ByteReader<'_>) -> Result<Self, String> {
         let mut p = Self::new();
         for v in &mut p.f64 {
             *v = r.f64()?;
@@ -449,7 +449,7 @@ impl Outputs {
         self.pose.iter().for_each(|v| b.extend(v.to_le_bytes()));
     }
 
-    fn from_bytes(r: &mut Reader<'_>) -> Result<Self, String> {
+    fn from_bytes(r: &mut ByteReader<'_>) -> Result<Self, String> {
         let mut o = Self::default();
         for v in o.feature.iter_mut().flatten() {
             *v = r.f64()?;
@@ -769,7 +769,7 @@ impl FmuModel for CameraFmu {
     }
 
     fn deserialize(&mut self, bytes: &[u8]) -> Result<(), String> {
-        let mut r = Reader { b: bytes, at: 0 };
+        let mut r = ByteReader::new(bytes, "camera state");
         let params = Params::deserialize(&mut r)?;
         let mut next = Self { params, twist: [0.0; 6], run: None, out: Outputs::default() };
         for v in &mut next.twist {
@@ -790,44 +790,15 @@ impl FmuModel for CameraFmu {
                 body.pose.position_w_m = Vector3::new(x[9], x[10], x[11]);
                 body.v_mps = Vector3::new(x[12], x[13], x[14]);
                 body.w_radps = Vector3::new(x[15], x[16], x[17]);
-                let pos = u128::from_le_bytes(r.take(16)?.try_into().expect("16 bytes"));
+                let pos = r.u128()?;
                 rng.set_word_pos(pos);
             }
             _ => return Err("camera state: mode and run kind disagree".into()),
         }
         next.out = Outputs::from_bytes(&mut r)?;
-        if r.at != bytes.len() {
-            return Err("camera state: trailing bytes".into());
-        }
+        r.finish()?;
         *self = next;
         Ok(())
-    }
-}
-
-struct Reader<'a> {
-    b: &'a [u8],
-    at: usize,
-}
-
-impl Reader<'_> {
-    fn take(&mut self, n: usize) -> Result<&[u8], String> {
-        let end = self
-            .at
-            .checked_add(n)
-            .filter(|&e| e <= self.b.len())
-            .ok_or("camera state: truncated")?;
-        let s = &self.b[self.at..end];
-        self.at = end;
-        Ok(s)
-    }
-    fn u8(&mut self) -> Result<u8, String> {
-        Ok(self.take(1)?[0])
-    }
-    fn i32(&mut self) -> Result<i32, String> {
-        Ok(i32::from_le_bytes(self.take(4)?.try_into().expect("4 bytes")))
-    }
-    fn f64(&mut self) -> Result<f64, String> {
-        Ok(f64::from_le_bytes(self.take(8)?.try_into().expect("8 bytes")))
     }
 }
 

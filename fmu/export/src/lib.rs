@@ -56,6 +56,7 @@
 // `ffi3`, `ffi2`, the logger call and the shims emitted by `export_fmu!`.
 #![allow(unsafe_code)]
 
+pub mod bytes;
 mod description;
 mod export;
 pub mod ffi;
@@ -66,6 +67,7 @@ pub mod log;
 mod model;
 mod table;
 
+pub use bytes::ByteReader;
 pub use description::{
     assert_descriptions_current, committed_descriptions, describe_main, model_description_fmi2,
     model_description_fmi3, xml_escape,

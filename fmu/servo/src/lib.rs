@@ -49,8 +49,8 @@ use std::sync::LazyLock;
 
 use nalgebra::{SVD, Vector3};
 use uavtrack_fmu_export::{
-    DefaultExperiment, FmuModel, InstantiateContext, Logger, ModelInfo, STANDARD_LOG_CATEGORIES,
-    StepOutcome, ValueRef, Variable, export_fmu,
+    ByteReader, DefaultExperiment, FmuModel, InstantiateContext, Logger, ModelInfo,
+    STANDARD_LOG_CATEGORIES, StepOutcome, ValueRef, Variable, export_fmu,
 };
 use uavtrack_models::servo::camera::{Feature, Intrinsics};
 use uavtrack_models::servo::control::{
@@ -301,7 +301,7 @@ impl Inputs {
         self.reference.iter().flatten().for_each(|v| b.extend(v.to_le_bytes()));
     }
 
-    fn read(r: &mut Reader<'_>) -> Result<Self, String> {
+    fn read(r: &mut ByteReader<'_>) -> Result<Self, String> {
         let mut x = Self::default();
         for v in x.live.iter_mut().flatten() {
             *v = r.f64()?;
@@ -705,7 +705,7 @@ impl FmuModel for ServoFmu {
     }
 
     fn deserialize(&mut self, bytes: &[u8]) -> Result<(), String> {
-        let mut r = Reader { b: bytes, at: 0 };
+        let mut r = ByteReader::new(bytes, "servo state");
         let mut next = Self::new(&InstantiateContext {
             instance_name: String::new(),
             resource_dir: None,
@@ -727,9 +727,7 @@ impl FmuModel for ServoFmu {
             journal.push(Inputs::read(&mut r)?);
         }
         let inputs = Inputs::read(&mut r)?;
-        if r.at != bytes.len() {
-            return Err("servo state: trailing bytes".into());
-        }
+        r.finish()?;
         if initialized {
             next.exit_initialization(&mut Logger::capture(STANDARD_LOG_CATEGORIES))?;
             for inp in journal {
@@ -742,36 +740,6 @@ impl FmuModel for ServoFmu {
         next.inputs = inputs;
         *self = next;
         Ok(())
-    }
-}
-
-struct Reader<'a> {
-    b: &'a [u8],
-    at: usize,
-}
-
-impl Reader<'_> {
-    fn take(&mut self, n: usize) -> Result<&[u8], String> {
-        let end = self
-            .at
-            .checked_add(n)
-            .filter(|&e| e <= self.b.len())
-            .ok_or("servo state: truncated")?;
-        let s = &self.b[self.at..end];
-        self.at = end;
-        Ok(s)
-    }
-    fn u8(&mut self) -> Result<u8, String> {
-        Ok(self.take(1)?[0])
-    }
-    fn i32(&mut self) -> Result<i32, String> {
-        Ok(i32::from_le_bytes(self.take(4)?.try_into().expect("4 bytes")))
-    }
-    fn u64(&mut self) -> Result<u64, String> {
-        Ok(u64::from_le_bytes(self.take(8)?.try_into().expect("8 bytes")))
-    }
-    fn f64(&mut self) -> Result<f64, String> {
-        Ok(f64::from_le_bytes(self.take(8)?.try_into().expect("8 bytes")))
     }
 }
 

@@ -23,8 +23,8 @@ use std::sync::LazyLock;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use uavtrack_fmu_export::{
-    DefaultExperiment, FmuModel, InstantiateContext, Logger, ModelInfo, STANDARD_LOG_CATEGORIES,
-    StepOutcome, ValueRef, Variable, export_fmu,
+    ByteReader, DefaultExperiment, FmuModel, InstantiateContext, Logger, ModelInfo,
+    STANDARD_LOG_CATEGORIES, StepOutcome, ValueRef, Variable, export_fmu,
 };
 use uavtrack_models::targets::{
     GroupSettings, GroupTargets, Measurement, MeasurementModel, MeasurementSettings,
@@ -547,39 +547,30 @@ impl FmuModel for TargetsFmu {
     }
 
     fn deserialize(&mut self, bytes: &[u8]) -> Result<(), String> {
-        let mut at = 0usize;
-        let mut take = |n: usize| -> Result<&[u8], String> {
-            let end = at
-                .checked_add(n)
-                .filter(|&e| e <= bytes.len())
-                .ok_or("targets state: truncated")?;
-            let s = &bytes[at..end];
-            at = end;
-            Ok(s)
-        };
+        let mut r = ByteReader::new(bytes, "targets state");
         let mut next = self.clone();
         for v in &mut next.f64p {
-            *v = f64::from_le_bytes(take(8)?.try_into().expect("8"));
+            *v = r.f64()?;
         }
         for v in &mut next.i32p {
-            *v = i32::from_le_bytes(take(4)?.try_into().expect("4"));
+            *v = r.i32()?;
         }
         for s in &mut next.strp {
-            let n = u32::from_le_bytes(take(4)?.try_into().expect("4")) as usize;
-            *s = String::from_utf8(take(n)?.to_vec())
+            let n = r.u32()? as usize;
+            *s = String::from_utf8(r.take(n)?.to_vec())
                 .map_err(|_| "targets state: string is not UTF-8")?;
         }
-        let built = take(1)?[0] != 0;
-        let n = u64::from_le_bytes(take(8)?.try_into().expect("8")) as usize;
-        let csv =
-            String::from_utf8(take(n)?.to_vec()).map_err(|_| "targets state: CSV is not UTF-8")?;
-        let n = u64::from_le_bytes(take(8)?.try_into().expect("8")) as usize;
-        let times: Vec<f64> = (0..n)
-            .map(|_| Ok(f64::from_le_bytes(take(8)?.try_into().expect("8"))))
-            .collect::<Result<_, String>>()?;
-        if at != bytes.len() {
-            return Err("targets state: trailing bytes".into());
+        let built = r.u8()? != 0;
+        let n = r.u64()? as usize;
+        let csv = String::from_utf8(r.take(n)?.to_vec())
+            .map_err(|_| "targets state: CSV is not UTF-8")?;
+        let n = r.u64()? as usize;
+        // Bounded by the bytes present, so a corrupt count cannot allocate wildly.
+        let mut times = Vec::with_capacity(n.min(bytes.len() / 8));
+        for _ in 0..n {
+            times.push(r.f64()?);
         }
+        r.finish()?;
         next.csv_text = (!csv.is_empty()).then_some(csv);
         next.source = None;
         if built {

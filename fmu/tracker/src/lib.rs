@@ -22,8 +22,8 @@
 use std::sync::LazyLock;
 
 use uavtrack_fmu_export::{
-    DefaultExperiment, FmuModel, InstantiateContext, Logger, ModelInfo, STANDARD_LOG_CATEGORIES,
-    StepOutcome, ValueRef, Variable, export_fmu,
+    ByteReader, DefaultExperiment, FmuModel, InstantiateContext, Logger, ModelInfo,
+    STANDARD_LOG_CATEGORIES, StepOutcome, ValueRef, Variable, export_fmu,
 };
 use uavtrack_models::camera::CameraMount;
 use uavtrack_models::mpc::MpcStatus;
@@ -700,7 +700,7 @@ impl FmuModel for TrackerFmu {
     }
 
     fn deserialize(&mut self, bytes: &[u8]) -> Result<(), String> {
-        let mut r = Reader { b: bytes, at: 0 };
+        let mut r = ByteReader::new(bytes, "tracker state");
         let mut params = Defaults::new();
         let n = r.u32()? as usize;
         if n != params.f64.len() {
@@ -747,9 +747,7 @@ impl FmuModel for TrackerFmu {
         }
         let inputs = read_inputs(&mut r)?;
         let next_sample = r.u64()?;
-        if r.at != bytes.len() {
-            return Err("tracker state: trailing bytes".into());
-        }
+        r.finish()?;
         if initialized {
             next.exit_initialization(&mut Logger::capture(STANDARD_LOG_CATEGORIES))?;
             for (k, inp) in journal {
@@ -777,7 +775,7 @@ fn write_inputs(b: &mut Vec<u8>, inp: &Inputs) {
     }
 }
 
-fn read_inputs(r: &mut Reader<'_>) -> Result<Inputs, String> {
+fn read_inputs(r: &mut ByteReader<'_>) -> Result<Inputs, String> {
     let mut inp = Inputs::default();
     for v in &mut inp.vehicle {
         *v = r.f64()?;
@@ -790,39 +788,6 @@ fn read_inputs(r: &mut Reader<'_>) -> Result<Inputs, String> {
         }
     }
     Ok(inp)
-}
-
-struct Reader<'a> {
-    b: &'a [u8],
-    at: usize,
-}
-
-impl Reader<'_> {
-    fn take(&mut self, n: usize) -> Result<&[u8], String> {
-        let end = self
-            .at
-            .checked_add(n)
-            .filter(|&e| e <= self.b.len())
-            .ok_or("tracker state: truncated")?;
-        let s = &self.b[self.at..end];
-        self.at = end;
-        Ok(s)
-    }
-    fn u8(&mut self) -> Result<u8, String> {
-        Ok(self.take(1)?[0])
-    }
-    fn u32(&mut self) -> Result<u32, String> {
-        Ok(u32::from_le_bytes(self.take(4)?.try_into().expect("4 bytes")))
-    }
-    fn i32(&mut self) -> Result<i32, String> {
-        Ok(i32::from_le_bytes(self.take(4)?.try_into().expect("4 bytes")))
-    }
-    fn u64(&mut self) -> Result<u64, String> {
-        Ok(u64::from_le_bytes(self.take(8)?.try_into().expect("8 bytes")))
-    }
-    fn f64(&mut self) -> Result<f64, String> {
-        Ok(f64::from_le_bytes(self.take(8)?.try_into().expect("8 bytes")))
-    }
 }
 
 export_fmu!(TrackerFmu);
