@@ -5,7 +5,9 @@
 
 use uavtrack_models::camera::CameraMount;
 use uavtrack_models::sim::{ClosedLoopSettings, ScoreOptions, run, score};
-use uavtrack_models::targets::{SyntheticKind, SyntheticSettings, SyntheticTargets};
+use uavtrack_models::targets::{
+    GroupSettings, GroupTargets, SyntheticKind, SyntheticSettings, SyntheticTargets, TargetSource,
+};
 
 fn main() {
     let duration_s: f64 = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(120.0);
@@ -26,10 +28,25 @@ fn main() {
         for kind in [SyntheticKind::Walk, SyntheticKind::Bike, SyntheticKind::Car] {
             let mut s = ClosedLoopSettings { duration_s, ..ClosedLoopSettings::default() };
             s.tracker.camera.mount = mount;
-            let targets = SyntheticSettings { count: 5, kind, ..SyntheticSettings::default() };
-            let mut src = SyntheticTargets::new(targets, 42).expect("valid target settings");
+            // Walkers spread over ~40 m (roaming within 20 m of the start); bikers and
+            // cars as groups 30 m across that maneuver together (independent fast
+            // targets scatter over hundreds of metres within a minute).
+            let mut src: Box<dyn TargetSource> = if kind == SyntheticKind::Walk {
+                let s = SyntheticSettings {
+                    count: 5,
+                    kind,
+                    roam_radius_m: Some(20.0),
+                    ..SyntheticSettings::default()
+                };
+                Box::new(SyntheticTargets::new(s, 42).expect("valid target settings"))
+            } else {
+                Box::new(
+                    GroupTargets::new(GroupSettings::of(kind, 5, 30.0), 42)
+                        .expect("valid group settings"),
+                )
+            };
             let t0 = std::time::Instant::now();
-            let result = match run(&s, &mut src) {
+            let result = match run(&s, src.as_mut()) {
                 Ok(r) => r,
                 Err(e) => {
                     eprintln!("{name} {kind:?}: {e}");
