@@ -501,6 +501,13 @@ impl TrackerFmu {
     }
 }
 
+/// (slot, field) of a per-slot input value reference; fields in the order id,
+/// measured, x_meas, y_meas, t_meas.
+fn slot_input(r: ValueRef) -> Option<(usize, usize)> {
+    let i = r.checked_sub(VR_SLOT0)?;
+    (i < SLOT_IN * N_SLOTS as u32).then_some(((i / SLOT_IN) as usize, (i % SLOT_IN) as usize))
+}
+
 fn f64_param_index(r: ValueRef) -> Option<usize> {
     let i = r.checked_sub(1)? as usize;
     (i < F64_PARAMS.len()).then_some(i)
@@ -548,9 +555,9 @@ impl FmuModel for TrackerFmu {
             r if (VR_VEHICLE0..VR_VEHICLE0 + 9).contains(&r) => {
                 Some(self.inputs.vehicle[(r - VR_VEHICLE0) as usize])
             }
-            r if (VR_SLOT0..VR_SLOT0 + SLOT_IN * N_SLOTS as u32).contains(&r) => {
-                let (s, k) = ((r - VR_SLOT0) / SLOT_IN, (r - VR_SLOT0) % SLOT_IN);
-                (k >= 2).then(|| self.inputs.slot_xyt[s as usize][k as usize - 2])
+            r if slot_input(r).is_some() => {
+                let (s, k) = slot_input(r)?;
+                (k >= 2).then(|| self.inputs.slot_xyt[s][k - 2])
             }
             r if (VR_OUT0..VR_OUT0 + F64_OUT.len() as u32).contains(&r) => {
                 Some(self.out.f64[(r - VR_OUT0) as usize])
@@ -568,11 +575,9 @@ impl FmuModel for TrackerFmu {
             r if (VR_VEHICLE0..VR_VEHICLE0 + 9).contains(&r) => {
                 self.inputs.vehicle[(r - VR_VEHICLE0) as usize] = v
             }
-            r if (VR_SLOT0..VR_SLOT0 + SLOT_IN * N_SLOTS as u32).contains(&r)
-                && (r - VR_SLOT0) % SLOT_IN >= 2 =>
-            {
-                let (s, k) = ((r - VR_SLOT0) / SLOT_IN, (r - VR_SLOT0) % SLOT_IN);
-                self.inputs.slot_xyt[s as usize][k as usize - 2] = v;
+            r if slot_input(r).is_some_and(|(_, k)| k >= 2) => {
+                let (s, k) = slot_input(r).expect("checked by the guard");
+                self.inputs.slot_xyt[s][k - 2] = v;
             }
             _ => return Err(format!("no settable Float64 variable with value reference {r}")),
         }
@@ -582,10 +587,8 @@ impl FmuModel for TrackerFmu {
     fn get_i32(&self, r: ValueRef) -> Option<i32> {
         match r {
             100..=103 => Some(self.params.i32[(r - 100) as usize]),
-            r if (VR_SLOT0..VR_SLOT0 + SLOT_IN * N_SLOTS as u32).contains(&r)
-                && (r - VR_SLOT0) % SLOT_IN == 0 =>
-            {
-                Some(self.inputs.slot_id[((r - VR_SLOT0) / SLOT_IN) as usize])
+            r if slot_input(r).is_some_and(|(_, k)| k == 0) => {
+                slot_input(r).map(|(s, _)| self.inputs.slot_id[s])
             }
             r if (VR_OUT0 + 20..VR_OUT0 + 26).contains(&r) => {
                 Some(self.out.i32[(r - VR_OUT0 - 20) as usize])
@@ -597,10 +600,8 @@ impl FmuModel for TrackerFmu {
     fn set_i32(&mut self, r: ValueRef, v: i32) -> Result<(), String> {
         match r {
             100..=103 => self.params.i32[(r - 100) as usize] = v,
-            r if (VR_SLOT0..VR_SLOT0 + SLOT_IN * N_SLOTS as u32).contains(&r)
-                && (r - VR_SLOT0) % SLOT_IN == 0 =>
-            {
-                self.inputs.slot_id[((r - VR_SLOT0) / SLOT_IN) as usize] = v;
+            r if slot_input(r).is_some_and(|(_, k)| k == 0) => {
+                self.inputs.slot_id[slot_input(r).expect("checked by the guard").0] = v;
             }
             _ => return Err(format!("no settable Int32 variable with value reference {r}")),
         }
@@ -610,10 +611,8 @@ impl FmuModel for TrackerFmu {
     fn get_bool(&self, r: ValueRef) -> Option<bool> {
         match r {
             120..=122 => Some(self.params.bool[(r - 120) as usize]),
-            r if (VR_SLOT0..VR_SLOT0 + SLOT_IN * N_SLOTS as u32).contains(&r)
-                && (r - VR_SLOT0) % SLOT_IN == 1 =>
-            {
-                Some(self.inputs.slot_measured[((r - VR_SLOT0) / SLOT_IN) as usize])
+            r if slot_input(r).is_some_and(|(_, k)| k == 1) => {
+                slot_input(r).map(|(s, _)| self.inputs.slot_measured[s])
             }
             r if (VR_SLOT_OUT0..VR_SLOT_OUT0 + SLOT_OUT * N_SLOTS as u32).contains(&r) => {
                 let (s, k) = ((r - VR_SLOT_OUT0) / SLOT_OUT, (r - VR_SLOT_OUT0) % SLOT_OUT);
@@ -626,10 +625,8 @@ impl FmuModel for TrackerFmu {
     fn set_bool(&mut self, r: ValueRef, v: bool) -> Result<(), String> {
         match r {
             120..=122 => self.params.bool[(r - 120) as usize] = v,
-            r if (VR_SLOT0..VR_SLOT0 + SLOT_IN * N_SLOTS as u32).contains(&r)
-                && (r - VR_SLOT0) % SLOT_IN == 1 =>
-            {
-                self.inputs.slot_measured[((r - VR_SLOT0) / SLOT_IN) as usize] = v;
+            r if slot_input(r).is_some_and(|(_, k)| k == 1) => {
+                self.inputs.slot_measured[slot_input(r).expect("checked by the guard").0] = v;
             }
             _ => return Err(format!("no settable Boolean variable with value reference {r}")),
         }
