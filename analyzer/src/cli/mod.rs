@@ -1,0 +1,48 @@
+//! The `uavtrack` subcommands. Each module owns its clap `Args` struct and a `run` function.
+
+pub mod analyze;
+pub mod info;
+pub mod scenarios;
+pub mod simulate;
+pub mod sweep;
+
+use clap::{Parser, Subcommand};
+
+/// uavtrack: multi-target tracking and homography visual servoing as FMUs, co-simulation,
+/// flight logs and their analysis.
+#[derive(Debug, Parser)]
+#[command(name = "uavtrack", version, about, long_about = None)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Run a scenario through the FMUs and write an MCAP flight log.
+    Simulate(simulate::Args),
+    /// List the built-in scenarios (or print one as TOML).
+    Scenarios(scenarios::Args),
+    /// Score flight logs: field-of-view retention and servo convergence.
+    Analyze(analyze::Args),
+    /// Describe what an MCAP file contains.
+    Info(info::Args),
+    /// Run a grid of scenario variations in parallel, one row per run.
+    Sweep(sweep::Args),
+}
+
+/// Runs the parsed command line; the process exit code is the returned value.
+///
+/// # Errors
+/// Whatever the subcommand reports (printed by `main` with its causes).
+pub fn run(cli: Cli) -> anyhow::Result<std::process::ExitCode> {
+    match cli.command {
+        Command::Simulate(a) => simulate::run(a),
+        Command::Scenarios(a) => scenarios::run(a),
+        Command::Analyze(a) => analyze::run(a),
+        Command::Info(a) => info::run(a),
+        Command::Sweep(a) => sweep::run(a),
+    }
+}

@@ -1,0 +1,14 @@
+//! The `uavtrack` command line; see `uavtrack --help`.
+
+use clap::Parser as _;
+
+fn main() -> std::process::ExitCode {
+    let cli = uavtrack_analyzer::cli::Cli::parse();
+    match uavtrack_analyzer::cli::run(cli) {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            std::process::ExitCode::from(2)
+        }
+    }
+}
