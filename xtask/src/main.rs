@@ -4,8 +4,13 @@
 //!   each into `target/fmu/fmi3/<name>.fmu` and `target/fmu/fmi2/<name>.fmu` (one binary
 //!   exporting both APIs, two modelDescriptions), and rewrites the committed
 //!   `modelDescription/<name>.fmi3.xml` and `<name>.fmi2.xml`.
+//! - `cargo xtask docs [--check]`: writes `docs/fmus.md` (parameters, inputs, outputs of
+//!   every FMU) and the parameter tables of `README.md` from the committed
+//!   modelDescriptions; `--check` only reports whether they are stale (module [`docs`]).
 //!
 //! The drift check lives in each FMU crate (`committed_model_descriptions_are_current`).
+
+mod docs;
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -102,8 +107,9 @@ fn main() -> Result<()> {
     let flag = |f: &str| args.iter().any(|a| a == f);
     match args.first().map(String::as_str) {
         Some("fmu") => build_fmus(flag("--release")),
+        Some("docs") => docs::run(&root(), flag("--check")),
         _ => {
-            eprintln!("usage: cargo xtask fmu [--release]");
+            eprintln!("usage: cargo xtask fmu [--release] | cargo xtask docs [--check]");
             std::process::exit(2)
         }
     }
