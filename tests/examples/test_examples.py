@@ -105,3 +105,19 @@ def test_servo_example_uncalibrated(built_fmus):
         e0, e1, rate, gain = rates[name]
         assert e1 < 1e-2 * e0, (name, e0, e1)
         assert 0.3 * gain < rate < 1.5 * gain, (name, rate)
+
+
+def test_readme_excerpt(built_fmus):
+    """The Python excerpt of the README's "Using the FMUs from fmpy" section runs as shown."""
+    readme = (ROOT / "README.md").read_text()
+    section = readme.split("## Using the FMUs from fmpy", 1)[1]
+    code = section.split("```python\n", 1)[1].split("```", 1)[0]
+    assert 10 <= len(code.splitlines()) <= 20
+    r = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    m = re.fullmatch(rf"after 5 s: x ({NUMBER}) m, y ({NUMBER}) m, z ({NUMBER}) m\n", r.stdout)
+    assert m, r.stdout
+    x, y, z = map(float, m.groups())
+    # Banked 0.1 rad at hover thrust from hover at 20 m: it slides sideways (several
+    # metres in 5 s) and sinks a little (the vertical thrust component is cos 0.1 < 1).
+    assert abs(x) < 0.1 and abs(y) > 2.0 and 19.0 < z < 20.0, (x, y, z)
