@@ -94,6 +94,9 @@ def main():
                         help="teach and live cameras differ, and the servo's guesses of both "
                              "are off by 20 %% in focal length and 10 px in principal point")
     args = parser.parse_args()
+    missing = [n for n in ("camera", "servo") if not (args.fmu_dir / f"{n}.fmu").is_file()]
+    if missing:
+        parser.error(f"no {', '.join(missing)} FMU in {args.fmu_dir} (build them with `cargo xtask fmu`)")
 
     teach_camera = CoSimFmu(args.fmu_dir / "camera.fmu", "teach")
     live_camera = CoSimFmu(args.fmu_dir / "camera.fmu", "live")

@@ -87,6 +87,9 @@ def main():
     parser.add_argument("--settle", type=float, default=10.0,
                         help="samples before this time (the initial climb) are not scored, s")
     args = parser.parse_args()
+    missing = [n for n in ("targets", "tracker", "multirotor") if not (args.fmu_dir / f"{n}.fmu").is_file()]
+    if missing:
+        parser.error(f"no {', '.join(missing)} FMU in {args.fmu_dir} (build them with `cargo xtask fmu`)")
 
     targets = CoSimFmu(args.fmu_dir / "targets.fmu", "targets")
     tracker = CoSimFmu(args.fmu_dir / "tracker.fmu", "tracker")
