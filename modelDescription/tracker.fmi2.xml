@@ -26,6 +26,15 @@
     <Unit name="s/m">
       <BaseUnit m="-1" s="1"/>
     </Unit>
+    <Unit name="1/m2">
+      <BaseUnit m="-2"/>
+    </Unit>
+    <Unit name="1/rad2">
+      <BaseUnit rad="-2"/>
+    </Unit>
+    <Unit name="s2/rad2">
+      <BaseUnit s="2" rad="-2"/>
+    </Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Log events and informational messages"/>
@@ -95,23 +104,23 @@
     </ScalarVariable>
     <!-- index="15" -->
     <ScalarVariable name="q_xy" valueReference="14" description="MPC weight on horizontal position error (1/m2)" causality="parameter" variability="fixed">
-      <Real unit="1" min="0.0" max="1000000.0" start="1.0"/>
+      <Real unit="1/m2" min="0.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <!-- index="16" -->
     <ScalarVariable name="q_z" valueReference="15" description="MPC weight on altitude error (1/m2)" causality="parameter" variability="fixed">
-      <Real unit="1" min="0.0" max="1000000.0" start="0.5"/>
+      <Real unit="1/m2" min="0.0" max="1000000.0" start="0.5"/>
     </ScalarVariable>
     <!-- index="17" -->
     <ScalarVariable name="q_attitude" valueReference="16" description="MPC weight on roll and pitch (1/rad2)" causality="parameter" variability="fixed">
-      <Real unit="1" min="0.0" max="1000000.0" start="5.0"/>
+      <Real unit="1/rad2" min="0.0" max="1000000.0" start="5.0"/>
     </ScalarVariable>
     <!-- index="18" -->
     <ScalarVariable name="q_footprint" valueReference="17" description="MPC weight on the footprint error, fixed camera (1/m2)" causality="parameter" variability="fixed">
-      <Real unit="1" min="0.0" max="1000000.0" start="1.0"/>
+      <Real unit="1/m2" min="0.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <!-- index="19" -->
     <ScalarVariable name="r_rate" valueReference="18" description="MPC weight on the commanded roll/pitch rates (s2/rad2)" causality="parameter" variability="fixed">
-      <Real unit="1" min="1e-9" max="1000000.0" start="20.0"/>
+      <Real unit="s2/rad2" min="1e-9" max="1000000.0" start="20.0"/>
     </ScalarVariable>
     <!-- index="20" -->
     <ScalarVariable name="r_thrust" valueReference="19" description="MPC weight on the thrust command deviation from hover" causality="parameter" variability="fixed">
@@ -247,15 +256,15 @@
     </ScalarVariable>
     <!-- index="53" -->
     <ScalarVariable name="target[0].x_meas_m" valueReference="302" description="Measured position east" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="54" -->
     <ScalarVariable name="target[0].y_meas_m" valueReference="303" description="Measured position north" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="55" -->
     <ScalarVariable name="target[0].t_meas_s" valueReference="304" description="Time of the measurement" causality="input" variability="continuous">
-      <Real unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="56" -->
     <ScalarVariable name="target[1].id" valueReference="305" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
@@ -267,15 +276,15 @@
     </ScalarVariable>
     <!-- index="58" -->
     <ScalarVariable name="target[1].x_meas_m" valueReference="307" description="Measured position east" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="59" -->
     <ScalarVariable name="target[1].y_meas_m" valueReference="308" description="Measured position north" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="60" -->
     <ScalarVariable name="target[1].t_meas_s" valueReference="309" description="Time of the measurement" causality="input" variability="continuous">
-      <Real unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="61" -->
     <ScalarVariable name="target[2].id" valueReference="310" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
@@ -287,15 +296,15 @@
     </ScalarVariable>
     <!-- index="63" -->
     <ScalarVariable name="target[2].x_meas_m" valueReference="312" description="Measured position east" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="64" -->
     <ScalarVariable name="target[2].y_meas_m" valueReference="313" description="Measured position north" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="65" -->
     <ScalarVariable name="target[2].t_meas_s" valueReference="314" description="Time of the measurement" causality="input" variability="continuous">
-      <Real unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="66" -->
     <ScalarVariable name="target[3].id" valueReference="315" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
@@ -307,15 +316,15 @@
     </ScalarVariable>
     <!-- index="68" -->
     <ScalarVariable name="target[3].x_meas_m" valueReference="317" description="Measured position east" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="69" -->
     <ScalarVariable name="target[3].y_meas_m" valueReference="318" description="Measured position north" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="70" -->
     <ScalarVariable name="target[3].t_meas_s" valueReference="319" description="Time of the measurement" causality="input" variability="continuous">
-      <Real unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="71" -->
     <ScalarVariable name="target[4].id" valueReference="320" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
@@ -327,15 +336,15 @@
     </ScalarVariable>
     <!-- index="73" -->
     <ScalarVariable name="target[4].x_meas_m" valueReference="322" description="Measured position east" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="74" -->
     <ScalarVariable name="target[4].y_meas_m" valueReference="323" description="Measured position north" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="75" -->
     <ScalarVariable name="target[4].t_meas_s" valueReference="324" description="Time of the measurement" causality="input" variability="continuous">
-      <Real unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="76" -->
     <ScalarVariable name="target[5].id" valueReference="325" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
@@ -347,15 +356,15 @@
     </ScalarVariable>
     <!-- index="78" -->
     <ScalarVariable name="target[5].x_meas_m" valueReference="327" description="Measured position east" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="79" -->
     <ScalarVariable name="target[5].y_meas_m" valueReference="328" description="Measured position north" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="80" -->
     <ScalarVariable name="target[5].t_meas_s" valueReference="329" description="Time of the measurement" causality="input" variability="continuous">
-      <Real unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="81" -->
     <ScalarVariable name="target[6].id" valueReference="330" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
@@ -367,15 +376,15 @@
     </ScalarVariable>
     <!-- index="83" -->
     <ScalarVariable name="target[6].x_meas_m" valueReference="332" description="Measured position east" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="84" -->
     <ScalarVariable name="target[6].y_meas_m" valueReference="333" description="Measured position north" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="85" -->
     <ScalarVariable name="target[6].t_meas_s" valueReference="334" description="Time of the measurement" causality="input" variability="continuous">
-      <Real unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="86" -->
     <ScalarVariable name="target[7].id" valueReference="335" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
@@ -387,15 +396,15 @@
     </ScalarVariable>
     <!-- index="88" -->
     <ScalarVariable name="target[7].x_meas_m" valueReference="337" description="Measured position east" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="89" -->
     <ScalarVariable name="target[7].y_meas_m" valueReference="338" description="Measured position north" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="90" -->
     <ScalarVariable name="target[7].t_meas_s" valueReference="339" description="Time of the measurement" causality="input" variability="continuous">
-      <Real unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="91" -->
     <ScalarVariable name="target[8].id" valueReference="340" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
@@ -407,15 +416,15 @@
     </ScalarVariable>
     <!-- index="93" -->
     <ScalarVariable name="target[8].x_meas_m" valueReference="342" description="Measured position east" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="94" -->
     <ScalarVariable name="target[8].y_meas_m" valueReference="343" description="Measured position north" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="95" -->
     <ScalarVariable name="target[8].t_meas_s" valueReference="344" description="Time of the measurement" causality="input" variability="continuous">
-      <Real unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="96" -->
     <ScalarVariable name="target[9].id" valueReference="345" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
@@ -427,15 +436,15 @@
     </ScalarVariable>
     <!-- index="98" -->
     <ScalarVariable name="target[9].x_meas_m" valueReference="347" description="Measured position east" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="99" -->
     <ScalarVariable name="target[9].y_meas_m" valueReference="348" description="Measured position north" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="100" -->
     <ScalarVariable name="target[9].t_meas_s" valueReference="349" description="Time of the measurement" causality="input" variability="continuous">
-      <Real unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="101" -->
     <ScalarVariable name="target[10].id" valueReference="350" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
@@ -447,15 +456,15 @@
     </ScalarVariable>
     <!-- index="103" -->
     <ScalarVariable name="target[10].x_meas_m" valueReference="352" description="Measured position east" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="104" -->
     <ScalarVariable name="target[10].y_meas_m" valueReference="353" description="Measured position north" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="105" -->
     <ScalarVariable name="target[10].t_meas_s" valueReference="354" description="Time of the measurement" causality="input" variability="continuous">
-      <Real unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="106" -->
     <ScalarVariable name="target[11].id" valueReference="355" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
@@ -467,15 +476,15 @@
     </ScalarVariable>
     <!-- index="108" -->
     <ScalarVariable name="target[11].x_meas_m" valueReference="357" description="Measured position east" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="109" -->
     <ScalarVariable name="target[11].y_meas_m" valueReference="358" description="Measured position north" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="110" -->
     <ScalarVariable name="target[11].t_meas_s" valueReference="359" description="Time of the measurement" causality="input" variability="continuous">
-      <Real unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="111" -->
     <ScalarVariable name="target[12].id" valueReference="360" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
@@ -487,15 +496,15 @@
     </ScalarVariable>
     <!-- index="113" -->
     <ScalarVariable name="target[12].x_meas_m" valueReference="362" description="Measured position east" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="114" -->
     <ScalarVariable name="target[12].y_meas_m" valueReference="363" description="Measured position north" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="115" -->
     <ScalarVariable name="target[12].t_meas_s" valueReference="364" description="Time of the measurement" causality="input" variability="continuous">
-      <Real unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="116" -->
     <ScalarVariable name="target[13].id" valueReference="365" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
@@ -507,15 +516,15 @@
     </ScalarVariable>
     <!-- index="118" -->
     <ScalarVariable name="target[13].x_meas_m" valueReference="367" description="Measured position east" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="119" -->
     <ScalarVariable name="target[13].y_meas_m" valueReference="368" description="Measured position north" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="120" -->
     <ScalarVariable name="target[13].t_meas_s" valueReference="369" description="Time of the measurement" causality="input" variability="continuous">
-      <Real unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="121" -->
     <ScalarVariable name="target[14].id" valueReference="370" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
@@ -527,15 +536,15 @@
     </ScalarVariable>
     <!-- index="123" -->
     <ScalarVariable name="target[14].x_meas_m" valueReference="372" description="Measured position east" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="124" -->
     <ScalarVariable name="target[14].y_meas_m" valueReference="373" description="Measured position north" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="125" -->
     <ScalarVariable name="target[14].t_meas_s" valueReference="374" description="Time of the measurement" causality="input" variability="continuous">
-      <Real unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="126" -->
     <ScalarVariable name="target[15].id" valueReference="375" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
@@ -547,15 +556,15 @@
     </ScalarVariable>
     <!-- index="128" -->
     <ScalarVariable name="target[15].x_meas_m" valueReference="377" description="Measured position east" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="129" -->
     <ScalarVariable name="target[15].y_meas_m" valueReference="378" description="Measured position north" causality="input" variability="continuous">
-      <Real unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="130" -->
     <ScalarVariable name="target[15].t_meas_s" valueReference="379" description="Time of the measurement" causality="input" variability="continuous">
-      <Real unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+      <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index="131" -->
     <ScalarVariable name="roll_cmd_rad" valueReference="600" description="Commanded roll" causality="output" variability="discrete" initial="calculated">

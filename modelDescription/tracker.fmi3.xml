@@ -26,6 +26,15 @@
     <Unit name="s/m">
       <BaseUnit m="-1" s="1"/>
     </Unit>
+    <Unit name="1/m2">
+      <BaseUnit m="-2"/>
+    </Unit>
+    <Unit name="1/rad2">
+      <BaseUnit rad="-2"/>
+    </Unit>
+    <Unit name="s2/rad2">
+      <BaseUnit s="2" rad="-2"/>
+    </Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Log events and informational messages"/>
@@ -51,11 +60,11 @@
     <Float64 name="w_spread" valueReference="11" description="Rejection weight w3 of the prediction spread" causality="parameter" variability="fixed" unit="1" min="0.0" max="100.0" start="0.5"/>
     <Float64 name="readmit_margin_frac" valueReference="12" description="Re-admission margin as a fraction of the ceiling" causality="parameter" variability="fixed" unit="1" min="0.0" max="0.9" start="0.1"/>
     <Float64 name="readmit_hold_s" valueReference="13" description="Re-admission hold time" causality="parameter" variability="fixed" unit="s" min="0.0" max="1000.0" start="2.0"/>
-    <Float64 name="q_xy" valueReference="14" description="MPC weight on horizontal position error (1/m2)" causality="parameter" variability="fixed" unit="1" min="0.0" max="1000000.0" start="1.0"/>
-    <Float64 name="q_z" valueReference="15" description="MPC weight on altitude error (1/m2)" causality="parameter" variability="fixed" unit="1" min="0.0" max="1000000.0" start="0.5"/>
-    <Float64 name="q_attitude" valueReference="16" description="MPC weight on roll and pitch (1/rad2)" causality="parameter" variability="fixed" unit="1" min="0.0" max="1000000.0" start="5.0"/>
-    <Float64 name="q_footprint" valueReference="17" description="MPC weight on the footprint error, fixed camera (1/m2)" causality="parameter" variability="fixed" unit="1" min="0.0" max="1000000.0" start="1.0"/>
-    <Float64 name="r_rate" valueReference="18" description="MPC weight on the commanded roll/pitch rates (s2/rad2)" causality="parameter" variability="fixed" unit="1" min="1e-9" max="1000000.0" start="20.0"/>
+    <Float64 name="q_xy" valueReference="14" description="MPC weight on horizontal position error (1/m2)" causality="parameter" variability="fixed" unit="1/m2" min="0.0" max="1000000.0" start="1.0"/>
+    <Float64 name="q_z" valueReference="15" description="MPC weight on altitude error (1/m2)" causality="parameter" variability="fixed" unit="1/m2" min="0.0" max="1000000.0" start="0.5"/>
+    <Float64 name="q_attitude" valueReference="16" description="MPC weight on roll and pitch (1/rad2)" causality="parameter" variability="fixed" unit="1/rad2" min="0.0" max="1000000.0" start="5.0"/>
+    <Float64 name="q_footprint" valueReference="17" description="MPC weight on the footprint error, fixed camera (1/m2)" causality="parameter" variability="fixed" unit="1/m2" min="0.0" max="1000000.0" start="1.0"/>
+    <Float64 name="r_rate" valueReference="18" description="MPC weight on the commanded roll/pitch rates (s2/rad2)" causality="parameter" variability="fixed" unit="s2/rad2" min="1e-9" max="1000000.0" start="20.0"/>
     <Float64 name="r_thrust" valueReference="19" description="MPC weight on the thrust command deviation from hover" causality="parameter" variability="fixed" unit="1" min="1e-9" max="1000000.0" start="1.0"/>
     <Float64 name="rate_max_rad_s" valueReference="20" description="Limit of the commanded roll and pitch rates" causality="parameter" variability="fixed" unit="rad/s" min="0.001" max="100.0" start="1.0"/>
     <Float64 name="target_timeout_s" valueReference="21" description="A target not measured for this long is dropped" causality="parameter" variability="fixed" unit="s" min="0.001" max="1000.0" start="1.0"/>
@@ -91,84 +100,84 @@
     <Float64 name="thrust" valueReference="208" description="Vehicle normalized thrust T/(m g)" causality="input" variability="continuous" unit="1" min="-10000000.0" max="10000000.0" start="1.0"/>
     <Int32 name="target[0].id" valueReference="300" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete" min="-1" max="2147483647" start="-1"/>
     <Boolean name="target[0].measured" valueReference="301" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete" start="false"/>
-    <Float64 name="target[0].x_meas_m" valueReference="302" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[0].y_meas_m" valueReference="303" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[0].t_meas_s" valueReference="304" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+    <Float64 name="target[0].x_meas_m" valueReference="302" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[0].y_meas_m" valueReference="303" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[0].t_meas_s" valueReference="304" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     <Int32 name="target[1].id" valueReference="305" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete" min="-1" max="2147483647" start="-1"/>
     <Boolean name="target[1].measured" valueReference="306" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete" start="false"/>
-    <Float64 name="target[1].x_meas_m" valueReference="307" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[1].y_meas_m" valueReference="308" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[1].t_meas_s" valueReference="309" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+    <Float64 name="target[1].x_meas_m" valueReference="307" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[1].y_meas_m" valueReference="308" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[1].t_meas_s" valueReference="309" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     <Int32 name="target[2].id" valueReference="310" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete" min="-1" max="2147483647" start="-1"/>
     <Boolean name="target[2].measured" valueReference="311" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete" start="false"/>
-    <Float64 name="target[2].x_meas_m" valueReference="312" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[2].y_meas_m" valueReference="313" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[2].t_meas_s" valueReference="314" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+    <Float64 name="target[2].x_meas_m" valueReference="312" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[2].y_meas_m" valueReference="313" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[2].t_meas_s" valueReference="314" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     <Int32 name="target[3].id" valueReference="315" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete" min="-1" max="2147483647" start="-1"/>
     <Boolean name="target[3].measured" valueReference="316" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete" start="false"/>
-    <Float64 name="target[3].x_meas_m" valueReference="317" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[3].y_meas_m" valueReference="318" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[3].t_meas_s" valueReference="319" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+    <Float64 name="target[3].x_meas_m" valueReference="317" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[3].y_meas_m" valueReference="318" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[3].t_meas_s" valueReference="319" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     <Int32 name="target[4].id" valueReference="320" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete" min="-1" max="2147483647" start="-1"/>
     <Boolean name="target[4].measured" valueReference="321" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete" start="false"/>
-    <Float64 name="target[4].x_meas_m" valueReference="322" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[4].y_meas_m" valueReference="323" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[4].t_meas_s" valueReference="324" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+    <Float64 name="target[4].x_meas_m" valueReference="322" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[4].y_meas_m" valueReference="323" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[4].t_meas_s" valueReference="324" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     <Int32 name="target[5].id" valueReference="325" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete" min="-1" max="2147483647" start="-1"/>
     <Boolean name="target[5].measured" valueReference="326" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete" start="false"/>
-    <Float64 name="target[5].x_meas_m" valueReference="327" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[5].y_meas_m" valueReference="328" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[5].t_meas_s" valueReference="329" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+    <Float64 name="target[5].x_meas_m" valueReference="327" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[5].y_meas_m" valueReference="328" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[5].t_meas_s" valueReference="329" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     <Int32 name="target[6].id" valueReference="330" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete" min="-1" max="2147483647" start="-1"/>
     <Boolean name="target[6].measured" valueReference="331" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete" start="false"/>
-    <Float64 name="target[6].x_meas_m" valueReference="332" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[6].y_meas_m" valueReference="333" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[6].t_meas_s" valueReference="334" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+    <Float64 name="target[6].x_meas_m" valueReference="332" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[6].y_meas_m" valueReference="333" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[6].t_meas_s" valueReference="334" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     <Int32 name="target[7].id" valueReference="335" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete" min="-1" max="2147483647" start="-1"/>
     <Boolean name="target[7].measured" valueReference="336" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete" start="false"/>
-    <Float64 name="target[7].x_meas_m" valueReference="337" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[7].y_meas_m" valueReference="338" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[7].t_meas_s" valueReference="339" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+    <Float64 name="target[7].x_meas_m" valueReference="337" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[7].y_meas_m" valueReference="338" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[7].t_meas_s" valueReference="339" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     <Int32 name="target[8].id" valueReference="340" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete" min="-1" max="2147483647" start="-1"/>
     <Boolean name="target[8].measured" valueReference="341" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete" start="false"/>
-    <Float64 name="target[8].x_meas_m" valueReference="342" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[8].y_meas_m" valueReference="343" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[8].t_meas_s" valueReference="344" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+    <Float64 name="target[8].x_meas_m" valueReference="342" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[8].y_meas_m" valueReference="343" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[8].t_meas_s" valueReference="344" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     <Int32 name="target[9].id" valueReference="345" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete" min="-1" max="2147483647" start="-1"/>
     <Boolean name="target[9].measured" valueReference="346" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete" start="false"/>
-    <Float64 name="target[9].x_meas_m" valueReference="347" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[9].y_meas_m" valueReference="348" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[9].t_meas_s" valueReference="349" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+    <Float64 name="target[9].x_meas_m" valueReference="347" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[9].y_meas_m" valueReference="348" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[9].t_meas_s" valueReference="349" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     <Int32 name="target[10].id" valueReference="350" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete" min="-1" max="2147483647" start="-1"/>
     <Boolean name="target[10].measured" valueReference="351" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete" start="false"/>
-    <Float64 name="target[10].x_meas_m" valueReference="352" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[10].y_meas_m" valueReference="353" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[10].t_meas_s" valueReference="354" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+    <Float64 name="target[10].x_meas_m" valueReference="352" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[10].y_meas_m" valueReference="353" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[10].t_meas_s" valueReference="354" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     <Int32 name="target[11].id" valueReference="355" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete" min="-1" max="2147483647" start="-1"/>
     <Boolean name="target[11].measured" valueReference="356" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete" start="false"/>
-    <Float64 name="target[11].x_meas_m" valueReference="357" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[11].y_meas_m" valueReference="358" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[11].t_meas_s" valueReference="359" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+    <Float64 name="target[11].x_meas_m" valueReference="357" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[11].y_meas_m" valueReference="358" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[11].t_meas_s" valueReference="359" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     <Int32 name="target[12].id" valueReference="360" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete" min="-1" max="2147483647" start="-1"/>
     <Boolean name="target[12].measured" valueReference="361" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete" start="false"/>
-    <Float64 name="target[12].x_meas_m" valueReference="362" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[12].y_meas_m" valueReference="363" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[12].t_meas_s" valueReference="364" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+    <Float64 name="target[12].x_meas_m" valueReference="362" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[12].y_meas_m" valueReference="363" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[12].t_meas_s" valueReference="364" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     <Int32 name="target[13].id" valueReference="365" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete" min="-1" max="2147483647" start="-1"/>
     <Boolean name="target[13].measured" valueReference="366" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete" start="false"/>
-    <Float64 name="target[13].x_meas_m" valueReference="367" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[13].y_meas_m" valueReference="368" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[13].t_meas_s" valueReference="369" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+    <Float64 name="target[13].x_meas_m" valueReference="367" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[13].y_meas_m" valueReference="368" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[13].t_meas_s" valueReference="369" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     <Int32 name="target[14].id" valueReference="370" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete" min="-1" max="2147483647" start="-1"/>
     <Boolean name="target[14].measured" valueReference="371" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete" start="false"/>
-    <Float64 name="target[14].x_meas_m" valueReference="372" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[14].y_meas_m" valueReference="373" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[14].t_meas_s" valueReference="374" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+    <Float64 name="target[14].x_meas_m" valueReference="372" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[14].y_meas_m" valueReference="373" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[14].t_meas_s" valueReference="374" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     <Int32 name="target[15].id" valueReference="375" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete" min="-1" max="2147483647" start="-1"/>
     <Boolean name="target[15].measured" valueReference="376" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete" start="false"/>
-    <Float64 name="target[15].x_meas_m" valueReference="377" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[15].y_meas_m" valueReference="378" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="target[15].t_meas_s" valueReference="379" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-10000000.0" max="1000000000.0" start="0.0"/>
+    <Float64 name="target[15].x_meas_m" valueReference="377" description="Measured position east" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[15].y_meas_m" valueReference="378" description="Measured position north" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="target[15].t_meas_s" valueReference="379" description="Time of the measurement" causality="input" variability="continuous" unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     <Float64 name="roll_cmd_rad" valueReference="600" description="Commanded roll" causality="output" variability="discrete" initial="calculated" unit="rad"/>
     <Float64 name="pitch_cmd_rad" valueReference="601" description="Commanded pitch" causality="output" variability="discrete" initial="calculated" unit="rad"/>
     <Float64 name="thrust_cmd" valueReference="602" description="Commanded normalized thrust" causality="output" variability="discrete" initial="calculated" unit="1"/>

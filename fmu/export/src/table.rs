@@ -45,6 +45,9 @@ pub const KNOWN_UNITS: &[UnitDef] = &[
     unit("kg.m2", 1, 2, 0, 0),
     unit("px", 0, 0, 0, 0),
     unit("px/s", 0, 0, -1, 0),
+    unit("1/m2", 0, -2, 0, 0),
+    unit("1/rad2", 0, 0, 0, -2),
+    unit("s2/rad2", 0, 0, 2, -2),
 ];
 
 /// The definition of `name`, if known.

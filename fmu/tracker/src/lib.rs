@@ -56,11 +56,11 @@ const F64_PARAMS: &[(&str, &str, f64, f64, &str)] = &[
     ("w_spread", "1", 0.0, 100.0, "Rejection weight w3 of the prediction spread"),
     ("readmit_margin_frac", "1", 0.0, 0.9, "Re-admission margin as a fraction of the ceiling"),
     ("readmit_hold_s", "s", 0.0, 1000.0, "Re-admission hold time"),
-    ("q_xy", "1", 0.0, 1e6, "MPC weight on horizontal position error (1/m2)"),
-    ("q_z", "1", 0.0, 1e6, "MPC weight on altitude error (1/m2)"),
-    ("q_attitude", "1", 0.0, 1e6, "MPC weight on roll and pitch (1/rad2)"),
-    ("q_footprint", "1", 0.0, 1e6, "MPC weight on the footprint error, fixed camera (1/m2)"),
-    ("r_rate", "1", 1e-9, 1e6, "MPC weight on the commanded roll/pitch rates (s2/rad2)"),
+    ("q_xy", "1/m2", 0.0, 1e6, "MPC weight on horizontal position error (1/m2)"),
+    ("q_z", "1/m2", 0.0, 1e6, "MPC weight on altitude error (1/m2)"),
+    ("q_attitude", "1/rad2", 0.0, 1e6, "MPC weight on roll and pitch (1/rad2)"),
+    ("q_footprint", "1/m2", 0.0, 1e6, "MPC weight on the footprint error, fixed camera (1/m2)"),
+    ("r_rate", "s2/rad2", 1e-9, 1e6, "MPC weight on the commanded roll/pitch rates (s2/rad2)"),
     ("r_thrust", "1", 1e-9, 1e6, "MPC weight on the thrust command deviation from hover"),
     ("rate_max_rad_s", "rad/s", 1e-3, 100.0, "Limit of the commanded roll and pitch rates"),
     ("target_timeout_s", "s", 1e-3, 1000.0, "A target not measured for this long is dropped"),
@@ -216,7 +216,7 @@ static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
                 Variable::float64(r + 2 + k as u32, leak(format!("target[{s}].{n}")))
                     .input()
                     .start_f64(0.0)
-                    .range(-1e7, 1e9)
+                    .range(if *u == "s" { -1e9 } else { -1e7 }, if *u == "s" { 1e9 } else { 1e7 })
                     .unit(u)
                     .description(desc),
             );
