@@ -1,0 +1,1061 @@
+//! Scenarios: which FMUs run, with which parameters, wired how, for how long.
+//!
+//! # File format (TOML)
+//!
+//! ```toml
+//! name = "tracking-gimbaled"          # required
+//! description = "one line"           # optional
+//! kind = "tracking"                  # tracking | servo (tells a recorder which channels exist)
+//! duration_s = 120.0                 # stop time, s (start is always 0)
+//! step_s = 0.01                      # macro step of the master, s
+//! seed = 42                          # master seed (see derive_seed)
+//! fmi_version = 3                    # 3 or 2: which archive of every FMU is loaded
+//!
+//! [settings]                         # optional: high-level keys, exactly as with --set
+//! camera = "fixed"
+//! "tracker.fov_deg" = 50.0           # dotted keys may be quoted or nested tables
+//!
+//! [[instance]]                       # stepping order = declaration order
+//! name = "tracker"                   # instance name (unique, no '.')
+//! fmu = "tracker"                    # model identifier, or a path to a .fmu
+//! step_s = 0.01                      # this instance's communication step (k * step_s)
+//! [instance.parameters]              # FMU parameters by variable name
+//! buffer_m = 4.0
+//! [instance.inputs]                  # constant inputs, set once before initialization
+//!
+//! [[connection]]                     # output -> input, both "instance.variable"
+//! from = "vehicle.x_m"
+//! to = "tracker.x_m"
+//! [[connection]]                     # [*]: every slot index present in both FMUs
+//! from = "targets.target[*].x_meas_m"
+//! to = "tracker.target[*].x_meas_m"
+//! ```
+//!
+//! `fmu` is a model identifier (resolved by [`crate::locate`]) unless it contains a path
+//! separator or ends in `.fmu`; a relative path is relative to the scenario file's
+//! directory. SSP `.ssd` system descriptions are not read (yet): the connections are this
+//! section of the scenario.
+//!
+//! # Keys (`--set key=value` and `[settings]`)
+//!
+//! See [`keys`] for the list with units and defaults. High-level keys are folded into the
+//! FMU parameters of the instances named `tracker`, `targets` and `vehicle` as soon as they
+//! are applied (so the resolved TOML shows FMU parameters), except
+//! `tracker.mpc_weight_scale`, which needs the FMU's start values and is applied when the
+//! simulation is built (it stays in `[settings]`). Any other `instance.variable` key sets
+//! that FMU parameter directly; its value is read as a TOML literal (`1.5`, `3`, `true`,
+//! `"text"`), else as a bare string, and type-checked against the modelDescription when
+//! the simulation is built. Keys apply in order: the last write wins.
+//!
+//! # Seeds
+//!
+//! Every Int32 parameter named `seed` or ending in `_seed` that the scenario does not set
+//! explicitly gets [`derive_seed`]`(seed, instance, parameter)`: same master seed, same
+//! FMU seeds; different instances and parameters get unrelated streams.
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use crate::fmu::FmiVersion;
+use crate::sink::Value;
+
+/// Scenario kind.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ScenarioKind {
+    /// Multi-target tracking: `tracker`, `vehicle` (multirotor), `targets`.
+    Tracking,
+    /// Homography visual servo: `servo`, `live` and `teach` cameras.
+    Servo,
+}
+
+impl ScenarioKind {
+    /// `tracking` or `servo`.
+    #[must_use]
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Tracking => "tracking",
+            Self::Servo => "servo",
+        }
+    }
+}
+
+/// One FMU instance of a scenario.
+#[derive(Clone, Debug, PartialEq)]
+pub struct InstanceSpec {
+    /// Instance name (unique, no `.`).
+    pub name: String,
+    /// Model identifier (e.g. `multirotor`) or path of a `.fmu`.
+    pub fmu: String,
+    /// Communication step of this instance, s: a whole multiple of the macro step.
+    pub step_s: f64,
+    /// FMU parameters by variable name.
+    pub parameters: BTreeMap<String, Value>,
+    /// Constant inputs by variable name (set before initialization, never changed).
+    pub inputs: BTreeMap<String, Value>,
+}
+
+/// One connection as written: `instance.variable`, with `[*]` for every slot.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ConnectionSpec {
+    /// Output, e.g. `vehicle.x_m` or `targets.target[*].x_meas_m`.
+    pub from: String,
+    /// Input, e.g. `tracker.x_m` or `tracker.target[*].x_meas_m`.
+    pub to: String,
+}
+
+/// A scenario (see the module docs for the file format).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scenario {
+    /// Name (built-in name or the file's `name`).
+    pub name: String,
+    /// One-line description.
+    pub description: String,
+    /// Kind.
+    pub kind: ScenarioKind,
+    /// Stop time, s (start time is 0).
+    pub duration_s: f64,
+    /// Macro step, s.
+    pub step_s: f64,
+    /// Master seed.
+    pub seed: u64,
+    /// FMI version of the archives loaded.
+    pub fmi_version: FmiVersion,
+    /// Factor on the tracker's MPC state weights q_xy, q_z, q_attitude, q_footprint
+    /// (key `tracker.mpc_weight_scale`), default 1.
+    pub mpc_weight_scale: f64,
+    /// Instances in stepping order.
+    pub instances: Vec<InstanceSpec>,
+    /// Connections.
+    pub connections: Vec<ConnectionSpec>,
+    /// Directory that relative `.fmu` paths are relative to (the scenario file's).
+    pub base_dir: Option<PathBuf>,
+}
+
+/// A bad scenario or key.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ScenarioError {
+    /// Neither a built-in nor a readable file.
+    #[error("`{name}` is neither a built-in scenario ({builtins}) nor a readable file: {reason}")]
+    NotFound {
+        /// What was asked for.
+        name: String,
+        /// The built-in names.
+        builtins: String,
+        /// The file error.
+        reason: String,
+    },
+    /// Not TOML.
+    #[error("{origin}: not valid TOML: {message}")]
+    Parse {
+        /// File or built-in name.
+        origin: String,
+        /// The parser's message.
+        message: String,
+    },
+    /// A key that does not exist there.
+    #[error("{place}: unknown key `{key}`; valid keys: {valid}")]
+    UnknownKey {
+        /// Where (file, table or `--set`).
+        place: String,
+        /// The key.
+        key: String,
+        /// The valid keys.
+        valid: String,
+    },
+    /// A value that does not fit its key.
+    #[error("{key} = {value:?}: {expected}")]
+    BadValue {
+        /// The key.
+        key: String,
+        /// The value as given.
+        value: String,
+        /// What is expected.
+        expected: String,
+    },
+    /// A missing required field.
+    #[error("{origin}: missing `{field}`")]
+    Missing {
+        /// File or built-in name, and table.
+        origin: String,
+        /// The field.
+        field: String,
+    },
+    /// A scenario that is well-formed but inconsistent.
+    #[error("scenario {scenario}: {reason}")]
+    Invalid {
+        /// Scenario name.
+        scenario: String,
+        /// Why.
+        reason: String,
+    },
+}
+
+/// A built-in scenario.
+#[derive(Clone, Copy, Debug)]
+pub struct Builtin {
+    /// Name (a contract: `uavtrack scenarios` lists these).
+    pub name: &'static str,
+    /// One-line description.
+    pub description: &'static str,
+    /// The TOML text.
+    pub toml: &'static str,
+}
+
+/// The built-in scenarios (`scenarios/<name>.toml`, embedded).
+pub const BUILTINS: &[Builtin] = &[
+    Builtin {
+        name: "tracking-gimbaled",
+        description: "5 walkers roaming within 20 m, gimbaled nadir camera, 2 m/s east + 1 m/s north wind, 120 s",
+        toml: include_str!("../scenarios/tracking-gimbaled.toml"),
+    },
+    Builtin {
+        name: "tracking-fixed",
+        description: "5 walkers roaming within 20 m, body-fixed nadir camera, 2 m/s east + 1 m/s north wind, 120 s",
+        toml: include_str!("../scenarios/tracking-fixed.toml"),
+    },
+    Builtin {
+        name: "tracking-rogue",
+        description: "5 walkers, one leaves at 5 m/s from 15 s; ceiling 70 m: the tracker rejects it, 90 s",
+        toml: include_str!("../scenarios/tracking-rogue.toml"),
+    },
+    Builtin {
+        name: "servo-calibrated",
+        description: "homography visual servo, regulation to the taught pose, exact calibration (A = A_d = guesses), 15 s",
+        toml: include_str!("../scenarios/servo-calibrated.toml"),
+    },
+    Builtin {
+        name: "servo-uncalibrated",
+        description: "homography visual servo, A != A_d, guesses with 20 % focal and 10 px principal-point errors, 15 s",
+        toml: include_str!("../scenarios/servo-uncalibrated.toml"),
+    },
+];
+
+/// Documentation of one key of `--set` / `[settings]`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct KeyDoc {
+    /// The key.
+    pub key: &'static str,
+    /// Valid values (type, range or choices).
+    pub values: &'static str,
+    /// Unit (`-` for none).
+    pub unit: &'static str,
+    /// Default (of the built-ins / the FMU).
+    pub default: &'static str,
+    /// What it sets.
+    pub description: &'static str,
+}
+
+const KEYS: &[KeyDoc] = &[
+    KeyDoc {
+        key: "duration_s",
+        values: "real > 0, a multiple of step_s",
+        unit: "s",
+        default: "per scenario (tracking 120, rogue 90, servo 15)",
+        description: "Stop time of the run (start is 0)",
+    },
+    KeyDoc {
+        key: "step_s",
+        values: "real > 0",
+        unit: "s",
+        default: "0.01",
+        description: "Macro step of the master; every instance's step_s must be a multiple",
+    },
+    KeyDoc {
+        key: "seed",
+        values: "integer >= 0",
+        unit: "-",
+        default: "42",
+        description: "Master seed; every FMU seed not set explicitly is derive_seed(seed, instance, parameter)",
+    },
+    KeyDoc {
+        key: "fmi_version",
+        values: "2 | 3",
+        unit: "-",
+        default: "3",
+        description: "Which archive of every FMU is loaded (target/fmu/fmiN/ID.fmu)",
+    },
+    KeyDoc {
+        key: "camera",
+        values: "gimbaled | fixed",
+        unit: "-",
+        default: "gimbaled",
+        description: "Camera mount of the tracker (tracker.camera)",
+    },
+    KeyDoc {
+        key: "targets.source",
+        values: "synthetic | group | csv",
+        unit: "-",
+        default: "synthetic",
+        description: "Where the targets come from (targets.source)",
+    },
+    KeyDoc {
+        key: "targets.path",
+        values: "file path",
+        unit: "-",
+        default: "\"\"",
+        description: "CSV t_s,target_id,x_m,y_m,kind replayed with targets.source=csv (targets.csv_path)",
+    },
+    KeyDoc {
+        key: "targets.ids",
+        values: "comma list of integers >= 0, or empty",
+        unit: "-",
+        default: "\"\" (the count longest present)",
+        description: "CSV: which target ids are replayed (targets.target_ids)",
+    },
+    KeyDoc {
+        key: "targets.count",
+        values: "integer 1..=16",
+        unit: "-",
+        default: "5",
+        description: "Number of synthetic targets; CSV: most targets replayed (targets.count)",
+    },
+    KeyDoc {
+        key: "targets.kind",
+        values: "walk | bike | car | mixed",
+        unit: "-",
+        default: "walk",
+        description: "Kind of the synthetic targets (targets.kind)",
+    },
+    KeyDoc {
+        key: "tracker.fov_deg",
+        values: "real in [1, 170]",
+        unit: "deg",
+        default: "60",
+        description: "Full square field of view (tracker.fov_x_rad = tracker.fov_y_rad)",
+    },
+    KeyDoc {
+        key: "tracker.buffer_m",
+        values: "real in [0, 1000]",
+        unit: "m",
+        default: "4",
+        description: "Buffer added around the target box (tracker.buffer_m)",
+    },
+    KeyDoc {
+        key: "tracker.ceiling_m",
+        values: "real in (0, 10000]",
+        unit: "m",
+        default: "120 (rogue: 70)",
+        description: "Highest reference altitude (tracker.z_ceiling_m)",
+    },
+    KeyDoc {
+        key: "tracker.rejection",
+        values: "on | off",
+        unit: "-",
+        default: "on",
+        description: "Rejection of rogue targets (tracker.rejection)",
+    },
+    KeyDoc {
+        key: "tracker.mpc_weight_scale",
+        values: "real > 0",
+        unit: "-",
+        default: "1",
+        description: "Factor on the MPC state weights q_xy, q_z, q_attitude, q_footprint (value in the scenario, else the FMU's start value), for sweeps",
+    },
+    KeyDoc {
+        key: "<instance>.<variable>",
+        values: "TOML literal of the variable's type (or a bare string)",
+        unit: "the variable's",
+        default: "the FMU's start value",
+        description: "Any FMU parameter of an instance, e.g. tracker.q_xy=2 or vehicle.tau_roll_s=0.2",
+    },
+];
+
+/// Every key of `--set` and `[settings]`, with unit and default (for docs and README
+/// generation).
+#[must_use]
+pub fn keys() -> &'static [KeyDoc] {
+    KEYS
+}
+
+/// The key list as a Markdown table (README generation).
+#[must_use]
+pub fn keys_markdown() -> String {
+    let mut s = String::from("| key | values | unit | default | sets |\n|---|---|---|---|---|\n");
+    let esc = |x: &str| x.replace('|', "\\|");
+    for k in KEYS {
+        let _ = writeln!(
+            s,
+            "| `{}` | {} | {} | {} | {} |",
+            k.key,
+            esc(k.values),
+            esc(k.unit),
+            esc(k.default),
+            esc(k.description)
+        );
+    }
+    s
+}
+
+fn valid_keys() -> String {
+    KEYS.iter().map(|k| k.key).collect::<Vec<_>>().join(", ")
+}
+
+/// Derived FMU seed: SplitMix64 of `master ^ FNV-1a-64("instance.parameter")`, top 31
+/// bits (0 ..= 2^31 − 1, the range of an Int32 seed parameter).
+#[must_use]
+pub fn derive_seed(master: u64, instance: &str, parameter: &str) -> i32 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in instance.bytes().chain(std::iter::once(b'.')).chain(parameter.bytes()) {
+        h ^= u64::from(b);
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    let mut z = (master ^ h).wrapping_add(0x9e37_79b9_7f4a_7c15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^= z >> 31;
+    (z >> 33) as i32
+}
+
+/// Whether an Int32 parameter name is a seed ([`derive_seed`] applies).
+#[must_use]
+pub fn is_seed_name(name: &str) -> bool {
+    name == "seed" || name.ends_with("_seed")
+}
+
+fn toml_to_value(v: &toml::Value) -> Option<Value> {
+    match v {
+        toml::Value::Float(x) => Some(Value::Real(*x)),
+        toml::Value::Integer(i) => Some(Value::Int(*i)),
+        toml::Value::Boolean(b) => Some(Value::Bool(*b)),
+        toml::Value::String(s) => Some(Value::Str(s.clone())),
+        _ => None,
+    }
+}
+
+/// Text of a TOML scalar as `--set` would receive it.
+fn toml_to_text(v: &toml::Value) -> Option<String> {
+    match v {
+        toml::Value::String(s) => Some(s.clone()),
+        toml::Value::Float(x) => Some(format!("{x:?}")),
+        toml::Value::Integer(i) => Some(i.to_string()),
+        toml::Value::Boolean(b) => Some(b.to_string()),
+        _ => None,
+    }
+}
+
+/// A `--set` value of a generic key: a TOML literal, else the bare text.
+fn parse_literal(raw: &str) -> Value {
+    let t = raw.trim();
+    let wrapped = format!("v = {t}");
+    if let Ok(tab) = wrapped.parse::<toml::Table>()
+        && let Some(v) = tab.get("v").and_then(toml_to_value)
+    {
+        return v;
+    }
+    Value::Str(raw.to_owned())
+}
+
+fn flatten(prefix: &str, t: &toml::Table, out: &mut Vec<(String, toml::Value)>) {
+    for (k, v) in t {
+        let key = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
+        match v {
+            toml::Value::Table(sub) => flatten(&key, sub, out),
+            v => out.push((key, v.clone())),
+        }
+    }
+}
+
+fn bad(key: &str, value: &str, expected: &str) -> ScenarioError {
+    ScenarioError::BadValue {
+        key: key.to_owned(),
+        value: value.to_owned(),
+        expected: expected.to_owned(),
+    }
+}
+
+fn parse_f64(key: &str, raw: &str, lo: f64, hi: f64, lo_open: bool) -> Result<f64, ScenarioError> {
+    let expected = if lo_open {
+        format!("a real in ({lo}, {hi}]")
+    } else {
+        format!("a real in [{lo}, {hi}]")
+    };
+    let x: f64 = raw.trim().parse().map_err(|_| bad(key, raw, &expected))?;
+    let ok = x.is_finite() && x <= hi && if lo_open { x > lo } else { x >= lo };
+    if ok { Ok(x) } else { Err(bad(key, raw, &expected)) }
+}
+
+fn parse_choice<'a>(key: &str, raw: &str, choices: &[&'a str]) -> Result<&'a str, ScenarioError> {
+    let t = raw.trim();
+    choices
+        .iter()
+        .find(|c| **c == t)
+        .copied()
+        .ok_or_else(|| bad(key, raw, &format!("one of {}", choices.join(" | "))))
+}
+
+impl Scenario {
+    /// A built-in scenario by name.
+    ///
+    /// # Errors
+    /// [`ScenarioError::NotFound`] for an unknown name.
+    pub fn builtin(name: &str) -> Result<Self, ScenarioError> {
+        let b = BUILTINS.iter().find(|b| b.name == name).ok_or_else(|| ScenarioError::NotFound {
+            name: name.to_owned(),
+            builtins: builtin_names(),
+            reason: "no such built-in".to_owned(),
+        })?;
+        let mut s = Self::from_toml(b.toml, &format!("built-in {name}"), None)?;
+        if s.description.is_empty() {
+            s.description = b.description.to_owned();
+        }
+        Ok(s)
+    }
+
+    /// A built-in by name, else a TOML file (relative `.fmu` paths in it are relative to its
+    /// directory).
+    ///
+    /// # Errors
+    /// Unknown name and unreadable file; parse and validation errors.
+    pub fn load(name_or_path: &str) -> Result<Self, ScenarioError> {
+        if BUILTINS.iter().any(|b| b.name == name_or_path) {
+            return Self::builtin(name_or_path);
+        }
+        let path = Path::new(name_or_path);
+        let text = std::fs::read_to_string(path).map_err(|e| ScenarioError::NotFound {
+            name: name_or_path.to_owned(),
+            builtins: builtin_names(),
+            reason: e.to_string(),
+        })?;
+        let base = path.parent().map(|p| {
+            if p.as_os_str().is_empty() { PathBuf::from(".") } else { p.to_owned() }
+        });
+        Self::from_toml(&text, name_or_path, base)
+    }
+
+    /// Parses a scenario from TOML text; `origin` names it in errors. Applies `[settings]`.
+    ///
+    /// # Errors
+    /// Parse errors, unknown keys, bad values, missing fields, an invalid scenario.
+    pub fn from_toml(
+        text: &str,
+        origin: &str,
+        base_dir: Option<PathBuf>,
+    ) -> Result<Self, ScenarioError> {
+        let t: toml::Table = text.parse().map_err(|e: toml::de::Error| ScenarioError::Parse {
+            origin: origin.to_owned(),
+            message: e.to_string(),
+        })?;
+        const TOP: &[&str] = &[
+            "name",
+            "description",
+            "kind",
+            "duration_s",
+            "step_s",
+            "seed",
+            "fmi_version",
+            "settings",
+            "instance",
+            "connection",
+        ];
+        check_keys(origin, &t, TOP)?;
+        let missing =
+            |field: &str| ScenarioError::Missing { origin: origin.to_owned(), field: field.to_owned() };
+        let wrong = |field: &str, v: &toml::Value, expected: &str| ScenarioError::BadValue {
+            key: format!("{origin}: {field}"),
+            value: v.to_string(),
+            expected: expected.to_owned(),
+        };
+        let str_field = |field: &str, required: bool| -> Result<String, ScenarioError> {
+            match t.get(field) {
+                Some(toml::Value::String(s)) => Ok(s.clone()),
+                Some(v) => Err(wrong(field, v, "a string")),
+                None if required => Err(missing(field)),
+                None => Ok(String::new()),
+            }
+        };
+        let num_field = |field: &str| -> Result<f64, ScenarioError> {
+            match t.get(field) {
+                Some(toml::Value::Float(x)) => Ok(*x),
+                Some(toml::Value::Integer(i)) => Ok(*i as f64),
+                Some(v) => Err(wrong(field, v, "a number")),
+                None => Err(missing(field)),
+            }
+        };
+        let name = str_field("name", true)?;
+        let description = str_field("description", false)?;
+        let kind = match str_field("kind", true)?.as_str() {
+            "tracking" => ScenarioKind::Tracking,
+            "servo" => ScenarioKind::Servo,
+            k => {
+                return Err(bad(&format!("{origin}: kind"), k, "tracking | servo"));
+            }
+        };
+        let duration_s = num_field("duration_s")?;
+        let step_s = num_field("step_s")?;
+        let seed = match t.get("seed") {
+            Some(toml::Value::Integer(i)) if *i >= 0 => *i as u64,
+            Some(v) => return Err(wrong("seed", v, "an integer >= 0")),
+            None => return Err(missing("seed")),
+        };
+        let fmi_version = match t.get("fmi_version") {
+            None => FmiVersion::V3,
+            Some(toml::Value::Integer(i)) => {
+                FmiVersion::from_major(*i).ok_or_else(|| wrong("fmi_version", &t["fmi_version"], "2 or 3"))?
+            }
+            Some(v) => return Err(wrong("fmi_version", v, "2 or 3")),
+        };
+        let mut instances = Vec::new();
+        match t.get("instance") {
+            Some(toml::Value::Array(a)) => {
+                for (i, v) in a.iter().enumerate() {
+                    let place = format!("{origin}: instance {}", i + 1);
+                    let toml::Value::Table(it) = v else {
+                        return Err(wrong("instance", v, "[[instance]] tables"));
+                    };
+                    instances.push(parse_instance(&place, it)?);
+                }
+            }
+            Some(v) => return Err(wrong("instance", v, "[[instance]] tables")),
+            None => return Err(missing("instance")),
+        }
+        let mut connections = Vec::new();
+        match t.get("connection") {
+            Some(toml::Value::Array(a)) => {
+                for (i, v) in a.iter().enumerate() {
+                    let place = format!("{origin}: connection {}", i + 1);
+                    let toml::Value::Table(ct) = v else {
+                        return Err(wrong("connection", v, "[[connection]] tables"));
+                    };
+                    check_keys(&place, ct, &["from", "to"])?;
+                    let get = |k: &str| match ct.get(k) {
+                        Some(toml::Value::String(s)) => Ok(s.clone()),
+                        Some(v) => Err(wrong(&format!("connection {} {k}", i + 1), v, "a string")),
+                        None => Err(ScenarioError::Missing { origin: place.clone(), field: k.to_owned() }),
+                    };
+                    connections.push(ConnectionSpec { from: get("from")?, to: get("to")? });
+                }
+            }
+            Some(v) => return Err(wrong("connection", v, "[[connection]] tables")),
+            None => {}
+        }
+        let mut s = Self {
+            name,
+            description,
+            kind,
+            duration_s,
+            step_s,
+            seed,
+            fmi_version,
+            mpc_weight_scale: 1.0,
+            instances,
+            connections,
+            base_dir,
+        };
+        match t.get("settings") {
+            Some(toml::Value::Table(st)) => {
+                let mut flat = Vec::new();
+                flatten("", st, &mut flat);
+                for (k, v) in flat {
+                    let text = toml_to_text(&v)
+                        .ok_or_else(|| wrong(&format!("settings.{k}"), &v, "a scalar"))?;
+                    s.set(&k, &text)?;
+                }
+            }
+            Some(v) => return Err(wrong("settings", v, "a table")),
+            None => {}
+        }
+        s.validate()?;
+        Ok(s)
+    }
+
+    /// Applies one `key=value` (see [`keys`]).
+    ///
+    /// # Errors
+    /// Unknown key (listing the valid keys), bad value, or a key that needs an instance this
+    /// scenario does not have.
+    pub fn set(&mut self, key: &str, raw: &str) -> Result<(), ScenarioError> {
+        match key {
+            "duration_s" => self.duration_s = parse_f64(key, raw, 0.0, 1e9, true)?,
+            "step_s" => self.step_s = parse_f64(key, raw, 0.0, 1e6, true)?,
+            "seed" => {
+                self.seed = raw.trim().parse().map_err(|_| bad(key, raw, "an integer >= 0"))?;
+            }
+            "fmi_version" => {
+                self.fmi_version = match raw.trim() {
+                    "2" | "2.0" => FmiVersion::V2,
+                    "3" | "3.0" => FmiVersion::V3,
+                    _ => return Err(bad(key, raw, "2 or 3")),
+                };
+            }
+            "camera" => {
+                let c = parse_choice(key, raw, &["gimbaled", "fixed"])?;
+                self.role_param(key, "tracker", "camera", Value::Str(c.to_owned()))?;
+            }
+            "targets.source" => {
+                let c = parse_choice(key, raw, &["synthetic", "group", "csv"])?;
+                self.role_param(key, "targets", "source", Value::Str(c.to_owned()))?;
+            }
+            "targets.path" => {
+                self.role_param(key, "targets", "csv_path", Value::Str(raw.to_owned()))?;
+            }
+            "targets.ids" => {
+                let mut ids = Vec::new();
+                for p in raw.split(',').map(str::trim).filter(|p| !p.is_empty()) {
+                    let id: u32 = p.parse().map_err(|_| {
+                        bad(key, raw, "a comma-separated list of integers >= 0 (or empty)")
+                    })?;
+                    ids.push(id.to_string());
+                }
+                self.role_param(key, "targets", "target_ids", Value::Str(ids.join(",")))?;
+            }
+            "targets.count" => {
+                let n: i64 = raw
+                    .trim()
+                    .parse()
+                    .ok()
+                    .filter(|n| (1..=16).contains(n))
+                    .ok_or_else(|| bad(key, raw, "an integer in 1..=16"))?;
+                self.role_param(key, "targets", "count", Value::Int(n))?;
+            }
+            "targets.kind" => {
+                let c = parse_choice(key, raw, &["walk", "bike", "car", "mixed"])?;
+                self.role_param(key, "targets", "kind", Value::Str(c.to_owned()))?;
+            }
+            "tracker.fov_deg" => {
+                let deg = parse_f64(key, raw, 1.0, 170.0, false)?;
+                let rad = deg.to_radians();
+                self.role_param(key, "tracker", "fov_x_rad", Value::Real(rad))?;
+                self.role_param(key, "tracker", "fov_y_rad", Value::Real(rad))?;
+            }
+            "tracker.buffer_m" => {
+                let x = parse_f64(key, raw, 0.0, 1000.0, false)?;
+                self.role_param(key, "tracker", "buffer_m", Value::Real(x))?;
+            }
+            "tracker.ceiling_m" => {
+                let x = parse_f64(key, raw, 0.0, 10000.0, true)?;
+                self.role_param(key, "tracker", "z_ceiling_m", Value::Real(x))?;
+            }
+            "tracker.rejection" => {
+                let on = match raw.trim() {
+                    "on" | "true" => true,
+                    "off" | "false" => false,
+                    _ => return Err(bad(key, raw, "on | off")),
+                };
+                self.role_param(key, "tracker", "rejection", Value::Bool(on))?;
+            }
+            "tracker.mpc_weight_scale" => {
+                self.instance_index(key, "tracker")?;
+                self.mpc_weight_scale = parse_f64(key, raw, 0.0, 1e6, true)?;
+            }
+            _ => {
+                let Some((inst, var)) = key.split_once('.') else {
+                    return Err(ScenarioError::UnknownKey {
+                        place: format!("scenario {}", self.name),
+                        key: key.to_owned(),
+                        valid: valid_keys(),
+                    });
+                };
+                if var.is_empty() || !self.instances.iter().any(|i| i.name == inst) {
+                    return Err(ScenarioError::UnknownKey {
+                        place: format!("scenario {}", self.name),
+                        key: key.to_owned(),
+                        valid: format!(
+                            "{}; or <instance>.<variable> with instance one of {}",
+                            valid_keys(),
+                            self.instance_names()
+                        ),
+                    });
+                }
+                let i = self.instance_index(key, inst)?;
+                self.instances[i].parameters.insert(var.to_owned(), parse_literal(raw));
+            }
+        }
+        Ok(())
+    }
+
+    /// Applies `key=value` strings in order (the CLI's `--set`).
+    ///
+    /// # Errors
+    /// A string without `=`; see [`Scenario::set`].
+    pub fn apply_sets<S: AsRef<str>>(&mut self, sets: &[S]) -> Result<(), ScenarioError> {
+        for kv in sets {
+            let kv = kv.as_ref();
+            let (k, v) = kv.split_once('=').ok_or_else(|| {
+                bad("--set", kv, "key=value (see `fmu-master keys` for the keys)")
+            })?;
+            self.set(k.trim(), v)?;
+        }
+        self.validate()
+    }
+
+    fn instance_names(&self) -> String {
+        self.instances.iter().map(|i| i.name.as_str()).collect::<Vec<_>>().join(", ")
+    }
+
+    fn instance_index(&self, key: &str, instance: &str) -> Result<usize, ScenarioError> {
+        self.instances.iter().position(|i| i.name == instance).ok_or_else(|| {
+            ScenarioError::Invalid {
+                scenario: self.name.clone(),
+                reason: format!(
+                    "key `{key}` needs an instance named `{instance}` (this scenario has: {})",
+                    self.instance_names()
+                ),
+            }
+        })
+    }
+
+    fn role_param(
+        &mut self,
+        key: &str,
+        instance: &str,
+        var: &str,
+        v: Value,
+    ) -> Result<(), ScenarioError> {
+        let i = self.instance_index(key, instance)?;
+        self.instances[i].parameters.insert(var.to_owned(), v);
+        Ok(())
+    }
+
+    /// Checks what can be checked without the FMUs: positive times, steps that are whole
+    /// multiples of the macro step, a duration that is a whole number of every instance's
+    /// step, unique instance names, connections naming declared instances.
+    ///
+    /// # Errors
+    /// [`ScenarioError::Invalid`].
+    pub fn validate(&self) -> Result<(), ScenarioError> {
+        let inv = |reason: String| ScenarioError::Invalid { scenario: self.name.clone(), reason };
+        if !(self.step_s.is_finite() && self.step_s > 0.0) {
+            return Err(inv(format!("step_s = {} must be > 0", self.step_s)));
+        }
+        if !(self.duration_s.is_finite() && self.duration_s > 0.0) {
+            return Err(inv(format!("duration_s = {} must be > 0", self.duration_s)));
+        }
+        let n = self.macro_steps();
+        if (n as f64 * self.step_s - self.duration_s).abs() > 1e-9 * self.duration_s {
+            return Err(inv(format!(
+                "duration_s = {} is not a whole number of macro steps step_s = {}",
+                self.duration_s, self.step_s
+            )));
+        }
+        if self.instances.is_empty() {
+            return Err(inv("no instances".to_owned()));
+        }
+        for (i, a) in self.instances.iter().enumerate() {
+            if a.name.is_empty() || a.name.contains('.') || a.name.contains(char::is_whitespace) {
+                return Err(inv(format!("instance name {:?}: non-empty, no '.' or spaces", a.name)));
+            }
+            if self.instances[..i].iter().any(|b| b.name == a.name) {
+                return Err(inv(format!("instance name `{}` declared twice", a.name)));
+            }
+            let r = self.ratio(a).map_err(inv)?;
+            if n % r != 0 {
+                return Err(inv(format!(
+                    "duration_s = {} is not a whole number of steps of `{}` (step_s = {})",
+                    self.duration_s, a.name, a.step_s
+                )));
+            }
+        }
+        for c in &self.connections {
+            for end in [&c.from, &c.to] {
+                let inst = end.split_once('.').map(|(i, _)| i);
+                if !inst.is_some_and(|i| self.instances.iter().any(|x| x.name == i)) {
+                    return Err(inv(format!(
+                        "connection {} -> {}: `{end}` is not `instance.variable` of a declared instance ({})",
+                        c.from,
+                        c.to,
+                        self.instance_names()
+                    )));
+                }
+            }
+            if c.from.contains("[*]") != c.to.contains("[*]") {
+                return Err(inv(format!(
+                    "connection {} -> {}: use [*] on both sides or neither",
+                    c.from, c.to
+                )));
+            }
+        }
+        if !(self.mpc_weight_scale.is_finite() && self.mpc_weight_scale > 0.0) {
+            return Err(inv(format!("tracker.mpc_weight_scale = {} must be > 0", self.mpc_weight_scale)));
+        }
+        Ok(())
+    }
+
+    /// Number of macro steps, round(duration_s / step_s).
+    #[must_use]
+    pub fn macro_steps(&self) -> u64 {
+        (self.duration_s / self.step_s).round() as u64
+    }
+
+    /// An instance's step as a whole number of macro steps.
+    ///
+    /// # Errors
+    /// A message when it is not a positive whole multiple.
+    pub fn ratio(&self, inst: &InstanceSpec) -> Result<u64, String> {
+        let r = inst.step_s / self.step_s;
+        if !(inst.step_s.is_finite() && r.round() >= 1.0 && (r - r.round()).abs() <= 1e-9 * r) {
+            return Err(format!(
+                "`{}`: step_s = {} is not a whole multiple of the macro step {}",
+                inst.name, inst.step_s, self.step_s
+            ));
+        }
+        Ok(r.round() as u64)
+    }
+
+    /// The scenario as TOML (the resolved scenario after every `--set`; parses back to the
+    /// same scenario).
+    #[must_use]
+    pub fn to_toml(&self) -> String {
+        let mut s = String::new();
+        let _ = writeln!(s, "name = {}", quote(&self.name));
+        if !self.description.is_empty() {
+            let _ = writeln!(s, "description = {}", quote(&self.description));
+        }
+        let _ = writeln!(s, "kind = {}", quote(self.kind.as_str()));
+        let _ = writeln!(s, "duration_s = {}", real(self.duration_s));
+        let _ = writeln!(s, "step_s = {}", real(self.step_s));
+        let _ = writeln!(s, "seed = {}", self.seed);
+        let _ = writeln!(s, "fmi_version = {}", self.fmi_version.major());
+        if self.mpc_weight_scale != 1.0 {
+            let _ = writeln!(s, "\n[settings]");
+            let _ = writeln!(s, "\"tracker.mpc_weight_scale\" = {}", real(self.mpc_weight_scale));
+        }
+        for i in &self.instances {
+            let _ = writeln!(s, "\n[[instance]]");
+            let _ = writeln!(s, "name = {}", quote(&i.name));
+            let _ = writeln!(s, "fmu = {}", quote(&i.fmu));
+            let _ = writeln!(s, "step_s = {}", real(i.step_s));
+            for (table, map) in [("parameters", &i.parameters), ("inputs", &i.inputs)] {
+                if map.is_empty() {
+                    continue;
+                }
+                let _ = writeln!(s, "[instance.{table}]");
+                for (k, v) in map {
+                    let _ = writeln!(s, "{} = {}", key(k), value(v));
+                }
+            }
+        }
+        for c in &self.connections {
+            let _ = writeln!(s, "\n[[connection]]");
+            let _ = writeln!(s, "from = {}", quote(&c.from));
+            let _ = writeln!(s, "to = {}", quote(&c.to));
+        }
+        s
+    }
+}
+
+fn parse_instance(place: &str, t: &toml::Table) -> Result<InstanceSpec, ScenarioError> {
+    check_keys(place, t, &["name", "fmu", "step_s", "parameters", "inputs"])?;
+    let missing = |f: &str| ScenarioError::Missing { origin: place.to_owned(), field: f.to_owned() };
+    let wrong = |f: &str, v: &toml::Value, e: &str| ScenarioError::BadValue {
+        key: format!("{place}: {f}"),
+        value: v.to_string(),
+        expected: e.to_owned(),
+    };
+    let string = |f: &str| match t.get(f) {
+        Some(toml::Value::String(s)) => Ok(s.clone()),
+        Some(v) => Err(wrong(f, v, "a string")),
+        None => Err(missing(f)),
+    };
+    let name = string("name")?;
+    let fmu = string("fmu")?;
+    let step_s = match t.get("step_s") {
+        Some(toml::Value::Float(x)) => *x,
+        Some(toml::Value::Integer(i)) => *i as f64,
+        Some(v) => return Err(wrong("step_s", v, "a number")),
+        None => return Err(missing("step_s")),
+    };
+    let map = |f: &str| -> Result<BTreeMap<String, Value>, ScenarioError> {
+        let mut m = BTreeMap::new();
+        match t.get(f) {
+            Some(toml::Value::Table(pt)) => {
+                let mut flat = Vec::new();
+                flatten("", pt, &mut flat);
+                for (k, v) in flat {
+                    let x = toml_to_value(&v)
+                        .ok_or_else(|| wrong(&format!("{f}.{k}"), &v, "a number, boolean or string"))?;
+                    m.insert(k, x);
+                }
+            }
+            Some(v) => return Err(wrong(f, v, "a table")),
+            None => {}
+        }
+        Ok(m)
+    };
+    Ok(InstanceSpec { name, fmu, step_s, parameters: map("parameters")?, inputs: map("inputs")? })
+}
+
+fn check_keys(place: &str, t: &toml::Table, valid: &[&str]) -> Result<(), ScenarioError> {
+    for k in t.keys() {
+        if !valid.contains(&k.as_str()) {
+            return Err(ScenarioError::UnknownKey {
+                place: place.to_owned(),
+                key: k.clone(),
+                valid: valid.join(", "),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// The built-in names, comma-separated.
+#[must_use]
+pub fn builtin_names() -> String {
+    BUILTINS.iter().map(|b| b.name).collect::<Vec<_>>().join(", ")
+}
+
+fn quote(s: &str) -> String {
+    toml::Value::String(s.to_owned()).to_string()
+}
+
+fn key(k: &str) -> String {
+    if !k.is_empty() && k.bytes().all(|b| b.is_ascii_alphanumeric() || b == b'_' || b == b'-') {
+        k.to_owned()
+    } else {
+        quote(k)
+    }
+}
+
+/// A real in TOML: shortest round-trip form, always with a '.' or exponent.
+fn real(x: f64) -> String {
+    if x.is_nan() {
+        "nan".to_owned()
+    } else if x.is_infinite() {
+        if x > 0.0 { "inf".to_owned() } else { "-inf".to_owned() }
+    } else {
+        format!("{x:?}")
+    }
+}
+
+fn value(v: &Value) -> String {
+    match v {
+        Value::Real(x) => real(*x),
+        Value::Int(i) => i.to_string(),
+        Value::Bool(b) => b.to_string(),
+        Value::Str(s) => quote(s),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn builtins_parse_and_round_trip() {
+        for b in BUILTINS {
+            let s = Scenario::builtin(b.name).unwrap();
+            assert_eq!(s.name, b.name);
+            let back = Scenario::from_toml(&s.to_toml(), "round trip", None).unwrap();
+            assert_eq!(back, s, "{}", b.name);
+        }
+    }
+
+    #[test]
+    fn derived_seeds_are_stable_and_distinct() {
+        let a = derive_seed(42, "targets", "seed");
+        assert_eq!(a, derive_seed(42, "targets", "seed"));
+        assert_ne!(a, derive_seed(43, "targets", "seed"));
+        assert_ne!(a, derive_seed(42, "targets", "measurement_seed"));
+        assert_ne!(a, derive_seed(42, "tracker", "seed"));
+        assert!(a >= 0);
+    }
+
+    #[test]
+    fn literal_values() {
+        assert_eq!(parse_literal("1.5"), Value::Real(1.5));
+        assert_eq!(parse_literal("3"), Value::Int(3));
+        assert_eq!(parse_literal("true"), Value::Bool(true));
+        assert_eq!(parse_literal("\"x y\""), Value::Str("x y".to_owned()));
+        assert_eq!(parse_literal("walk"), Value::Str("walk".to_owned()));
+    }
+}
