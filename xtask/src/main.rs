@@ -8,8 +8,12 @@
 //!   every FMU) and the parameter tables of `README.md` from the committed
 //!   modelDescriptions; `--check` only reports whether they are stale (module [`docs`]).
 //!
+//! - `cargo xtask demo [--out DIR]`: the README's main job (module [`demo`]): builds the FMUs
+//!   and `uavtrack`, simulates three built-in scenarios through the FMUs, scores the logs.
+//!
 //! The drift check lives in each FMU crate (`committed_model_descriptions_are_current`).
 
+mod demo;
 mod docs;
 
 use std::path::PathBuf;
@@ -108,8 +112,14 @@ fn main() -> Result<()> {
     match args.first().map(String::as_str) {
         Some("fmu") => build_fmus(flag("--release")),
         Some("docs") => docs::run(&root(), flag("--check")),
+        Some("demo") => {
+            let out = args.iter().position(|a| a == "--out").and_then(|i| args.get(i + 1));
+            demo::demo(&root(), &target_dir(), out.map(PathBuf::from))
+        }
         _ => {
-            eprintln!("usage: cargo xtask fmu [--release] | cargo xtask docs [--check]");
+            eprintln!(
+                "usage: cargo xtask fmu [--release] | cargo xtask docs [--check] | cargo xtask demo [--out DIR]"
+            );
             std::process::exit(2)
         }
     }
