@@ -6,3 +6,4 @@
 
 pub mod cli;
 pub mod format;
+pub mod record;
