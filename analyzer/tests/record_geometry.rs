@@ -120,8 +120,7 @@ fn in_view_from_tf_and_k_equals_the_models_in_view() {
             })
             .collect();
         let snaps: Vec<_> = samples.iter().map(tracking_snapshot).collect();
-        let options =
-            RecorderOptions { targets_period_s: 0.0, scene_period_s: 0.0, ..Default::default() };
+        let options = RecorderOptions::full_rate();
         let log = messages(&record(&tracking_info(&camera), &snaps, options));
         let cal = log.iter().find(|m| m.0 == "/camera/calibration").unwrap().2.clone();
         for s in &samples {

@@ -21,6 +21,13 @@
 //! the camera's feature i the servo's feature i). What is logged on each topic is described
 //! in [`tracking`] and [`servo`].
 //!
+//! Rates: the master hands over every macro step (0.01 s in the built-ins); the recorder
+//! writes each topic on its own grid of simulation time ([`RecorderOptions`]: 20 Hz for the
+//! vehicle and servo state, 10 Hz for targets, tracker status, scene and annotations, 1 Hz
+//! for the camera calibrations), always including t = 0; a topic is written at the first
+//! sample at or after each multiple of its period. [`RecorderOptions::full_rate`] writes
+//! every sample.
+//!
 //! Non-finite numbers cannot be written as JSON numbers: a non-finite FMU output is logged as
 //! 0 and counted; the count is in the metadata record `uavtrack.run.end`
 //! ([`RUN_END_METADATA`]) written when the run finishes.
@@ -128,14 +135,31 @@ pub struct RecorderOptions {
     pub zstd_level: u32,
     /// Target uncompressed chunk size, bytes (default 1 MiB).
     pub chunk_size_bytes: u64,
+    /// Period of the fast topics, s (default 0.05 = 20 Hz; 0 = every sample): tracking
+    /// `/tf`, `/vehicle/pose`, `/vehicle/state`; servo `/tf`, `/servo/features`,
+    /// `/servo/state`, `/camera/pose/*`.
+    pub state_period_s: f64,
     /// Tracking: period of `/targets/truth`, `/targets/measured` and `/tracker/status`, s
     /// (default 0.1; 0 = every sample). The vehicle topics are written at every sample.
     pub targets_period_s: f64,
     /// Tracking: period of `/scene`, s (default 0.1; 0 = every sample).
     pub scene_period_s: f64,
-    /// Servo: period of `/camera/annotations`, s (default 0.05; 0 = every sample); every
-    /// other servo topic is written at every sample.
+    /// Servo: period of `/camera/annotations`, s (default 0.1; 0 = every sample).
     pub annotations_period_s: f64,
+}
+
+impl RecorderOptions {
+    /// Every topic at every sample (calibrations still once per second).
+    #[must_use]
+    pub fn full_rate() -> Self {
+        Self {
+            state_period_s: 0.0,
+            targets_period_s: 0.0,
+            scene_period_s: 0.0,
+            annotations_period_s: 0.0,
+            ..Self::default()
+        }
+    }
 }
 
 impl Default for RecorderOptions {
@@ -144,9 +168,10 @@ impl Default for RecorderOptions {
             image_width_px: 1280,
             zstd_level: 0,
             chunk_size_bytes: 1024 * 1024,
+            state_period_s: 0.05,
             targets_period_s: 0.1,
             scene_period_s: 0.1,
-            annotations_period_s: 0.05,
+            annotations_period_s: 0.1,
         }
     }
 }

@@ -2,13 +2,13 @@
 //!
 //! | topic | from | rate |
 //! |---|---|---|
-//! | `/tf` | world→`camera_live`, world→`camera_desired`: the cameras' true poses (their frame is already Foxglove's optical frame: z optical axis, x right, y down) | every sample |
+//! | `/tf` | world→`camera_live`, world→`camera_desired`: the cameras' true poses (their frame is already Foxglove's optical frame: z optical axis, x right, y down) | every `state_period_s` |
 //! | `/camera/calibration`, `/camera/desired/calibration` | the true intrinsics and image size of the live / teaching camera (`fx_px` … `height_px`; K with skew) | first sample, then every whole second |
-//! | `/servo/features` | per feature i < the servo's `n_points`: live pixels and flags, the teaching camera's p_d(t) (its `feature[i]`), p* (its `reference[i]`) | every sample |
-//! | `/servo/state` | the servo's errors, commands, ẑ₁, status (text from the servo FMU's codes), homography diagnostics; gains from its parameters | every sample |
+//! | `/servo/features` | per feature i < the servo's `n_points`: live pixels and flags, the teaching camera's p_d(t) (its `feature[i]`), p* (its `reference[i]`) | every `state_period_s` |
+//! | `/servo/state` | the servo's errors, commands, ẑ₁, status (text from the servo FMU's codes), homography diagnostics; gains from its parameters | every `state_period_s` |
 //! | `/servo/calibration` | gains, ẑ₁*, the guesses Â, Â_d (servo parameters) and the true A, A_d (camera parameters) | first sample |
 //! | `/camera/annotations` | current features (filled circles), desired (rings), a line from each current to its desired pixel, indices | every `annotations_period_s` |
-//! | `/camera/pose/live`, `/camera/pose/desired` | the true poses in world | every sample |
+//! | `/camera/pose/live`, `/camera/pose/desired` | the true poses in world | every `state_period_s` |
 
 use super::tracking::Every;
 use super::{Batch, ChannelSpec, Outputs, Params, RecordError, RecorderOptions, colors};
@@ -76,6 +76,7 @@ pub struct ServoLayout {
     teach_camera: CameraParams,
     calibration_message: ServoCalibration,
     calibration: Every,
+    state: Every,
     annotations: Every,
     first: bool,
 }
@@ -153,6 +154,7 @@ impl ServoLayout {
             teach_camera,
             calibration_message,
             calibration: Every::new(1.0),
+            state: Every::new(options.state_period_s),
             annotations: Every::new(options.annotations_period_s),
             first: true,
         })
@@ -168,6 +170,12 @@ impl ServoLayout {
         t_ns: u64,
         batch: &mut Batch,
     ) -> Result<(), RecordError> {
+        let state_due = self.state.due(t_ns);
+        let calibration_due = self.calibration.due(t_ns);
+        let annotations_due = self.annotations.due(t_ns);
+        if !(state_due || calibration_due || annotations_due) {
+            return Ok(());
+        }
         let ts = Timestamp::from_nanos(t_ns);
         let (s, live, teach) = (self.servo.as_str(), self.live.as_str(), self.teach.as_str());
         let live_pose = camera_pose(o, live)?;
@@ -179,16 +187,18 @@ impl ServoLayout {
             translation: p.position,
             rotation: p.orientation,
         };
-        batch.push(
-            topics::TF,
-            &FrameTransforms {
-                transforms: vec![
-                    transform(format::FRAME_CAMERA_LIVE, &live_pose),
-                    transform(format::FRAME_CAMERA_DESIRED, &teach_pose),
-                ],
-            },
-        );
-        if self.calibration.due(t_ns) {
+        if state_due {
+            batch.push(
+                topics::TF,
+                &FrameTransforms {
+                    transforms: vec![
+                        transform(format::FRAME_CAMERA_LIVE, &live_pose),
+                        transform(format::FRAME_CAMERA_DESIRED, &teach_pose),
+                    ],
+                },
+            );
+        }
+        if calibration_due {
             batch.push(
                 topics::CAMERA_CALIBRATION,
                 &calibration(&self.live_camera, format::FRAME_CAMERA_LIVE, ts),
@@ -247,10 +257,11 @@ impl ServoLayout {
             desired_valid_solutions: o.int(s, "desired_valid_solutions")?,
             live_pure_rotation: o.boolean(s, "live_pure_rotation")?,
         };
-        let annotations_due = self.annotations.due(t_ns);
         let annotations = annotations_due.then(|| annotate(&features, ts));
-        batch.push(topics::SERVO_FEATURES, &ServoFeatures { timestamp: ts, features });
-        batch.push(topics::SERVO_STATE, &state);
+        if state_due {
+            batch.push(topics::SERVO_FEATURES, &ServoFeatures { timestamp: ts, features });
+            batch.push(topics::SERVO_STATE, &state);
+        }
         if self.first {
             self.first = false;
             batch.push(
@@ -263,8 +274,10 @@ impl ServoLayout {
         }
         let in_world =
             |pose: Pose| PoseInFrame { timestamp: ts, frame_id: format::FRAME_WORLD.into(), pose };
-        batch.push(topics::CAMERA_POSE_LIVE, &in_world(live_pose));
-        batch.push(topics::CAMERA_POSE_DESIRED, &in_world(teach_pose));
+        if state_due {
+            batch.push(topics::CAMERA_POSE_LIVE, &in_world(live_pose));
+            batch.push(topics::CAMERA_POSE_DESIRED, &in_world(teach_pose));
+        }
         Ok(())
     }
 }

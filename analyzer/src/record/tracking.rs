@@ -2,9 +2,9 @@
 //!
 //! | topic | from | rate |
 //! |---|---|---|
-//! | `/tf` | world→vehicle: the multirotor's position and R_y(pitch) R_x(roll); vehicle→camera: the mount in the optical convention ([`geometry::Mount`]: the gimbal angles of the multirotor for `camera = gimbaled`, the tracker's `camera_tilt_*` for `fixed`), zero translation (the camera sits at the mass center) | every sample |
-//! | `/vehicle/pose` | the vehicle pose in world | every sample |
-//! | `/vehicle/state` | multirotor outputs, the tracker's commands, the wind (the scenario's constant `wind_*` inputs of the multirotor instance, else 0), gimbal angles (0 for a fixed camera) | every sample |
+//! | `/tf` | world→vehicle: the multirotor's position and R_y(pitch) R_x(roll); vehicle→camera: the mount in the optical convention ([`geometry::Mount`]: the gimbal angles of the multirotor for `camera = gimbaled`, the tracker's `camera_tilt_*` for `fixed`), zero translation (the camera sits at the mass center) | every `state_period_s` |
+//! | `/vehicle/pose` | the vehicle pose in world | every `state_period_s` |
+//! | `/vehicle/state` | multirotor outputs, the tracker's commands, the wind (the scenario's constant `wind_*` inputs of the multirotor instance, else 0), gimbal angles (0 for a fixed camera) | every `state_period_s` |
 //! | `/camera/calibration` | the pinhole derived from the tracker's `fov_x_rad`, `fov_y_rad` ([`geometry::TrackingIntrinsics`]) | first sample, then every whole second |
 //! | `/targets/truth` | every slot of the targets FMU (kind codes 0 walk, 1 bike, 2 car, 3 other) | every `targets_period_s` |
 //! | `/targets/measured` | the newest measurement of every slot | every `targets_period_s` |
@@ -71,6 +71,7 @@ pub struct TrackingLayout {
     thrust_max: f64,
     wind_m_s: [f64; 3],
     calibration: Every,
+    state_clock: Every,
     targets_clock: Every,
     scene_clock: Every,
 }
@@ -134,6 +135,7 @@ impl TrackingLayout {
             thrust_max: p.real("thrust_max")?,
             wind_m_s: scenario_wind(&info.scenario_toml, &vehicle.instance),
             calibration: Every::new(1.0),
+            state_clock: Every::new(options.state_period_s),
             targets_clock: Every::new(options.targets_period_s),
             scene_clock: Every::new(options.scene_period_s),
         })
@@ -155,6 +157,13 @@ impl TrackingLayout {
         t_ns: u64,
         batch: &mut Batch,
     ) -> Result<(), RecordError> {
+        let state_due = self.state_clock.due(t_ns);
+        let calibration_due = self.calibration.due(t_ns);
+        let targets_due = self.targets_clock.due(t_ns);
+        let scene_due = self.scene_clock.due(t_ns);
+        if !(state_due || calibration_due || targets_due || scene_due) {
+            return Ok(());
+        }
         let ts = Timestamp::from_nanos(t_ns);
         let (v, tr, tg) = (self.vehicle.as_str(), self.tracker.as_str(), self.targets.as_str());
         let pos = [o.real(v, "x_m")?, o.real(v, "y_m")?, o.real(v, "z_m")?];
@@ -181,59 +190,59 @@ impl TrackingLayout {
             origin_m: pos,
         };
 
-        batch.push(
-            topics::TF,
-            &FrameTransforms {
-                transforms: vec![
-                    FrameTransform {
-                        timestamp: ts,
-                        parent_frame_id: format::FRAME_WORLD.into(),
-                        child_frame_id: format::FRAME_VEHICLE.into(),
-                        translation: geometry::vector3(pos),
-                        rotation: q_vehicle,
-                    },
-                    FrameTransform {
-                        timestamp: ts,
-                        parent_frame_id: format::FRAME_VEHICLE.into(),
-                        child_frame_id: format::FRAME_CAMERA.into(),
-                        translation: Vector3::default(),
-                        rotation: q_camera,
-                    },
-                ],
-            },
-        );
-        batch.push(
-            topics::VEHICLE_POSE,
-            &PoseInFrame {
-                timestamp: ts,
-                frame_id: format::FRAME_WORLD.into(),
-                pose: Pose { position: geometry::vector3(pos), orientation: q_vehicle },
-            },
-        );
         let cmd =
             [o.real(tr, "roll_cmd_rad")?, o.real(tr, "pitch_cmd_rad")?, o.real(tr, "thrust_cmd")?];
-        batch.push(
-            topics::VEHICLE_STATE,
-            &VehicleState {
-                timestamp: ts,
-                position_m: geometry::vector3(pos),
-                velocity_m_s: geometry::vector3(vel),
-                roll_rad: roll,
-                pitch_rad: pitch,
-                thrust: o.real(v, "thrust")?,
-                roll_cmd_rad: cmd[0],
-                pitch_cmd_rad: cmd[1],
-                thrust_cmd: cmd[2],
-                wind_m_s: geometry::vector3(self.wind_m_s),
-                gimbal_roll_rad: g_roll,
-                gimbal_pitch_rad: g_pitch,
-            },
-        );
-        if self.calibration.due(t_ns) {
+        if state_due {
+            batch.push(
+                topics::TF,
+                &FrameTransforms {
+                    transforms: vec![
+                        FrameTransform {
+                            timestamp: ts,
+                            parent_frame_id: format::FRAME_WORLD.into(),
+                            child_frame_id: format::FRAME_VEHICLE.into(),
+                            translation: geometry::vector3(pos),
+                            rotation: q_vehicle,
+                        },
+                        FrameTransform {
+                            timestamp: ts,
+                            parent_frame_id: format::FRAME_VEHICLE.into(),
+                            child_frame_id: format::FRAME_CAMERA.into(),
+                            translation: Vector3::default(),
+                            rotation: q_camera,
+                        },
+                    ],
+                },
+            );
+            batch.push(
+                topics::VEHICLE_POSE,
+                &PoseInFrame {
+                    timestamp: ts,
+                    frame_id: format::FRAME_WORLD.into(),
+                    pose: Pose { position: geometry::vector3(pos), orientation: q_vehicle },
+                },
+            );
+            batch.push(
+                topics::VEHICLE_STATE,
+                &VehicleState {
+                    timestamp: ts,
+                    position_m: geometry::vector3(pos),
+                    velocity_m_s: geometry::vector3(vel),
+                    roll_rad: roll,
+                    pitch_rad: pitch,
+                    thrust: o.real(v, "thrust")?,
+                    roll_cmd_rad: cmd[0],
+                    pitch_cmd_rad: cmd[1],
+                    thrust_cmd: cmd[2],
+                    wind_m_s: geometry::vector3(self.wind_m_s),
+                    gimbal_roll_rad: g_roll,
+                    gimbal_pitch_rad: g_pitch,
+                },
+            );
+        }
+        if calibration_due {
             batch.push(topics::CAMERA_CALIBRATION, &calibration(&self.intrinsics, ts));
         }
-        let targets_due = self.targets_clock.due(t_ns);
-        let scene_due = self.scene_clock.due(t_ns);
         if !(targets_due || scene_due) {
             return Ok(());
         }

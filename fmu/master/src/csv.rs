@@ -62,7 +62,10 @@ impl<W: Write> Sink for CsvSink<W> {
                 self.columns = Some(n);
             }
             Some(c) if c != n => {
-                return Err(SinkError(format!("CSV: {n} values at t = {}, header has {c}", s.time_s)));
+                return Err(SinkError(format!(
+                    "CSV: {n} values at t = {}, header has {c}",
+                    s.time_s
+                )));
             }
             Some(_) => {}
         }

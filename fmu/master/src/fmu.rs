@@ -395,14 +395,13 @@ impl FmuInstance {
                 use fmi::schema::fmi3::{AbstractVariableTrait as _, Causality as C};
                 let import = load_fmi3(path)?;
                 let md = import.model_description();
-                let model_identifier = md
-                    .co_simulation
-                    .as_ref()
-                    .map(|cs| cs.model_identifier.clone())
-                    .ok_or_else(|| FmuError::Load {
-                        path: path.to_owned(),
-                        reason: "no Co-Simulation interface".to_owned(),
-                    })?;
+                let model_identifier =
+                    md.co_simulation.as_ref().map(|cs| cs.model_identifier.clone()).ok_or_else(
+                        || FmuError::Load {
+                            path: path.to_owned(),
+                            reason: "no Co-Simulation interface".to_owned(),
+                        },
+                    )?;
                 let token = md.instantiation_token.clone();
                 let mv = &md.model_variables;
                 let cz = |c: C| match c {
@@ -469,14 +468,13 @@ impl FmuInstance {
                 let import: Fmi2Import = fmi::import::from_path(path)
                     .map_err(|e| FmuError::Load { path: path.to_owned(), reason: e.to_string() })?;
                 let md = import.model_description();
-                let model_identifier = md
-                    .co_simulation
-                    .as_ref()
-                    .map(|cs| cs.model_identifier.clone())
-                    .ok_or_else(|| FmuError::Load {
-                        path: path.to_owned(),
-                        reason: "no Co-Simulation interface".to_owned(),
-                    })?;
+                let model_identifier =
+                    md.co_simulation.as_ref().map(|cs| cs.model_identifier.clone()).ok_or_else(
+                        || FmuError::Load {
+                            path: path.to_owned(),
+                            reason: "no Co-Simulation interface".to_owned(),
+                        },
+                    )?;
                 let token = md.guid.clone();
                 for v in md.get_model_variables() {
                     let ty = match v.elem {
@@ -552,7 +550,11 @@ impl FmuInstance {
     /// Names of the variables of one causality, in name order.
     #[must_use]
     pub fn names(&self, causality: Causality) -> Vec<&str> {
-        self.vars.iter().filter(|(_, v)| v.causality == causality).map(|(n, _)| n.as_str()).collect()
+        self.vars
+            .iter()
+            .filter(|(_, v)| v.causality == causality)
+            .map(|(n, _)| n.as_str())
+            .collect()
     }
 
     /// The log messages collected so far (at most [`MAX_MESSAGES`]).
@@ -831,9 +833,10 @@ impl FmuInstance {
     pub fn enter_initialization(&mut self, start_s: f64) -> Result<(), FmuError> {
         self.time_s = start_s;
         let r = match &mut self.inst {
-            Inst::V3(i) => {
-                i.enter_initialization_mode(None, start_s, None).map(drop).map_err(|e| e.to_string())
-            }
+            Inst::V3(i) => i
+                .enter_initialization_mode(None, start_s, None)
+                .map(drop)
+                .map_err(|e| e.to_string()),
             Inst::V2(i) => i
                 .setup_experiment(None, start_s, None)
                 .and_then(|_| i.enter_initialization_mode())

@@ -44,7 +44,10 @@ pub fn is_path(fmu: &str) -> bool {
 #[must_use]
 pub fn exe_fmu_dir() -> Option<PathBuf> {
     let exe = std::env::current_exe().ok()?;
-    exe.ancestors().skip(1).find(|a| a.file_name().is_some_and(|n| n == "target")).map(|t| t.join("fmu"))
+    exe.ancestors()
+        .skip(1)
+        .find(|a| a.file_name().is_some_and(|n| n == "target"))
+        .map(|t| t.join("fmu"))
 }
 
 /// The FMU directory: `explicit`, else `UAVTRACK_FMU_DIR`, else [`exe_fmu_dir`]; with a
@@ -59,7 +62,12 @@ pub fn fmu_dir(explicit: Option<&Path>) -> (Option<PathBuf>, String) {
     }
     match exe_fmu_dir() {
         Some(d) => (Some(d), "target/fmu next to the running executable".to_owned()),
-        None => (None, format!("no FMU directory given, {FMU_DIR_ENV} unset, and the executable is not inside a target/ directory")),
+        None => (
+            None,
+            format!(
+                "no FMU directory given, {FMU_DIR_ENV} unset, and the executable is not inside a target/ directory"
+            ),
+        ),
     }
 }
 

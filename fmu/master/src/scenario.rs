@@ -465,11 +465,8 @@ fn bad(key: &str, value: &str, expected: &str) -> ScenarioError {
 }
 
 fn parse_f64(key: &str, raw: &str, lo: f64, hi: f64, lo_open: bool) -> Result<f64, ScenarioError> {
-    let expected = if lo_open {
-        format!("a real in ({lo}, {hi}]")
-    } else {
-        format!("a real in [{lo}, {hi}]")
-    };
+    let expected =
+        if lo_open { format!("a real in ({lo}, {hi}]") } else { format!("a real in [{lo}, {hi}]") };
     let x: f64 = raw.trim().parse().map_err(|_| bad(key, raw, &expected))?;
     let ok = x.is_finite() && x <= hi && if lo_open { x > lo } else { x >= lo };
     if ok { Ok(x) } else { Err(bad(key, raw, &expected)) }
@@ -490,11 +487,12 @@ impl Scenario {
     /// # Errors
     /// [`ScenarioError::NotFound`] for an unknown name.
     pub fn builtin(name: &str) -> Result<Self, ScenarioError> {
-        let b = BUILTINS.iter().find(|b| b.name == name).ok_or_else(|| ScenarioError::NotFound {
-            name: name.to_owned(),
-            builtins: builtin_names(),
-            reason: "no such built-in".to_owned(),
-        })?;
+        let b =
+            BUILTINS.iter().find(|b| b.name == name).ok_or_else(|| ScenarioError::NotFound {
+                name: name.to_owned(),
+                builtins: builtin_names(),
+                reason: "no such built-in".to_owned(),
+            })?;
         let mut s = Self::from_toml(b.toml, &format!("built-in {name}"), None)?;
         if s.description.is_empty() {
             s.description = b.description.to_owned();
@@ -517,9 +515,9 @@ impl Scenario {
             builtins: builtin_names(),
             reason: e.to_string(),
         })?;
-        let base = path.parent().map(|p| {
-            if p.as_os_str().is_empty() { PathBuf::from(".") } else { p.to_owned() }
-        });
+        let base = path
+            .parent()
+            .map(|p| if p.as_os_str().is_empty() { PathBuf::from(".") } else { p.to_owned() });
         Self::from_toml(&text, name_or_path, base)
     }
 
@@ -549,8 +547,10 @@ impl Scenario {
             "connection",
         ];
         check_keys(origin, &t, TOP)?;
-        let missing =
-            |field: &str| ScenarioError::Missing { origin: origin.to_owned(), field: field.to_owned() };
+        let missing = |field: &str| ScenarioError::Missing {
+            origin: origin.to_owned(),
+            field: field.to_owned(),
+        };
         let wrong = |field: &str, v: &toml::Value, expected: &str| ScenarioError::BadValue {
             key: format!("{origin}: {field}"),
             value: v.to_string(),
@@ -590,9 +590,8 @@ impl Scenario {
         };
         let fmi_version = match t.get("fmi_version") {
             None => FmiVersion::V3,
-            Some(toml::Value::Integer(i)) => {
-                FmiVersion::from_major(*i).ok_or_else(|| wrong("fmi_version", &t["fmi_version"], "2 or 3"))?
-            }
+            Some(toml::Value::Integer(i)) => FmiVersion::from_major(*i)
+                .ok_or_else(|| wrong("fmi_version", &t["fmi_version"], "2 or 3"))?,
             Some(v) => return Err(wrong("fmi_version", v, "2 or 3")),
         };
         let mut instances = Vec::new();
@@ -621,7 +620,10 @@ impl Scenario {
                     let get = |k: &str| match ct.get(k) {
                         Some(toml::Value::String(s)) => Ok(s.clone()),
                         Some(v) => Err(wrong(&format!("connection {} {k}", i + 1), v, "a string")),
-                        None => Err(ScenarioError::Missing { origin: place.clone(), field: k.to_owned() }),
+                        None => Err(ScenarioError::Missing {
+                            origin: place.clone(),
+                            field: k.to_owned(),
+                        }),
                     };
                     connections.push(ConnectionSpec { from: get("from")?, to: get("to")? });
                 }
@@ -833,7 +835,10 @@ impl Scenario {
         }
         for (i, a) in self.instances.iter().enumerate() {
             if a.name.is_empty() || a.name.contains('.') || a.name.contains(char::is_whitespace) {
-                return Err(inv(format!("instance name {:?}: non-empty, no '.' or spaces", a.name)));
+                return Err(inv(format!(
+                    "instance name {:?}: non-empty, no '.' or spaces",
+                    a.name
+                )));
             }
             if self.instances[..i].iter().any(|b| b.name == a.name) {
                 return Err(inv(format!("instance name `{}` declared twice", a.name)));
@@ -866,7 +871,10 @@ impl Scenario {
             }
         }
         if !(self.mpc_weight_scale.is_finite() && self.mpc_weight_scale > 0.0) {
-            return Err(inv(format!("tracker.mpc_weight_scale = {} must be > 0", self.mpc_weight_scale)));
+            return Err(inv(format!(
+                "tracker.mpc_weight_scale = {} must be > 0",
+                self.mpc_weight_scale
+            )));
         }
         Ok(())
     }
@@ -936,7 +944,8 @@ impl Scenario {
 
 fn parse_instance(place: &str, t: &toml::Table) -> Result<InstanceSpec, ScenarioError> {
     check_keys(place, t, &["name", "fmu", "step_s", "parameters", "inputs"])?;
-    let missing = |f: &str| ScenarioError::Missing { origin: place.to_owned(), field: f.to_owned() };
+    let missing =
+        |f: &str| ScenarioError::Missing { origin: place.to_owned(), field: f.to_owned() };
     let wrong = |f: &str, v: &toml::Value, e: &str| ScenarioError::BadValue {
         key: format!("{place}: {f}"),
         value: v.to_string(),
@@ -962,8 +971,9 @@ fn parse_instance(place: &str, t: &toml::Table) -> Result<InstanceSpec, Scenario
                 let mut flat = Vec::new();
                 flatten("", pt, &mut flat);
                 for (k, v) in flat {
-                    let x = toml_to_value(&v)
-                        .ok_or_else(|| wrong(&format!("{f}.{k}"), &v, "a number, boolean or string"))?;
+                    let x = toml_to_value(&v).ok_or_else(|| {
+                        wrong(&format!("{f}.{k}"), &v, "a number, boolean or string")
+                    })?;
                     m.insert(k, x);
                 }
             }

@@ -397,9 +397,10 @@ impl Simulation {
                 if let Some(prev) = driven.insert((ts, b.clone()), format!("{fi}.{a}")) {
                     return Err(err(format!("{ti}.{b} is already driven by {prev}")));
                 }
-                let pos = slots[fs].out_names.binary_search(&a).map_err(|_| {
-                    err(format!("{fi}.{a} is not among the outputs"))
-                })?;
+                let pos = slots[fs]
+                    .out_names
+                    .binary_search(&a)
+                    .map_err(|_| err(format!("{fi}.{a} is not among the outputs")))?;
                 let k = slots[ts].sources.len();
                 slots[ts].sources.push((fs, pos));
                 slots[ts].inputs.push(bv.ty, bv.vr, k);

@@ -37,7 +37,8 @@ enum Usage {
 }
 
 fn parse(rest: &[String]) -> Result<Args, Usage> {
-    let mut a = Args { scenario: String::new(), sets: Vec::new(), fmi: None, fmu_dir: None, csv: None };
+    let mut a =
+        Args { scenario: String::new(), sets: Vec::new(), fmi: None, fmu_dir: None, csv: None };
     let mut it = rest.iter();
     while let Some(x) = it.next() {
         let mut val = |name: &str| {
