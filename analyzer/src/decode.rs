@@ -1,0 +1,175 @@
+//! Decoding messages into the [`crate::format`] types, whatever tool wrote them.
+//!
+//! - `json` messages (any schema encoding: the project's `jsonschema`, Foxglove's JSON
+//!   channels) are deserialized directly; the Foxglove types default missing fields.
+//! - `protobuf` messages are decoded dynamically with the channel's embedded
+//!   `FileDescriptorSet` (prost-reflect) and mapped field by field onto the same types:
+//!   `google.protobuf.Timestamp`/`Duration` (`seconds`, `nanos`) become `{sec, nsec}`, enums
+//!   their numbers, bytes fields are dropped (no analyzed type uses them).
+//! - Anything else (`cdr`/`ros2msg`, `ros1`, `cbor`, unknown) is [`Decoder::Undecodable`] with
+//!   the reason: named, never a crash.
+
+use prost_reflect::{DescriptorPool, DynamicMessage, MessageDescriptor, ReflectMessage, Value};
+use serde::de::DeserializeOwned;
+
+use crate::read::ChannelInfo;
+
+/// Why a message could not be decoded.
+#[derive(Debug, thiserror::Error)]
+pub enum DecodeError {
+    /// The channel's encoding is not supported.
+    #[error("topic {topic}: {reason}")]
+    Undecodable {
+        /// Topic.
+        topic: String,
+        /// Why.
+        reason: String,
+    },
+    /// The message bytes do not match the schema or the expected type.
+    #[error("topic {topic}: message does not decode as {expected}: {reason}")]
+    Malformed {
+        /// Topic.
+        topic: String,
+        /// The type the analyzer expected.
+        expected: &'static str,
+        /// Why.
+        reason: String,
+    },
+}
+
+/// How one channel's messages are decoded.
+#[derive(Debug, Clone)]
+pub enum Decoder {
+    /// JSON text.
+    Json,
+    /// Protobuf with this message descriptor (from the embedded schema).
+    Protobuf(MessageDescriptor),
+    /// Not decodable, with the reason.
+    Undecodable(String),
+}
+
+impl Decoder {
+    /// The decoder for a channel (never fails: unsupported channels get
+    /// [`Decoder::Undecodable`]).
+    #[must_use]
+    pub fn for_channel(ch: &ChannelInfo) -> Self {
+        match ch.message_encoding.as_str() {
+            "json" => Self::Json,
+            "protobuf" => {
+                if ch.schema_encoding != "protobuf" {
+                    return Self::Undecodable(format!(
+                        "protobuf messages need a protobuf schema, the channel's is `{}`",
+                        ch.schema_encoding
+                    ));
+                }
+                match DescriptorPool::decode(&ch.schema_data[..]) {
+                    Ok(pool) => match pool.get_message_by_name(&ch.schema_name) {
+                        Some(d) => Self::Protobuf(d),
+                        None => Self::Undecodable(format!(
+                            "the embedded FileDescriptorSet has no message `{}`",
+                            ch.schema_name
+                        )),
+                    },
+                    Err(e) => {
+                        Self::Undecodable(format!("embedded FileDescriptorSet unreadable: {e}"))
+                    }
+                }
+            }
+            other => Self::Undecodable(format!(
+                "message encoding `{other}` (schema `{}`, {}) is not supported; the analyzer decodes json and protobuf",
+                ch.schema_name,
+                if ch.schema_encoding.is_empty() { "no schema" } else { &ch.schema_encoding },
+            )),
+        }
+    }
+
+    /// Short name: `json`, `protobuf` or `undecodable`.
+    #[must_use]
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Self::Json => "json",
+            Self::Protobuf(_) => "protobuf",
+            Self::Undecodable(_) => "undecodable",
+        }
+    }
+
+    /// Decodes one message of `topic` as `T`.
+    ///
+    /// # Errors
+    /// Undecodable channel, or bytes that do not match.
+    pub fn decode<T: DeserializeOwned>(&self, topic: &str, data: &[u8]) -> Result<T, DecodeError> {
+        let malformed = |reason: String| DecodeError::Malformed {
+            topic: topic.to_string(),
+            expected: std::any::type_name::<T>().rsplit("::").next().unwrap_or("message"),
+            reason,
+        };
+        match self {
+            Self::Json => serde_json::from_slice(data).map_err(|e| malformed(e.to_string())),
+            Self::Protobuf(desc) => {
+                let msg = DynamicMessage::decode(desc.clone(), data)
+                    .map_err(|e| malformed(e.to_string()))?;
+                serde_json::from_value(message_to_json(&msg)).map_err(|e| malformed(e.to_string()))
+            }
+            Self::Undecodable(reason) => {
+                Err(DecodeError::Undecodable { topic: topic.to_string(), reason: reason.clone() })
+            }
+        }
+    }
+}
+
+/// A protobuf message as the JSON the Foxglove JSON encoding would give.
+fn message_to_json(msg: &DynamicMessage) -> serde_json::Value {
+    let desc = msg.descriptor();
+    let name = desc.full_name();
+    if name == "google.protobuf.Timestamp" || name == "google.protobuf.Duration" {
+        let get = |f: &str| {
+            desc.get_field_by_name(f).map_or(0, |fd| match &*msg.get_field(&fd) {
+                Value::I64(v) => *v,
+                Value::I32(v) => i64::from(*v),
+                _ => 0,
+            })
+        };
+        return serde_json::json!({ "sec": get("seconds"), "nsec": get("nanos") });
+    }
+    let mut out = serde_json::Map::new();
+    for fd in desc.fields() {
+        let v = msg.get_field(&fd);
+        if let Some(j) = value_to_json(&v) {
+            out.insert(fd.name().to_string(), j);
+        }
+    }
+    serde_json::Value::Object(out)
+}
+
+fn value_to_json(v: &Value) -> Option<serde_json::Value> {
+    use serde_json::Value as J;
+    Some(match v {
+        Value::Bool(b) => J::Bool(*b),
+        Value::I32(x) => J::from(*x),
+        Value::I64(x) => J::from(*x),
+        Value::U32(x) => J::from(*x),
+        Value::U64(x) => J::from(*x),
+        Value::F32(x) => serde_json::Number::from_f64(f64::from(*x)).map_or(J::Null, J::Number),
+        Value::F64(x) => serde_json::Number::from_f64(*x).map_or(J::Null, J::Number),
+        Value::String(s) => J::String(s.clone()),
+        Value::Bytes(_) => return None,
+        Value::EnumNumber(n) => J::from(*n),
+        Value::Message(m) => message_to_json(m),
+        Value::List(items) => J::Array(items.iter().filter_map(value_to_json).collect()),
+        Value::Map(m) => J::Object(
+            m.iter()
+                .filter_map(|(k, v)| {
+                    let key = match k {
+                        prost_reflect::MapKey::Bool(b) => b.to_string(),
+                        prost_reflect::MapKey::I32(x) => x.to_string(),
+                        prost_reflect::MapKey::I64(x) => x.to_string(),
+                        prost_reflect::MapKey::U32(x) => x.to_string(),
+                        prost_reflect::MapKey::U64(x) => x.to_string(),
+                        prost_reflect::MapKey::String(s) => s.clone(),
+                    };
+                    value_to_json(v).map(|j| (key, j))
+                })
+                .collect(),
+        ),
+    })
+}
