@@ -8,6 +8,7 @@
 //! (at most [`PENDING_MAX`] samples), never by the log length.
 
 pub mod geometry;
+pub mod input;
 pub mod report;
 pub mod servo;
 pub mod stats;
@@ -24,12 +25,10 @@ use tracking::{
 };
 
 use crate::decode::Decoder;
-use crate::format::{
-    CameraCalibration, FrameTransforms, PoseInFrame, ServoCalibration, ServoFeatures, ServoState,
-    Targets, TrackerStatus,
-};
+use crate::format::{CameraCalibration, FrameTransforms, PoseInFrame};
 use crate::mapping::{CameraMount, Mapping};
 use crate::read::{LogFile, ReadError, printable};
+use input::{ServoCalibrationIn, ServoFeaturesIn, ServoStateIn, TargetsIn, TrackerStatusIn};
 
 /// Truth samples waiting for their pose, at most.
 pub const PENDING_MAX: usize = 4096;
@@ -51,6 +50,11 @@ pub struct AnalyzeOptions {
     pub servo: ServoOptions,
     /// Keep plot data.
     pub plots: bool,
+    /// Name what is missing for the tracking scores even when the log has no tracking
+    /// channel at all (the user asked for them).
+    pub want_tracking: bool,
+    /// Same for the servo scores.
+    pub want_servo: bool,
 }
 
 impl Default for AnalyzeOptions {
@@ -63,6 +67,8 @@ impl Default for AnalyzeOptions {
             mapping: Mapping::default(),
             servo: ServoOptions::default(),
             plots: false,
+            want_tracking: false,
+            want_servo: false,
         }
     }
 }
@@ -467,7 +473,7 @@ pub fn analyze_file(path: &Path, opts: &AnalyzeOptions) -> Result<Analysis, Anal
                 }
             }
         } else if topic == m.truth_topic && !use_csv {
-            if let Some(tr) = d.decode::<Targets>(&mut decoders, &ch, data) {
+            if let Some(tr) = d.decode::<TargetsIn>(&mut decoders, &ch, data) {
                 let targets = tr
                     .targets
                     .iter()
@@ -486,22 +492,28 @@ pub fn analyze_file(path: &Path, opts: &AnalyzeOptions) -> Result<Analysis, Anal
                 d.pending.push_back((t, targets));
             }
         } else if topic == m.status_topic {
-            if let Some(st) = d.decode::<TrackerStatus>(&mut decoders, &ch, data) {
+            if let Some(st) = d.decode::<TrackerStatusIn>(&mut decoders, &ch, data) {
                 let ts = d.t_s(t);
                 d.controller.add(ts, &st);
-                d.status.push(t, (st.rejected_ids.iter().copied().collect(), st.z_required_m));
+                d.status.push(
+                    t,
+                    (
+                        st.rejected_ids.iter().copied().collect(),
+                        st.z_required_m.unwrap_or(f64::NAN),
+                    ),
+                );
             }
         } else if topic == m.servo_state_topic {
-            if let Some(st) = d.decode::<ServoState>(&mut decoders, &ch, data) {
+            if let Some(st) = d.decode::<ServoStateIn>(&mut decoders, &ch, data) {
                 let ts = d.t_s(t);
                 d.servo.add_state(ts, &st);
             }
         } else if topic == m.servo_calibration_topic {
-            if let Some(c) = d.decode::<ServoCalibration>(&mut decoders, &ch, data) {
+            if let Some(c) = d.decode::<ServoCalibrationIn>(&mut decoders, &ch, data) {
                 d.servo.add_calibration(c.k_v, c.k_w);
             }
         } else if topic == m.servo_features_topic {
-            if let Some(f) = d.decode::<ServoFeatures>(&mut decoders, &ch, data) {
+            if let Some(f) = d.decode::<ServoFeaturesIn>(&mut decoders, &ch, data) {
                 let ts = d.t_s(t);
                 d.servo.add_features(ts, &f);
             }
@@ -537,8 +549,10 @@ pub fn analyze_file(path: &Path, opts: &AnalyzeOptions) -> Result<Analysis, Anal
     let mut missing = Vec::new();
     let mut warnings = Vec::new();
     let truth_present = use_csv || d.truth_samples > 0;
-    let tracking_related =
-        [&m.pose_topic, &m.calibration_topic, &m.status_topic].iter().any(|t| has(t).is_some());
+    let servo_present = d.servo.has_state();
+    let tracking_related = opts.want_tracking
+        || (!servo_present && !opts.want_servo)
+        || [&m.pose_topic, &m.calibration_topic, &m.status_topic].iter().any(|t| has(t).is_some());
     let mut tracking_report = None;
     let mut tracking_plot = None;
     if truth_present {
@@ -644,8 +658,9 @@ pub fn analyze_file(path: &Path, opts: &AnalyzeOptions) -> Result<Analysis, Anal
             describe(&m.truth_topic, "uavtrack.Targets")
         ));
     }
-    let servo_related =
-        [&m.servo_features_topic, &m.servo_calibration_topic, &m.camera_pose_live_topic]
+    let servo_related = opts.want_servo
+        || (tracking_report.is_none() && !opts.want_tracking)
+        || [&m.servo_features_topic, &m.servo_calibration_topic, &m.camera_pose_live_topic]
             .iter()
             .any(|t| has(t).is_some());
     let (servo_report, servo_plot) =

@@ -15,9 +15,9 @@
 //!   (a zero initial norm counts as converged), and, when features are logged, the final pixel
 //!   RMS ≤ `pixel_rms_final_max_px` (default 2 px).
 
+use super::input::{ServoFeaturesIn, ServoStateIn};
 use super::report::{AxisReport, ConvergedThresholds, ServoReport};
 use super::stats::{Decimated, LineFit, Quantiles};
-use crate::format::{ServoFeatures, ServoState};
 
 /// Options of the servo part.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -169,14 +169,15 @@ impl ServoAcc {
     }
 
     /// Adds a servo state at t.
-    pub fn add_state(&mut self, t_s: f64, st: &ServoState) {
+    pub fn add_state(&mut self, t_s: f64, st: &ServoStateIn) {
         if t_s < self.opts.from_s - 1e-9 {
             return;
         }
         self.samples += 1;
         let floor = self.opts.fit_floor_fraction;
-        self.v.add(t_s, st.e_v_norm, floor);
-        self.w.add(t_s, st.e_wn_norm_rad, floor);
+        let (ev, ew) = (st.e_v(), st.e_w());
+        self.v.add(t_s, ev, floor);
+        self.w.add(t_s, ew, floor);
         if st.k_v != 0.0 && st.k_v.is_finite() {
             self.v.gain = Some(st.k_v);
         }
@@ -184,7 +185,7 @@ impl ServoAcc {
             self.w.gain = Some(st.k_w);
         }
         if let Some(p) = &mut self.plot {
-            p.norms.push((t_s, st.e_v_norm, st.e_wn_norm_rad));
+            p.norms.push((t_s, ev, ew));
         }
     }
 
@@ -194,7 +195,7 @@ impl ServoAcc {
     }
 
     /// Adds a features message at t.
-    pub fn add_features(&mut self, t_s: f64, f: &ServoFeatures) {
+    pub fn add_features(&mut self, t_s: f64, f: &ServoFeaturesIn) {
         if t_s < self.opts.from_s - 1e-9 || f.features.is_empty() {
             return;
         }

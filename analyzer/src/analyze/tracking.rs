@@ -418,7 +418,7 @@ pub struct ControllerAcc {
 
 impl ControllerAcc {
     /// Adds one status message at t (s).
-    pub fn add(&mut self, t_s: f64, st: &crate::format::TrackerStatus) {
+    pub fn add(&mut self, t_s: f64, st: &super::input::TrackerStatusIn) {
         self.steps += 1;
         let text = if st.mpc_status_text.is_empty() {
             st.mpc_status.to_string()

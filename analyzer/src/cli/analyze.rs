@@ -166,6 +166,8 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         altitude_floor_m: args.altitude_floor_m,
         mapping: args.mapping.mapping()?,
         plots: args.plots.is_some(),
+        want_tracking: args.tracking || args.mapping.targets_csv.is_some(),
+        want_servo: args.servo,
         ..AnalyzeOptions::default()
     };
     opts.validate()?;
