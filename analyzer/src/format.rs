@@ -76,8 +76,14 @@ pub mod records {
     pub const RUN_METADATA: &str = "uavtrack.run";
     /// Prefix of one metadata record per FMU instance (`uavtrack.fmu.<instance>`): `model_identifier`,
     /// `fmi_version`, `instantiation_token`, `path`, `step_s`, and `param.<name>` for every
-    /// parameter value.
+    /// parameter value. (`path` is the archive's file name, e.g. `tracker.fmu`: the
+    /// directory depends on the machine and a log must not.)
     pub const FMU_METADATA_PREFIX: &str = "uavtrack.fmu.";
+    /// Metadata record written when the run has finished (after the last message):
+    /// `samples` (snapshots recorded), `messages`, `nonfinite_values` (FMU outputs that were
+    /// NaN or infinite, logged as 0 because JSON numbers cannot hold them), `end_time_s`.
+    /// Absent in a log whose run did not finish.
+    pub const RUN_END_METADATA: &str = "uavtrack.run.end";
     /// Attachment holding the resolved scenario (media type `application/toml`).
     pub const SCENARIO_ATTACHMENT: &str = "scenario.toml";
 }

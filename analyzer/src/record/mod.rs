@@ -45,15 +45,13 @@ use uavtrack_master::{FmuInfo, RunInfo, Sink, SinkError, Snapshot, Value};
 
 use crate::format::{self, Message, Timestamp};
 
-/// Name of the metadata record written by [`Sink::finish`]: `samples`, `messages`,
-/// `nonfinite_values` (outputs logged as 0 because they were NaN or infinite), `end_time_s`.
-pub const RUN_END_METADATA: &str = "uavtrack.run.end";
+pub use crate::format::records::RUN_END_METADATA;
 
 /// What can go wrong while recording.
 #[derive(Debug, thiserror::Error)]
 pub enum RecordError {
     /// The output file could not be created or written.
-    #[error("cannot write `{path}`: {source}")]
+    #[error("cannot create `{path}`")]
     Create {
         /// The file.
         path: String,

@@ -49,10 +49,9 @@ impl Every {
         if self.next_ns.is_some_and(|n| t_ns < n) {
             return false;
         }
-        self.next_ns = Some(if self.period_ns == 0 {
-            t_ns + 1
-        } else {
-            (t_ns / self.period_ns + 1) * self.period_ns
+        self.next_ns = Some(match t_ns.checked_div(self.period_ns) {
+            Some(k) => (k + 1) * self.period_ns,
+            None => t_ns + 1,
         });
         true
     }
