@@ -159,12 +159,20 @@ def foxglove_schema(schema_name):
                       .read_text())
 
 
+@lru_cache(maxsize=None)
+def foxglove_validator(schema_name):
+    schema = foxglove_schema(schema_name)
+    cls = jsonschema.validators.validator_for(schema)
+    cls.check_schema(schema)
+    return cls(schema)
+
+
 @pytest.mark.parametrize("name", SAMPLES)
 def test_foxglove_channels_validate_against_foxglove_schemas(name):
     seen = set()
     for schema, _, _, msg in read_messages(LOGS / name):
         if schema.name.startswith("foxglove."):
-            jsonschema.validate(msg, foxglove_schema(schema.name))
+            foxglove_validator(schema.name).validate(msg)
             seen.add(schema.name)
     assert "foxglove.FrameTransforms" in seen and "foxglove.CameraCalibration" in seen
 
@@ -264,3 +272,20 @@ def test_fmi2_and_fmi3_logs_are_identical(uavtrack, tmp_path, scenario):
     s2, s3 = v2[2]["scenario.toml"].splitlines(), v3[2]["scenario.toml"].splitlines()
     assert [(a, b) for a, b in zip(s2, s3) if a != b] == [("fmi_version = 2", "fmi_version = 3")]
     assert len(s2) == len(s3)
+
+
+def test_the_schema_checks_can_fail():
+    """The validators above are not vacuous: a wrong type fails both kinds of schema."""
+    msgs = read_messages(LOGS / "tracking-gimbaled.mcap")
+    schema, _, _, status = next(x for x in msgs if x[0].name == "uavtrack.TrackerStatus")
+    embedded = json.loads(schema.data)
+    jsonschema.validate(status, embedded)
+    with pytest.raises(jsonschema.ValidationError):
+        jsonschema.validate({**status, "band": "three"}, embedded)
+    _, _, _, pose = next(x for x in msgs if x[0].name == "foxglove.PoseInFrame")
+    bad = json.loads(json.dumps(pose))
+    bad["pose"]["position"]["x"] = "east"
+    with pytest.raises(jsonschema.ValidationError):
+        foxglove_validator("foxglove.PoseInFrame").validate(bad)
+    with pytest.raises(TypeError):
+        sdk_object(foxglove_schema("foxglove.PoseInFrame"), bad)
