@@ -50,7 +50,7 @@ fn finite_range(vals: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
         lo = lo.min(v);
         hi = hi.max(v);
     }
-    (lo <= hi).then(|| if hi - lo < 1e-9 { (lo - 0.5, hi + 0.5) } else { (lo, hi) })
+    (lo <= hi).then_some(if hi - lo < 1e-9 { (lo - 0.5, hi + 0.5) } else { (lo, hi) })
 }
 
 fn pad((lo, hi): (f64, f64), f: f64) -> std::ops::Range<f64> {

@@ -718,7 +718,8 @@ fn read_record_at(
     length: u64,
     size_bytes: u64,
 ) -> Result<Record<'static>, String> {
-    if offset.checked_add(length).is_none_or(|e| e > size_bytes) || length < 9 || length > 1 << 24 {
+    if offset.checked_add(length).is_none_or(|e| e > size_bytes) || !(9..=1 << 24).contains(&length)
+    {
         return Err(format!("record at {offset} of length {length} is outside the file"));
     }
     let mut buf = vec![0u8; length as usize];

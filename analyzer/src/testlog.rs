@@ -16,6 +16,11 @@ use crate::format::{
     TrackerStatus, Vector3, topics,
 };
 
+/// Features (u, v, desired u, desired v) at a time.
+pub type FeaturesFn = Box<dyn Fn(f64) -> Vec<[f64; 4]>>;
+/// Live and desired camera poses at a time.
+pub type PosesFn = Box<dyn Fn(f64) -> (Pose, Pose)>;
+
 /// A position and orientation at a time.
 pub type PoseFn = Box<dyn Fn(f64) -> ([f64; 3], Quaternion)>;
 
@@ -236,9 +241,9 @@ pub struct ServoLogSpec {
     /// Gains (k_v, k_ω), written in every state message and in the calibration message.
     pub gains: (f64, f64),
     /// Features (u, v, desired u, desired v) at t (`None`: no features topic).
-    pub features: Option<Box<dyn Fn(f64) -> Vec<[f64; 4]>>>,
+    pub features: Option<FeaturesFn>,
     /// Live and desired camera poses at t (`None`: not logged).
-    pub poses: Option<Box<dyn Fn(f64) -> (Pose, Pose)>>,
+    pub poses: Option<PosesFn>,
 }
 
 /// Writes a servo log.

@@ -294,7 +294,7 @@ impl Pinhole {
     /// Pixel of a point in the camera frame (`None` when z ≤ 0).
     #[must_use]
     pub fn project(&self, p_cam: &V3) -> Option<[f64; 2]> {
-        if !(p_cam[2] > 0.0) {
+        if p_cam[2].is_nan() || p_cam[2] <= 0.0 {
             return None;
         }
         let (x, y) = (p_cam[0] / p_cam[2], p_cam[1] / p_cam[2]);

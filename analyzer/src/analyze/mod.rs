@@ -152,6 +152,7 @@ impl<T> Series<T> {
         self.v.front().map(|e| e.0)
     }
     /// The samples around t (equal when t hits one), `None` outside the span.
+    #[allow(clippy::type_complexity)]
     fn bracket(&self, t: u64) -> Option<(&(u64, T), &(u64, T))> {
         let i = self.v.partition_point(|e| e.0 <= t);
         if i == 0 {

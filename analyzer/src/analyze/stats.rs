@@ -6,8 +6,9 @@ pub const QUANTILE_EXACT_LIMIT: usize = 1 << 18;
 pub const QUANTILE_BINS: usize = 1 << 16;
 
 /// Quantiles of a stream: exact up to [`QUANTILE_EXACT_LIMIT`] values, then a histogram of
-/// [`QUANTILE_BINS`] bins over twice the range seen so far (values outside it are clamped
-/// into the end bins; min and max stay exact). Non-finite values are ignored.
+/// [`QUANTILE_BINS`] bins over twice the range seen so far, whose range doubles (merging
+/// bins) whenever a value falls outside it; min and max stay exact. Non-finite values are
+/// ignored.
 #[derive(Debug, Clone, Default)]
 pub struct Quantiles {
     exact: Vec<f64>,
@@ -26,7 +27,32 @@ struct Hist {
 }
 
 impl Hist {
+    fn hi(&self) -> f64 {
+        self.lo + self.width * self.counts.len() as f64
+    }
+
+    /// Doubles the range upward (`up`) or downward, merging neighbouring bins.
+    fn grow(&mut self, up: bool) {
+        let n = self.counts.len();
+        let merged: Vec<u64> =
+            (0..n / 2).map(|i| self.counts[2 * i] + self.counts[2 * i + 1]).collect();
+        self.counts.iter_mut().for_each(|c| *c = 0);
+        let off = if up { 0 } else { n / 2 };
+        self.counts[off..off + n / 2].copy_from_slice(&merged);
+        if !up {
+            self.lo -= self.width * n as f64;
+        }
+        self.width *= 2.0;
+    }
+
     fn add(&mut self, v: f64) {
+        // A value outside the range doubles it (at most ~2100 times for finite values).
+        while v >= self.hi() && self.hi().is_finite() {
+            self.grow(true);
+        }
+        while v < self.lo && self.lo.is_finite() {
+            self.grow(false);
+        }
         let i = ((v - self.lo) / self.width).floor();
         let i =
             if i.is_finite() { i.clamp(0.0, (self.counts.len() - 1) as f64) as usize } else { 0 };

@@ -55,7 +55,7 @@ pub struct TrackingPlotData {
     /// Per target: (start s, end s, state) with state 0 = in view, 1 = out, 2 = rejected.
     pub timeline: BTreeMap<i64, Vec<(f64, f64, u8)>>,
     /// (t s, altitude m, geometric minimum m, tracker's required altitude m).
-    pub altitude: Option<Decimated<(f64, f64, f64, Option<f64>)>>,
+    pub altitude: Option<Decimated<AltitudePoint>>,
     /// Vehicle ground track (east, north), m.
     pub track: Option<Decimated<(f64, f64)>>,
     /// Target ground tracks.
@@ -63,6 +63,9 @@ pub struct TrackingPlotData {
     /// Camera footprints on the ground (4 corners, east/north), a few along the run.
     pub footprints: Option<Decimated<[[f64; 2]; 4]>>,
 }
+
+/// One altitude plot point: (t s, altitude m, geometric minimum m, tracker's required m).
+pub type AltitudePoint = (f64, f64, f64, Option<f64>);
 
 /// Total timeline segments kept for the plot.
 const TIMELINE_SEGMENTS_MAX: usize = 100_000;

@@ -55,7 +55,7 @@ pub struct Args {
     pub servo: bool,
     /// Topic mapping for logs from other tools.
     #[command(flatten)]
-    pub mapping: MappingArgs,
+    pub mapping: Box<MappingArgs>,
 }
 
 /// Topic mapping options.
