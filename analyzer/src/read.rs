@@ -190,6 +190,12 @@ impl LogFile {
                 Err(e) => (None, Some(e)),
             },
             Ok(Ok(None)) => (None, Some("the file has no summary section".to_string())),
+            Ok(Err(e)) if e.contains("Bad magic") || e.contains("Footer") => (
+                None,
+                Some(format!(
+                    "no footer: the file does not end with the MCAP magic (truncated, or still being written): {e}"
+                )),
+            ),
             Ok(Err(e)) => (None, Some(printable(&format!("summary unreadable: {e}")))),
             Err(what) => (None, Some(printable(&format!("summary unreadable: {what}")))),
         };

@@ -344,3 +344,87 @@ fn a_truncated_log_gives_a_clear_error_and_the_scores_of_what_was_read() {
     assert!(e.contains("corrupt or truncated"), "{e}");
     assert!(!a.report.indexed);
 }
+
+#[test]
+fn truth_between_sparse_poses_uses_the_interpolated_pose() {
+    // Poses at 1 Hz only (x = 10 t, exactly linear), truth at 10 Hz, a target at x = 15.05 m
+    // under a 90° nadir camera at 10 m: in view for t ∈ [0.505, 2.505] s, as with dense poses.
+    use uavtrack_analyzer::format::{
+        CameraCalibration, FrameTransform, FrameTransforms, PoseInFrame, TargetTruth, Targets,
+        Timestamp, schema_json,
+    };
+    let path = tmp("sparse_poses.mcap");
+    let mut w =
+        mcap::Writer::new(std::io::BufWriter::new(std::fs::File::create(&path).unwrap())).unwrap();
+    let ch = |w: &mut mcap::Writer<_>, topic: &str, name: &str, schema: String| {
+        let s = w.add_schema(name, "jsonschema", schema.as_bytes()).unwrap();
+        w.add_channel(s, topic, "json", &Default::default()).unwrap()
+    };
+    let pose_ch = ch(&mut w, "/vehicle/pose", "foxglove.PoseInFrame", schema_json::<PoseInFrame>());
+    let tf_ch = ch(&mut w, "/tf", "foxglove.FrameTransforms", schema_json::<FrameTransforms>());
+    let cal_ch = ch(
+        &mut w,
+        "/camera/calibration",
+        "foxglove.CameraCalibration",
+        schema_json::<CameraCalibration>(),
+    );
+    let truth_ch = ch(&mut w, "/targets/truth", "uavtrack.Targets", schema_json::<Targets>());
+    let put = |w: &mut mcap::Writer<_>, c: u16, t_ns: u64, data: Vec<u8>| {
+        let h = mcap::records::MessageHeader {
+            channel_id: c,
+            sequence: 0,
+            log_time: t_ns,
+            publish_time: t_ns,
+        };
+        w.write_to_known_channel(&h, &data).unwrap();
+    };
+    for k in 0..=30u64 {
+        let t_ns = k * 100_000_000;
+        let t = k as f64 * 0.1;
+        if k % 10 == 0 {
+            let pose =
+                Pose { position: Vector3 { x: 10.0 * t, y: 0.0, z: 10.0 }, orientation: level() };
+            put(
+                &mut w,
+                pose_ch,
+                t_ns,
+                serde_json::to_vec(&PoseInFrame { pose, ..Default::default() }).unwrap(),
+            );
+        }
+        if k == 0 {
+            let tf = FrameTransforms {
+                transforms: vec![FrameTransform {
+                    parent_frame_id: "vehicle".into(),
+                    child_frame_id: "camera".into(),
+                    rotation: camera_down(),
+                    ..Default::default()
+                }],
+            };
+            put(&mut w, tf_ch, t_ns, serde_json::to_vec(&tf).unwrap());
+            put(
+                &mut w,
+                cal_ch,
+                t_ns,
+                serde_json::to_vec(&square_calibration(800, PI / 2.0)).unwrap(),
+            );
+        }
+        let truth = Targets {
+            timestamp: Timestamp::from_nanos(t_ns),
+            frame_id: "world".into(),
+            targets: vec![TargetTruth {
+                id: 1,
+                kind: "car".into(),
+                valid: true,
+                x_m: 15.05,
+                ..Default::default()
+            }],
+        };
+        put(&mut w, truth_ch, t_ns, serde_json::to_vec(&truth).unwrap());
+    }
+    w.finish().unwrap();
+    drop(w);
+    let t = analyze_file(&path, &opts_no_grace()).unwrap().report.tracking.unwrap();
+    assert_eq!(t.samples, 31);
+    assert!((t.targets[0].retention - 20.0 / 31.0).abs() < 1e-12, "{}", t.targets[0].retention);
+    assert_eq!(t.unscored_samples, 0);
+}
