@@ -67,6 +67,9 @@ pub struct TrackingPlotData {
 /// One altitude plot point: (t s, altitude m, geometric minimum m, tracker's required m).
 pub type AltitudePoint = (f64, f64, f64, Option<f64>);
 
+/// Targets whose ground tracks are kept for the plot (the first ones seen).
+const PLOTTED_TRACKS_MAX: usize = 200;
+
 /// Total timeline segments kept for the plot.
 const TIMELINE_SEGMENTS_MAX: usize = 100_000;
 
@@ -203,10 +206,14 @@ impl TrackingAcc {
                 f.push(fp);
             }
             for tt in s.targets.iter().filter(|tt| tt.valid) {
-                p.target_tracks
-                    .entry(tt.id)
-                    .or_insert_with(|| Decimated::new(500))
-                    .push((tt.pos_m[0], tt.pos_m[1]));
+                let room = p.target_tracks.len() < PLOTTED_TRACKS_MAX;
+                if let Some(d) = p.target_tracks.get_mut(&tt.id) {
+                    d.push((tt.pos_m[0], tt.pos_m[1]));
+                } else if room {
+                    let mut d = Decimated::new(500);
+                    d.push((tt.pos_m[0], tt.pos_m[1]));
+                    p.target_tracks.insert(tt.id, d);
+                }
             }
         }
         if scored_now.is_empty() {
