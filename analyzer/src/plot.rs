@@ -297,6 +297,7 @@ fn servo_decay<DB: DrawingBackend>(
         .configure_mesh()
         .x_desc("time [s]")
         .y_desc("error norm (log)")
+        .y_label_formatter(&|v| format!("{v:.0e}"))
         .label_style((FONT, 14))
         .draw()
         .map_err(e2s)?;
