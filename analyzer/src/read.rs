@@ -190,6 +190,12 @@ impl LogFile {
                 Err(e) => (None, Some(e)),
             },
             Ok(Ok(None)) => (None, Some("the file has no summary section".to_string())),
+            Ok(Err(e)) if e.contains("Bad magic") || e.contains("Footer") => (
+                None,
+                Some(format!(
+                    "no footer: the file does not end with the MCAP magic (truncated, or still being written): {e}"
+                )),
+            ),
             Ok(Err(e)) => (None, Some(printable(&format!("summary unreadable: {e}")))),
             Err(what) => (None, Some(printable(&format!("summary unreadable: {what}")))),
         };
@@ -718,7 +724,8 @@ fn read_record_at(
     length: u64,
     size_bytes: u64,
 ) -> Result<Record<'static>, String> {
-    if offset.checked_add(length).is_none_or(|e| e > size_bytes) || length < 9 || length > 1 << 24 {
+    if offset.checked_add(length).is_none_or(|e| e > size_bytes) || !(9..=1 << 24).contains(&length)
+    {
         return Err(format!("record at {offset} of length {length} is outside the file"));
     }
     let mut buf = vec![0u8; length as usize];
