@@ -30,7 +30,8 @@ pub struct PlotError {
     pub what: String,
 }
 
-fn register_font() {
+/// Registers the embedded font with plotters (once per process).
+pub(crate) fn register_font() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
         // The embedded font is valid; should it not be, text is simply not drawn.

@@ -2,6 +2,7 @@
 
 pub mod analyze;
 pub mod info;
+pub mod merge;
 pub mod scenarios;
 pub mod simulate;
 pub mod sweep;
@@ -31,6 +32,8 @@ pub enum Command {
     Info(info::Args),
     /// Run a grid of scenario variations in parallel, one row per run.
     Sweep(sweep::Args),
+    /// Merge the per-shard tables of a sweep into one.
+    Merge(merge::Args),
 }
 
 /// Runs the parsed command line; the process exit code is the returned value.
@@ -44,5 +47,6 @@ pub fn run(cli: Cli) -> anyhow::Result<std::process::ExitCode> {
         Command::Analyze(a) => analyze::run(a),
         Command::Info(a) => info::run(a),
         Command::Sweep(a) => sweep::run(a),
+        Command::Merge(a) => merge::run(a),
     }
 }

@@ -1,0 +1,301 @@
+//! Running a sweep: every grid point of one shard simulated through the FMUs (the same
+//! master and recorder as `uavtrack simulate`), its log scored by the analyzer (the same code
+//! as `uavtrack analyze`), one row per run.
+//!
+//! Runs are independent: each has its own FMU instances, its own log file and its own
+//! analysis, so they run on a pool of worker threads (`jobs`) in any order and the table is
+//! still sorted by run index. A run that fails (bad value for a key, an FMU error) is a row
+//! with the error in `status`; the other runs go on.
+//!
+//! Determinism: a row depends only on the base scenario, the grid point and the analysis
+//! options — not on the shard layout, the number of workers or the machine — so the rows of
+//! the shards of a grid, merged, are byte-identical to the table one machine writes. Wall
+//! times are reported on the terminal, not in the table, for that reason.
+
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Instant;
+
+use polars::prelude::*;
+use uavtrack_master::{Scenario, SimOptions};
+
+use super::grid::{Grid, GridPoint, Shard};
+use crate::analyze::report::Report;
+use crate::analyze::{AnalyzeOptions, analyze_file};
+use crate::record::{McapRecorder, RecorderOptions};
+
+/// What a sweep runs.
+#[derive(Debug, Clone)]
+pub struct SweepSpec {
+    /// The base scenario (after the sweep's own `--set`s).
+    pub base: Scenario,
+    /// The grid.
+    pub grid: Grid,
+    /// The slice of the grid to run.
+    pub shard: Shard,
+    /// Worker threads (≥ 1).
+    pub jobs: usize,
+    /// Where the FMUs are.
+    pub sim: SimOptions,
+    /// How each log is scored.
+    pub analyze: AnalyzeOptions,
+    /// Folder for the run logs (`run-<index>.mcap`).
+    pub log_dir: PathBuf,
+    /// Keep the logs (otherwise each is deleted once scored).
+    pub keep_logs: bool,
+}
+
+/// The result of one run.
+#[derive(Debug, Clone)]
+pub struct RunResult {
+    /// The grid point.
+    pub point: GridPoint,
+    /// The analysis (`None` when the run failed).
+    pub report: Option<Report>,
+    /// `"ok"` or the error (one line).
+    pub status: String,
+    /// Wall time of simulation + analysis, s (not written to the table).
+    pub wall_s: f64,
+    /// Simulated time, s.
+    pub simulated_s: f64,
+}
+
+/// Name of a run's log file.
+#[must_use]
+pub fn log_name(run: u64) -> String {
+    format!("run-{run:06}.mcap")
+}
+
+fn one_line(e: &anyhow::Error) -> String {
+    format!("error: {e:#}").replace(['\n', '\r'], " | ")
+}
+
+fn run_one(spec: &SweepSpec, point: &GridPoint) -> RunResult {
+    let started = Instant::now();
+    let log = spec.log_dir.join(log_name(point.run));
+    let outcome = (|| -> anyhow::Result<(Report, f64)> {
+        let mut scenario = spec.base.clone();
+        for (k, v) in &point.settings {
+            scenario.set(k, v)?;
+        }
+        scenario.validate()?;
+        let mut recorder = McapRecorder::create(&log, RecorderOptions::default())?;
+        let summary = uavtrack_master::run(&scenario, &spec.sim, &mut recorder, &mut |_| {})?;
+        drop(recorder);
+        let analysis = analyze_file(&log, &spec.analyze)?;
+        let mut report = analysis.report;
+        // The table names the log relative to the sweep folder, so it does not depend on
+        // where the sweep ran.
+        report.file =
+            if spec.keep_logs { format!("logs/{}", log_name(point.run)) } else { String::new() };
+        Ok((report, summary.stop_time_s))
+    })();
+    if !spec.keep_logs {
+        let _ = std::fs::remove_file(&log);
+    }
+    let wall_s = started.elapsed().as_secs_f64();
+    match outcome {
+        Ok((report, simulated_s)) => RunResult {
+            point: point.clone(),
+            report: Some(report),
+            status: "ok".into(),
+            wall_s,
+            simulated_s,
+        },
+        Err(e) => RunResult {
+            point: point.clone(),
+            report: None,
+            status: one_line(&e),
+            wall_s,
+            simulated_s: 0.0,
+        },
+    }
+}
+
+/// Runs every point of the spec's shard on `spec.jobs` threads; `on_done` is called (from
+/// the worker threads) after each run. Returns the results sorted by run index.
+///
+/// # Errors
+/// The log folder cannot be created.
+pub fn run_sweep(
+    spec: &SweepSpec,
+    on_done: &(dyn Fn(&RunResult) + Sync),
+) -> std::io::Result<Vec<RunResult>> {
+    std::fs::create_dir_all(&spec.log_dir)?;
+    let points: Vec<GridPoint> = spec.grid.shard(spec.shard).collect();
+    let next = AtomicUsize::new(0);
+    let results = Mutex::new(Vec::with_capacity(points.len()));
+    std::thread::scope(|s| {
+        for _ in 0..spec.jobs.max(1).min(points.len().max(1)) {
+            s.spawn(|| {
+                loop {
+                    let i = next.fetch_add(1, Ordering::Relaxed);
+                    let Some(point) = points.get(i) else { break };
+                    // A panic in one run (a bug) must not take the sweep down.
+                    let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                        run_one(spec, point)
+                    }))
+                    .unwrap_or_else(|_| RunResult {
+                        point: point.clone(),
+                        report: None,
+                        status: "error: internal error (panic) in this run".into(),
+                        wall_s: 0.0,
+                        simulated_s: 0.0,
+                    });
+                    on_done(&r);
+                    results.lock().unwrap_or_else(std::sync::PoisonError::into_inner).push(r);
+                }
+            });
+        }
+    });
+    let mut results = results.into_inner().unwrap_or_else(std::sync::PoisonError::into_inner);
+    results.sort_by_key(|r| r.point.run);
+    Ok(results)
+}
+
+fn empty_report() -> Report {
+    Report {
+        file: String::new(),
+        size_bytes: 0,
+        messages_read: 0,
+        indexed: false,
+        log_start_ns: None,
+        tracking: None,
+        servo: None,
+        missing: Vec::new(),
+        warnings: Vec::new(),
+        read_error: None,
+    }
+}
+
+/// Name of the table column of a grid key (`tracker.fov_deg` → `tracker.fov_deg`; kept as
+/// given so the table reads like the command line).
+#[must_use]
+pub fn key_column(key: &str) -> String {
+    key.to_owned()
+}
+
+/// The sweep table: `run`, `grid_runs`, `scenario`, one column per grid key (the values as
+/// given), `status`, then the analyzer's per-run columns (`uavtrack analyze --csv`), with
+/// `file` renamed `log`.
+///
+/// # Errors
+/// Polars could not build the frame.
+pub fn sweep_frame(base: &Scenario, grid: &Grid, results: &[RunResult]) -> PolarsResult<DataFrame> {
+    let reports: Vec<Report> =
+        results.iter().map(|r| r.report.clone().unwrap_or_else(empty_report)).collect();
+    let mut metrics = crate::table::runs_frame(&reports)?;
+    metrics.rename("file", "log".into())?;
+    let mut cols: Vec<Column> = vec![
+        Series::new("run".into(), results.iter().map(|r| r.point.run).collect::<Vec<u64>>()).into(),
+        Series::new("grid_runs".into(), vec![grid.len(); results.len()]).into(),
+        Series::new("scenario".into(), vec![base.name.clone(); results.len()]).into(),
+    ];
+    for (a, axis) in grid.axes.iter().enumerate() {
+        let v: Vec<String> = results.iter().map(|r| r.point.settings[a].1.clone()).collect();
+        cols.push(Series::new(key_column(&axis.key).into(), v).into());
+    }
+    cols.push(
+        Series::new("status".into(), results.iter().map(|r| r.status.clone()).collect::<Vec<_>>())
+            .into(),
+    );
+    let mut df = DataFrame::new(results.len(), cols)?;
+    df.hstack_mut(metrics.columns())?;
+    Ok(df)
+}
+
+/// File name of a shard's table: `runs.csv` for the whole grid, `runs-shard-K-of-N.csv`
+/// otherwise (extension per format).
+#[must_use]
+pub fn table_name(shard: Shard, ext: &str) -> String {
+    if shard == Shard::ALL {
+        format!("runs.{ext}")
+    } else {
+        format!("runs-shard-{}-of-{}.{ext}", shard.index, shard.count)
+    }
+}
+
+/// Merges per-shard CSV tables (as written by `uavtrack sweep`) into one, sorted by run.
+///
+/// Lines are kept byte for byte, so the merge of the shards of a grid equals the table one
+/// machine would write. Checks: identical headers, no run twice, and reports the runs that
+/// are missing from `grid_runs` (a shard not run yet or lost).
+///
+/// # Errors
+/// Unreadable files, different headers, a run in two files, or rows without a run index.
+pub fn merge_csv(paths: &[PathBuf]) -> anyhow::Result<(String, Vec<u64>)> {
+    use anyhow::{Context, bail};
+    let mut header: Option<String> = None;
+    let mut rows: Vec<(u64, String, String)> = Vec::new();
+    let mut grid_runs: Option<u64> = None;
+    for p in paths {
+        let text =
+            std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
+        let mut lines = text.lines();
+        let h = lines.next().with_context(|| format!("{} is empty", p.display()))?;
+        match &header {
+            None => header = Some(h.to_owned()),
+            Some(prev) if prev != h => {
+                bail!("{} has different columns than {}", p.display(), paths[0].display())
+            }
+            Some(_) => {}
+        }
+        let cols: Vec<&str> = h.split(',').collect();
+        if cols.first() != Some(&"run") || cols.get(1) != Some(&"grid_runs") {
+            bail!("{} is not a sweep table (its first columns are not run,grid_runs)", p.display());
+        }
+        for (n, line) in lines.enumerate() {
+            if line.is_empty() {
+                continue;
+            }
+            let mut f = line.splitn(3, ',');
+            let run: u64 = f
+                .next()
+                .and_then(|v| v.parse().ok())
+                .with_context(|| format!("{} line {}: no run index", p.display(), n + 2))?;
+            let g: u64 = f
+                .next()
+                .and_then(|v| v.parse().ok())
+                .with_context(|| format!("{} line {}: no grid_runs", p.display(), n + 2))?;
+            if grid_runs.is_some_and(|x| x != g) {
+                bail!(
+                    "{} line {}: tables of different grids ({g} runs vs {})",
+                    p.display(),
+                    n + 2,
+                    grid_runs.unwrap_or(0)
+                );
+            }
+            grid_runs = Some(g);
+            rows.push((run, p.display().to_string(), line.to_owned()));
+        }
+    }
+    let Some(header) = header else { bail!("no tables to merge") };
+    rows.sort_by_key(|r| r.0);
+    for w in rows.windows(2) {
+        if w[0].0 == w[1].0 {
+            bail!("run {} is in both {} and {}", w[0].0, w[0].1, w[1].1);
+        }
+    }
+    let present: std::collections::BTreeSet<u64> = rows.iter().map(|r| r.0).collect();
+    let missing: Vec<u64> = (0..grid_runs.unwrap_or(0)).filter(|r| !present.contains(r)).collect();
+    let mut out = header;
+    out.push('\n');
+    for (_, _, line) in rows {
+        out.push_str(&line);
+        out.push('\n');
+    }
+    Ok((out, missing))
+}
+
+/// Reads a merged or single sweep CSV table back (for plots and Parquet output).
+///
+/// # Errors
+/// Polars could not parse it.
+pub fn read_csv(path: &Path) -> PolarsResult<DataFrame> {
+    CsvReadOptions::default()
+        .with_has_header(true)
+        .with_infer_schema_length(None)
+        .try_into_reader_with_file_path(Some(path.to_path_buf()))?
+        .finish()
+}
