@@ -1,6 +1,5 @@
-"""Fixtures of the analyzer tests: the `uavtrack` binary is built once per session."""
+"""Fixtures of the analyzer tests: `uavtrack` (built once per session by tests/conftest.py)."""
 
-import json
 import subprocess
 import sys
 from pathlib import Path
@@ -13,22 +12,10 @@ DATA = ROOT.parent / "shared" / "data"
 
 
 @pytest.fixture(scope="session")
-def uavtrack():
-    """Builds `uavtrack` (debug) and returns a function running it: (args) -> CompletedProcess."""
-    out = subprocess.run(
-        ["cargo", "build", "-p", "uavtrack-analyzer", "--bin", "uavtrack", "--message-format=json"],
-        cwd=ROOT,
-        check=True,
-        stdout=subprocess.PIPE,
-        stderr=subprocess.DEVNULL,
-        text=True,
-    ).stdout
-    exe = None
-    for line in out.splitlines():
-        msg = json.loads(line)
-        if msg.get("reason") == "compiler-artifact" and msg.get("executable") and msg["target"]["name"] == "uavtrack":
-            exe = msg["executable"]
-    assert exe, "cargo did not report the uavtrack executable"
+def uavtrack(binaries):
+    """`uavtrack` (debug, built once per session by tests/conftest.py) as a function running
+    it: (args) -> CompletedProcess."""
+    exe = binaries["uavtrack"]
 
     def run(*args):
         return subprocess.run([exe, *map(str, args)], capture_output=True, text=True, timeout=600)

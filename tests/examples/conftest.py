@@ -1,15 +1,9 @@
-"""Fixtures of the example tests: the FMUs are built once per session (as in tests/fmu)."""
-
-import subprocess
-from pathlib import Path
+"""Fixtures of the example tests (the build itself is tests/conftest.py's `fmus_built`)."""
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-
 
 @pytest.fixture(scope="session")
-def built_fmus():
-    """Builds every FMU (`cargo xtask fmu`) once; returns the folder of the FMI 3.0 FMUs."""
-    subprocess.run(["cargo", "xtask", "fmu"], cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
-    return ROOT / "target" / "fmu" / "fmi3"
+def built_fmus(fmus_built):
+    """Every FMU built (`cargo xtask fmu`, once per session); returns the FMI 3.0 folder."""
+    return fmus_built / "fmi3"

@@ -1,6 +1,5 @@
-"""Shared fixtures of the FMU tests: the FMUs are built once per session."""
+"""Fixtures of the FMU tests (the build itself is tests/conftest.py's `fmus_built`)."""
 
-import subprocess
 from pathlib import Path
 
 import pytest
@@ -14,7 +13,6 @@ def fmu_path(name, version):
 
 
 @pytest.fixture(scope="session")
-def built_fmus():
-    """Builds every FMU (`cargo xtask fmu`) once; returns the function fmu_path."""
-    subprocess.run(["cargo", "xtask", "fmu"], cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
+def built_fmus(fmus_built):
+    """Every FMU built (`cargo xtask fmu`, once per session); returns the function fmu_path."""
     return fmu_path

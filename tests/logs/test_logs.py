@@ -48,25 +48,6 @@ def read_messages(path):
         return [(s, c, m, json.loads(m.data)) for s, c, m in make_reader(f).iter_messages()]
 
 
-@pytest.fixture(scope="session")
-def uavtrack():
-    """Builds the FMUs and the uavtrack binary once; returns a function running simulate."""
-    subprocess.run(["cargo", "xtask", "fmu"], cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
-    subprocess.run(["cargo", "build", "--quiet", "--bin", "uavtrack"], cwd=ROOT, check=True)
-    exe = ROOT / "target" / "debug" / "uavtrack"
-
-    def simulate(scenario, out, *args):
-        subprocess.run(
-            [str(exe), "simulate", scenario, "--out", str(out), *args],
-            cwd=ROOT,
-            check=True,
-            stdout=subprocess.DEVNULL,
-        )
-        return out
-
-    return simulate
-
-
 def test_every_builtin_has_a_sample_log():
     assert len(SAMPLES) == 5
     for name in SAMPLES:

@@ -6,7 +6,8 @@
 //!   `modelDescription/<name>.fmi3.xml` and `<name>.fmi2.xml`.
 //! - `cargo xtask docs [--check]`: writes `docs/fmus.md` (parameters, inputs, outputs of
 //!   every FMU) and the parameter tables of `README.md` from the committed
-//!   modelDescriptions; `--check` only reports whether they are stale (module [`docs`]).
+//!   modelDescriptions, and the README's scenario key table from `uavtrack-master`;
+//!   `--check` only reports whether they are stale (module [`docs`]).
 //!
 //! - `cargo xtask demo [--out DIR]`: the README's main job (module [`demo`]): builds the FMUs
 //!   and `uavtrack`, simulates three built-in scenarios through the FMUs, scores the logs.
