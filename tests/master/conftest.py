@@ -7,3 +7,9 @@ import pytest
 def fmu_master(fmus_built, binaries):
     """Every FMU and `fmu-master` (debug) built; returns the binary's path."""
     return binaries["fmu-master"]
+
+
+@pytest.fixture(scope="session")
+def uavtrack(fmus_built, binaries):
+    """Every FMU and `uavtrack` (debug) built; returns the binary's path."""
+    return binaries["uavtrack"]
