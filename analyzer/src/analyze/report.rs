@@ -31,6 +31,26 @@ pub struct Report {
     pub read_error: Option<String>,
 }
 
+impl Report {
+    /// The report of a log that could not be read at all (`error`, when given, is both the
+    /// missing-score reason and the read error).
+    #[must_use]
+    pub fn empty(file: String, error: Option<String>) -> Self {
+        Self {
+            file,
+            size_bytes: 0,
+            messages_read: 0,
+            indexed: false,
+            log_start_ns: None,
+            tracking: None,
+            servo: None,
+            missing: error.iter().cloned().collect(),
+            warnings: Vec::new(),
+            read_error: error,
+        }
+    }
+}
+
 /// Mean, p95, max and min of a quantity.
 #[derive(Debug, Clone, Copy, Serialize, PartialEq, Default)]
 pub struct Spread {

@@ -182,18 +182,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             Err(e) => {
                 eprintln!("error: {e}");
                 failed = true;
-                reports.push(Report {
-                    file: path.display().to_string(),
-                    size_bytes: 0,
-                    messages_read: 0,
-                    indexed: false,
-                    log_start_ns: None,
-                    tracking: None,
-                    servo: None,
-                    missing: vec![e.to_string()],
-                    warnings: Vec::new(),
-                    read_error: Some(e.to_string()),
-                });
+                reports.push(Report::empty(path.display().to_string(), Some(e.to_string())));
                 continue;
             }
         };

@@ -154,21 +154,6 @@ pub fn run_sweep(
     Ok(results)
 }
 
-fn empty_report() -> Report {
-    Report {
-        file: String::new(),
-        size_bytes: 0,
-        messages_read: 0,
-        indexed: false,
-        log_start_ns: None,
-        tracking: None,
-        servo: None,
-        missing: Vec::new(),
-        warnings: Vec::new(),
-        read_error: None,
-    }
-}
-
 /// Name of the table column of a grid key (`tracker.fov_deg` → `tracker.fov_deg`; kept as
 /// given so the table reads like the command line).
 #[must_use]
@@ -183,8 +168,10 @@ pub fn key_column(key: &str) -> String {
 /// # Errors
 /// Polars could not build the frame.
 pub fn sweep_frame(base: &Scenario, grid: &Grid, results: &[RunResult]) -> PolarsResult<DataFrame> {
-    let reports: Vec<Report> =
-        results.iter().map(|r| r.report.clone().unwrap_or_else(empty_report)).collect();
+    let reports: Vec<Report> = results
+        .iter()
+        .map(|r| r.report.clone().unwrap_or_else(|| Report::empty(String::new(), None)))
+        .collect();
     let mut metrics = crate::table::runs_frame(&reports)?;
     metrics.rename("file", "log".into())?;
     let mut cols: Vec<Column> = vec![
