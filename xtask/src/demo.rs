@@ -43,13 +43,15 @@ pub fn demo(root: &Path, target_dir: &Path, out: Option<PathBuf>) -> Result<()> 
     crate::build_fmus(false)?;
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     run(
+        // Exactly the build of tests/conftest.py (no `-p`: the features are unified over the
+        // workspace), so the demo after the tests, or the tests after the demo, rebuild nothing.
         Command::new(&cargo).current_dir(root).args([
             "build",
             "--locked",
-            "-p",
-            "uavtrack-analyzer",
             "--bin",
             "uavtrack",
+            "--bin",
+            "fmu-master",
         ]),
         "cargo build of uavtrack",
     )?;

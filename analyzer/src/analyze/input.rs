@@ -80,6 +80,8 @@ pub struct ServoStateIn {
     pub k_v: f64,
     /// k_ω, 1/s.
     pub k_w: f64,
+    /// Servo status (`None` when not logged); negative: no command computed yet.
+    pub status: Option<i64>,
 }
 
 fn norm(v: &crate::format::Vector3) -> f64 {
@@ -121,7 +123,7 @@ pub struct ServoFeaturesIn {
     pub features: Vec<FeatureIn>,
 }
 
-/// `uavtrack.ServoCalibration` (gains only).
+/// `uavtrack.ServoCalibration` (gains, and the true intrinsics when logged).
 #[derive(Debug, Clone, Default, Deserialize)]
 #[serde(default)]
 pub struct ServoCalibrationIn {
@@ -129,6 +131,19 @@ pub struct ServoCalibrationIn {
     pub k_v: f64,
     /// k_ω, 1/s.
     pub k_w: f64,
+    /// True live intrinsics A.
+    pub a_true: Option<crate::format::Intrinsics>,
+    /// True teaching intrinsics A_d.
+    pub a_d_true: Option<crate::format::Intrinsics>,
+}
+
+impl ServoCalibrationIn {
+    /// Whether the live and teaching cameras are known to differ (A ≠ A_d); `None` when the
+    /// log does not say.
+    #[must_use]
+    pub fn cameras_differ(&self) -> Option<bool> {
+        Some(self.a_true? != self.a_d_true?)
+    }
 }
 
 #[cfg(test)]

@@ -511,7 +511,7 @@ pub fn analyze_file(path: &Path, opts: &AnalyzeOptions) -> Result<Analysis, Anal
             }
         } else if topic == m.servo_calibration_topic {
             if let Some(c) = d.decode::<ServoCalibrationIn>(&mut decoders, &ch, data) {
-                d.servo.add_calibration(c.k_v, c.k_w);
+                d.servo.add_calibration(c.k_v, c.k_w, c.cameras_differ());
             }
         } else if topic == m.servo_features_topic {
             if let Some(f) = d.decode::<ServoFeaturesIn>(&mut decoders, &ch, data) {

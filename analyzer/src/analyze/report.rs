@@ -204,6 +204,9 @@ pub struct ServoReport {
     pub final_rotation_error_rad: Option<f64>,
     /// The verdict.
     pub converged: bool,
+    /// Whether the final pixel RMS entered the verdict (false when the live and teaching
+    /// cameras differ, A ≠ A_d, or no features are logged).
+    pub pixel_criterion_applied: bool,
     /// The thresholds of the verdict.
     pub converged_thresholds: ConvergedThresholds,
 }

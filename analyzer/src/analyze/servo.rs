@@ -12,8 +12,13 @@
 //! - Pixel RMS per features message: sqrt(mean over features of the squared pixel distance
 //!   between current and desired pixels).
 //! - Converged: both final norms ≤ `final_to_initial_max` (default 5 %) of their initial norms
-//!   (a zero initial norm counts as converged), and, when features are logged, the final pixel
-//!   RMS ≤ `pixel_rms_final_max_px` (default 2 px).
+//!   (a zero initial norm counts as converged), and, when features are logged and the live and
+//!   teaching cameras are the same (A = A_d, from `/servo/calibration`), the final pixel RMS ≤
+//!   `pixel_rms_final_max_px` (default 2 px). With A ≠ A_d the camera-independent servo drives
+//!   the normalized errors to zero, not the pixel differences between two different cameras,
+//!   so the pixel criterion does not apply (`pixel_criterion_applied` is false).
+//! - Samples in which the servo reports a negative status (no command computed yet, e.g. the
+//!   t = 0 snapshot before its first step) are skipped.
 
 use super::input::{ServoFeaturesIn, ServoStateIn};
 use super::report::{AxisReport, ConvergedThresholds, ServoReport};
@@ -129,6 +134,7 @@ pub struct ServoAcc {
     v: NormAcc,
     w: NormAcc,
     calib_gains: Option<(f64, f64)>,
+    cameras_differ: Option<bool>,
     px: Quantiles,
     px_first: Option<f64>,
     px_last: Option<f64>,
@@ -149,6 +155,7 @@ impl ServoAcc {
             v: NormAcc::default(),
             w: NormAcc::default(),
             calib_gains: None,
+            cameras_differ: None,
             px: Quantiles::default(),
             px_first: None,
             px_last: None,
@@ -170,7 +177,7 @@ impl ServoAcc {
 
     /// Adds a servo state at t.
     pub fn add_state(&mut self, t_s: f64, st: &ServoStateIn) {
-        if t_s < self.opts.from_s - 1e-9 {
+        if t_s < self.opts.from_s - 1e-9 || st.status.is_some_and(|s| s < 0) {
             return;
         }
         self.samples += 1;
@@ -189,9 +196,12 @@ impl ServoAcc {
         }
     }
 
-    /// Records the gains of a servo calibration message.
-    pub fn add_calibration(&mut self, k_v: f64, k_w: f64) {
+    /// Records the gains of a servo calibration message and whether A ≠ A_d.
+    pub fn add_calibration(&mut self, k_v: f64, k_w: f64, cameras_differ: Option<bool>) {
         self.calib_gains = Some((k_v, k_w));
+        if cameras_differ.is_some() {
+            self.cameras_differ = cameras_differ;
+        }
     }
 
     /// Adds a features message at t.
@@ -241,7 +251,9 @@ impl ServoAcc {
             }
             _ => (None, None),
         };
-        let pixel_ok = self.px_last.is_none_or(|p| p <= th.pixel_rms_final_max_px);
+        let pixel_criterion_applied = self.px_last.is_some() && self.cameras_differ != Some(true);
+        let pixel_ok =
+            !pixel_criterion_applied || self.px_last.is_none_or(|p| p <= th.pixel_rms_final_max_px);
         let converged = self.v.converged(th.final_to_initial_max)
             && self.w.converged(th.final_to_initial_max)
             && pixel_ok;
@@ -256,6 +268,7 @@ impl ServoAcc {
             final_position_error_m: pos_err,
             final_rotation_error_rad: rot_err,
             converged,
+            pixel_criterion_applied,
             converged_thresholds: th,
         };
         if let Some(p) = &mut self.plot {
@@ -265,5 +278,69 @@ impl ServoAcc {
             ];
         }
         (Some(report), self.plot)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analyze::input::{FeatureIn, ServoFeaturesIn, ServoStateIn};
+
+    /// ‖e‖ = e0·exp(−k t) from t = 0.1 s on, after a t = 0 sample with status −1 and zero
+    /// errors (what the master's first snapshot holds); features 90 px off at the end.
+    fn run(cameras_differ: Option<bool>) -> ServoReport {
+        let mut acc = ServoAcc::new(ServoOptions::default(), false);
+        acc.add_calibration(1.0, 1.0, cameras_differ);
+        acc.add_state(
+            0.0,
+            &ServoStateIn {
+                e_v_norm: Some(0.0),
+                e_wn_norm_rad: Some(0.0),
+                status: Some(-1),
+                ..Default::default()
+            },
+        );
+        for i in 1..=200 {
+            let t = f64::from(i) * 0.1;
+            let e = 0.2 * (-(t - 0.1)).exp();
+            acc.add_state(
+                t,
+                &ServoStateIn {
+                    e_v_norm: Some(e),
+                    e_wn_norm_rad: Some(2.0 * e),
+                    k_v: 1.0,
+                    k_w: 1.0,
+                    status: Some(0),
+                    ..Default::default()
+                },
+            );
+            let f = FeatureIn { u_px: 90.0, ..Default::default() };
+            acc.add_features(t, &ServoFeaturesIn { features: vec![f] });
+        }
+        acc.finish().0.unwrap()
+    }
+
+    #[test]
+    fn samples_before_the_first_command_are_skipped() {
+        let r = run(Some(true));
+        assert_eq!(r.samples, 200);
+        // Initial norm is the first computed one, not the t = 0 zeros; rate to 1e-9.
+        assert_eq!(r.translation.initial_norm, Some(0.2));
+        assert!((r.translation.rate_per_s.unwrap() - 1.0).abs() < 1e-9);
+        assert!(r.translation.settling_time_5pct_s.is_some());
+    }
+
+    #[test]
+    fn the_pixel_criterion_applies_only_to_one_camera() {
+        // A ≠ A_d: the pixels of two different cameras need not meet; the errors converged.
+        let r = run(Some(true));
+        assert!(!r.pixel_criterion_applied);
+        assert!(r.converged);
+        // Same camera (or unknown): 90 px off at the end is not converged.
+        for differ in [Some(false), None] {
+            let r = run(differ);
+            assert!(r.pixel_criterion_applied);
+            assert!(!r.converged, "{differ:?}");
+        }
     }
 }
