@@ -307,22 +307,8 @@ impl LogFile {
             };
             let channels =
                 s.channels.iter().map(|(id, c)| (*id, Arc::new(ChannelInfo::of_mcap(c)))).collect();
-            return Ok(MessageStream {
-                path: self.path.clone(),
-                size_bytes: self.size_bytes,
-                file,
-                mode: Mode::Indexed { reader: Box::new(reader), buf: Vec::new() },
-                channels,
-                schemas: HashMap::new(),
-                filter,
-                skipped: HashSet::new(),
-                messages_read: 0,
-                done: false,
-                current: Current::default(),
-                metadata: Vec::new(),
-                attachments: Vec::new(),
-                unknown_channel_messages: 0,
-            });
+            let mode = Mode::Indexed { reader: Box::new(reader), buf: Vec::new() };
+            return Ok(self.stream(file, mode, channels, filter));
         }
         self.linear(file, filter)
     }
@@ -342,12 +328,23 @@ impl LogFile {
         let reader = LinearReader::new_with_options(
             LinearReaderOptions::default().with_record_length_limit(RECORD_LENGTH_LIMIT_BYTES),
         );
-        Ok(MessageStream {
+        Ok(self.stream(file, Mode::Linear { reader: Box::new(reader) }, HashMap::new(), filter))
+    }
+
+    /// A fresh stream over `file` in `mode` (nothing read yet).
+    fn stream(
+        &self,
+        file: File,
+        mode: Mode,
+        channels: HashMap<u16, Arc<ChannelInfo>>,
+        filter: Option<Vec<String>>,
+    ) -> MessageStream {
+        MessageStream {
             path: self.path.clone(),
             size_bytes: self.size_bytes,
             file,
-            mode: Mode::Linear { reader: Box::new(reader) },
-            channels: HashMap::new(),
+            mode,
+            channels,
             schemas: HashMap::new(),
             filter,
             skipped: HashSet::new(),
@@ -357,7 +354,7 @@ impl LogFile {
             metadata: Vec::new(),
             attachments: Vec::new(),
             unknown_channel_messages: 0,
-        })
+        }
     }
 
     fn corrupt(&self, what: String, messages_read: u64) -> ReadError {
