@@ -4,13 +4,19 @@
 //! `t_s,target_id,x_m,y_m,kind` (any order; other columns are ignored), then one row per
 //! sample, sorted by time (nondecreasing `t_s`). `kind` is one of walk, bike, car,
 //! other and must not change for an id. Blank lines are skipped. The caller reads the
-//! file; this module only parses text.
+//! file; this module only parses text: all of it ([`RecordedTargets::parse_csv`]) or one
+//! line at a time ([`CsvParser`], so a file can be streamed without holding its text).
+//! At most [`CsvParser::DEFAULT_MAX_TARGETS`] distinct ids are read (a limit of the
+//! parser, [`CsvParser::with_max_targets`]); the number and length of lines are bounded by
+//! whoever reads the file.
 //!
 //! Replay: per target, positions are interpolated linearly between consecutive
 //! samples, and the velocity is that segment's (p₁ − p₀)/(t₁ − t₀). A target is valid
 //! only within [first, last] sample time of its id and not inside a gap longer than
 //! `max_gap_s` (default 2.5 × the median sample interval of the recording). At a
 //! sample time that borders a gap the target is valid with the sample's position.
+
+use std::collections::BTreeMap;
 
 use super::{TargetKind, TargetSource, TargetTruth};
 use crate::SettingsError;
@@ -103,6 +109,24 @@ pub enum TargetsError {
         was: TargetKind,
         /// Kind on this row.
         now: TargetKind,
+    },
+    /// A row introduces one target id more than the parser's limit.
+    #[error("line {line}: target id {id} is one more than the limit of {max} distinct target ids")]
+    TooManyTargets {
+        /// Line of the row.
+        line: usize,
+        /// The new id.
+        id: u32,
+        /// The limit.
+        max: usize,
+    },
+    /// Tracks given to [`RecordedTargets::from_tracks`] are not a valid recording.
+    #[error("target {id}: {reason}")]
+    InvalidTrack {
+        /// Target id.
+        id: u32,
+        /// What is wrong.
+        reason: &'static str,
     },
     /// The text has a header but no data rows (or nothing at all).
     #[error("no data rows")]
@@ -211,87 +235,184 @@ fn parse_f64(text: &str, line: usize, pos: usize, name: &'static str) -> Result<
     if v.is_finite() { Ok(v) } else { Err(bad("not a finite number")) }
 }
 
-impl RecordedTargets {
-    /// Parses CSV text in the format of the module doc. Errors name the line and
-    /// column.
-    pub fn parse_csv(text: &str) -> Result<Self, TargetsError> {
-        let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l.trim()));
-        let (header_line, header) =
-            lines.by_ref().find(|(_, l)| !l.is_empty()).ok_or(TargetsError::Empty)?;
-        let names: Vec<&str> = header.split(',').map(str::trim).collect();
-        let mut pos = [0usize; 5];
-        for (c, &col) in COLUMNS.iter().enumerate() {
-            let mut found = names.iter().enumerate().filter(|(_, n)| **n == col).map(|(i, _)| i);
-            pos[c] = found
-                .next()
-                .ok_or(TargetsError::MissingColumn { line: header_line, column: col })?;
-            if let Some(again) = found.next() {
-                return Err(TargetsError::DuplicateColumn {
-                    line: header_line,
-                    column: again + 1,
-                    name: col,
-                });
-            }
+/// Parses the CSV format of the module doc one line at a time: feed every line of the
+/// file, blank ones included, to [`CsvParser::push_line`] (lines are numbered from 1 in
+/// that order), then call [`CsvParser::finish`]. Memory is the parsed samples (24 bytes
+/// per row) and the distinct ids, never the text.
+#[derive(Debug, Clone)]
+pub struct CsvParser {
+    line: usize,
+    /// Positions of the required columns, once the header is read.
+    pos: Option<[usize; 5]>,
+    tracks: Vec<Track>,
+    /// id → index into `tracks`.
+    index: BTreeMap<u32, usize>,
+    previous_s: f64,
+    max_targets: usize,
+}
+
+impl Default for CsvParser {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl CsvParser {
+    /// Most distinct target ids read by default (100,000, about 25 MB of bookkeeping; a
+    /// recording holds far fewer, and the FMU replays 16).
+    pub const DEFAULT_MAX_TARGETS: usize = 100_000;
+
+    /// A parser expecting the header, with the default limit on ids.
+    #[must_use]
+    pub fn new() -> Self {
+        Self::with_max_targets(Self::DEFAULT_MAX_TARGETS)
+    }
+
+    /// A parser reading at most `max_targets` distinct ids.
+    #[must_use]
+    pub fn with_max_targets(max_targets: usize) -> Self {
+        Self {
+            line: 0,
+            pos: None,
+            tracks: Vec::new(),
+            index: BTreeMap::new(),
+            previous_s: f64::NEG_INFINITY,
+            max_targets,
         }
-        let mut tracks: Vec<Track> = Vec::new();
-        // id → index into tracks, kept sorted by id for binary search.
-        let mut index: Vec<(u32, usize)> = Vec::new();
-        let mut previous_s = f64::NEG_INFINITY;
-        for (line, row) in lines {
-            if row.is_empty() {
-                continue;
-            }
-            let fields: Vec<&str> = row.split(',').map(str::trim).collect();
-            let t_s =
-                parse_f64(field(&fields, line, pos[0], COLUMNS[0])?, line, pos[0], COLUMNS[0])?;
-            let id_text = field(&fields, line, pos[1], COLUMNS[1])?;
-            let id: u32 = id_text.parse().map_err(|_| TargetsError::BadValue {
+    }
+
+    /// Number of the line last pushed (1-based; 0 before the first).
+    #[must_use]
+    pub fn line_number(&self) -> usize {
+        self.line
+    }
+
+    /// Parses the next line (without its line end; surrounding white space is ignored).
+    ///
+    /// # Errors
+    /// A bad header or row, naming the line and column; after an error the parser should
+    /// be dropped.
+    pub fn push_line(&mut self, line: &str) -> Result<(), TargetsError> {
+        self.line += 1;
+        let row = line.trim();
+        if row.is_empty() {
+            return Ok(());
+        }
+        let line = self.line;
+        let Some(pos) = self.pos else {
+            self.pos = Some(header_positions(row, line)?);
+            return Ok(());
+        };
+        let fields: Vec<&str> = row.split(',').map(str::trim).collect();
+        let t_s = parse_f64(field(&fields, line, pos[0], COLUMNS[0])?, line, pos[0], COLUMNS[0])?;
+        let id_text = field(&fields, line, pos[1], COLUMNS[1])?;
+        let id: u32 = id_text.parse().map_err(|_| TargetsError::BadValue {
+            line,
+            column: pos[1] + 1,
+            name: COLUMNS[1],
+            value: id_text.to_string(),
+            reason: "not an unsigned 32-bit integer",
+        })?;
+        let x = parse_f64(field(&fields, line, pos[2], COLUMNS[2])?, line, pos[2], COLUMNS[2])?;
+        let y = parse_f64(field(&fields, line, pos[3], COLUMNS[3])?, line, pos[3], COLUMNS[3])?;
+        let kind_text = field(&fields, line, pos[4], COLUMNS[4])?;
+        let kind: TargetKind = kind_text.parse().map_err(|_| TargetsError::BadValue {
+            line,
+            column: pos[4] + 1,
+            name: COLUMNS[4],
+            value: kind_text.to_string(),
+            reason: "unknown kind (expected walk, bike, car or other)",
+        })?;
+        if t_s < self.previous_s {
+            return Err(TargetsError::Unsorted {
                 line,
-                column: pos[1] + 1,
-                name: COLUMNS[1],
-                value: id_text.to_string(),
-                reason: "not an unsigned 32-bit integer",
-            })?;
-            let x = parse_f64(field(&fields, line, pos[2], COLUMNS[2])?, line, pos[2], COLUMNS[2])?;
-            let y = parse_f64(field(&fields, line, pos[3], COLUMNS[3])?, line, pos[3], COLUMNS[3])?;
-            let kind_text = field(&fields, line, pos[4], COLUMNS[4])?;
-            let kind: TargetKind = kind_text.parse().map_err(|_| TargetsError::BadValue {
+                column: pos[0] + 1,
+                t_s,
+                previous_s: self.previous_s,
+            });
+        }
+        self.previous_s = t_s;
+        let k = match self.index.get(&id) {
+            Some(&k) => k,
+            None => {
+                if self.tracks.len() >= self.max_targets {
+                    return Err(TargetsError::TooManyTargets { line, id, max: self.max_targets });
+                }
+                self.index.insert(id, self.tracks.len());
+                self.tracks.push(Track { id, kind, t_s: Vec::new(), pos_m: Vec::new() });
+                self.tracks.len() - 1
+            }
+        };
+        let track = &mut self.tracks[k];
+        if track.kind != kind {
+            return Err(TargetsError::KindChanged {
                 line,
                 column: pos[4] + 1,
-                name: COLUMNS[4],
-                value: kind_text.to_string(),
-                reason: "unknown kind (expected walk, bike, car or other)",
-            })?;
-            if t_s < previous_s {
-                return Err(TargetsError::Unsorted { line, column: pos[0] + 1, t_s, previous_s });
-            }
-            previous_s = t_s;
-            let track = match index.binary_search_by_key(&id, |e| e.0) {
-                Ok(k) => &mut tracks[index[k].1],
-                Err(k) => {
-                    index.insert(k, (id, tracks.len()));
-                    tracks.push(Track { id, kind, t_s: Vec::new(), pos_m: Vec::new() });
-                    tracks.last_mut().expect("just pushed")
-                }
-            };
-            if track.kind != kind {
-                return Err(TargetsError::KindChanged {
-                    line,
-                    column: pos[4] + 1,
-                    id,
-                    was: track.kind,
-                    now: kind,
-                });
-            }
-            if track.t_s.last() == Some(&t_s) {
-                return Err(TargetsError::DuplicateSample { line, column: pos[1] + 1, id, t_s });
-            }
-            track.t_s.push(t_s);
-            track.pos_m.push([x, y]);
+                id,
+                was: track.kind,
+                now: kind,
+            });
         }
-        if tracks.is_empty() {
+        if track.t_s.last() == Some(&t_s) {
+            return Err(TargetsError::DuplicateSample { line, column: pos[1] + 1, id, t_s });
+        }
+        track.t_s.push(t_s);
+        track.pos_m.push([x, y]);
+        Ok(())
+    }
+
+    /// The recording parsed so far: every id selected, in increasing order.
+    ///
+    /// # Errors
+    /// [`TargetsError::Empty`] without a header or data rows.
+    pub fn finish(self) -> Result<RecordedTargets, TargetsError> {
+        if self.tracks.is_empty() {
             return Err(TargetsError::Empty);
         }
+        Ok(RecordedTargets::from_sorted(self.tracks))
+    }
+}
+
+fn header_positions(header: &str, line: usize) -> Result<[usize; 5], TargetsError> {
+    let names: Vec<&str> = header.split(',').map(str::trim).collect();
+    let mut pos = [0usize; 5];
+    for (c, &col) in COLUMNS.iter().enumerate() {
+        let mut found = names.iter().enumerate().filter(|(_, n)| **n == col).map(|(i, _)| i);
+        pos[c] = found.next().ok_or(TargetsError::MissingColumn { line, column: col })?;
+        if let Some(again) = found.next() {
+            return Err(TargetsError::DuplicateColumn { line, column: again + 1, name: col });
+        }
+    }
+    Ok(pos)
+}
+
+/// The samples of one recorded target, as [`RecordedTargets::tracks`] gives them.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrackSamples<'a> {
+    /// Target id.
+    pub id: u32,
+    /// Its kind.
+    pub kind: TargetKind,
+    /// Sample times, s, strictly increasing.
+    pub t_s: &'a [f64],
+    /// Positions (east, north), m, one per sample time.
+    pub pos_m: &'a [[f64; 2]],
+}
+
+impl RecordedTargets {
+    /// Parses CSV text in the format of the module doc (a [`CsvParser`] over its lines,
+    /// with the default limit on ids). Errors name the line and column.
+    pub fn parse_csv(text: &str) -> Result<Self, TargetsError> {
+        let mut p = CsvParser::new();
+        for line in text.lines() {
+            p.push_line(line)?;
+        }
+        p.finish()
+    }
+
+    /// A recording of parsed tracks (any order of ids), every id selected, the default
+    /// max gap.
+    fn from_sorted(mut tracks: Vec<Track>) -> Self {
         tracks.sort_by_key(|t| t.id);
         let mut intervals: Vec<f64> =
             tracks.iter().flat_map(|t| t.t_s.windows(2).map(|w| w[1] - w[0])).collect();
@@ -303,7 +424,57 @@ impl RecordedTargets {
         };
         let slots = (0..tracks.len()).collect();
         let slot_ids = tracks.iter().map(|t| t.id).collect();
-        Ok(Self { tracks, slots, slot_ids, max_gap_s })
+        Self { tracks, slots, slot_ids, max_gap_s }
+    }
+
+    /// Every target of the recording with its samples, in increasing id order
+    /// (independent of the selection), e.g. to serialize it.
+    pub fn tracks(&self) -> impl ExactSizeIterator<Item = TrackSamples<'_>> {
+        self.tracks.iter().map(|t| TrackSamples {
+            id: t.id,
+            kind: t.kind,
+            t_s: &t.t_s,
+            pos_m: &t.pos_m,
+        })
+    }
+
+    /// Rebuilds a recording from tracks `(id, kind, times, positions)` as
+    /// [`RecordedTargets::tracks`] gives them: the same recording as the one parsed, every
+    /// id selected, the default max gap.
+    ///
+    /// # Errors
+    /// No tracks ([`TargetsError::Empty`]); ids not strictly increasing, a track without
+    /// samples, times and positions of different lengths, times not finite or not strictly
+    /// increasing, positions not finite ([`TargetsError::InvalidTrack`]).
+    pub fn from_tracks(
+        tracks: Vec<(u32, TargetKind, Vec<f64>, Vec<[f64; 2]>)>,
+    ) -> Result<Self, TargetsError> {
+        if tracks.is_empty() {
+            return Err(TargetsError::Empty);
+        }
+        let mut out = Vec::with_capacity(tracks.len());
+        let mut previous: Option<u32> = None;
+        for (id, kind, t_s, pos_m) in tracks {
+            let bad = |reason| Err(TargetsError::InvalidTrack { id, reason });
+            if previous.is_some_and(|p| p >= id) {
+                return bad("ids are not strictly increasing");
+            }
+            previous = Some(id);
+            if t_s.is_empty() {
+                return bad("no samples");
+            }
+            if t_s.len() != pos_m.len() {
+                return bad("different numbers of times and positions");
+            }
+            if !t_s.iter().all(|t| t.is_finite()) || !t_s.windows(2).all(|w| w[0] < w[1]) {
+                return bad("sample times are not finite and strictly increasing");
+            }
+            if !pos_m.iter().flatten().all(|v| v.is_finite()) {
+                return bad("a position is not finite");
+            }
+            out.push(Track { id, kind, t_s, pos_m });
+        }
+        Ok(Self::from_sorted(out))
     }
 
     /// Every id in the recording, increasing.
@@ -650,6 +821,80 @@ mod tests {
             RecordedTargets::parse_csv("t_s, target_id,x_m,y_m,kind\r\n0, 4 ,1.5,2,other\r\n")
                 .unwrap();
         assert_eq!(rec.kind(4), Some(TargetKind::Other));
+    }
+
+    #[test]
+    fn pushing_lines_is_parsing_the_text() {
+        let text = data("dut_roundabout_07_peds_cars.csv");
+        let whole = RecordedTargets::parse_csv(&text).unwrap();
+        let mut p = CsvParser::new();
+        for line in text.lines() {
+            p.push_line(line).unwrap();
+        }
+        assert_eq!(p.line_number(), text.lines().count());
+        assert_eq!(p.finish().unwrap(), whole);
+        // Errors carry the same line numbers line by line.
+        let mut p = CsvParser::new();
+        for line in ["", "t_s,target_id,x_m,y_m,kind", "0,1,0,0,walk", "", "0.5,1,abc,0,walk"] {
+            if let Err(e) = p.push_line(line) {
+                assert_eq!(e.to_string(), "line 5, column 3 (`x_m`): not a number: `abc`");
+                return;
+            }
+        }
+        panic!("no error");
+    }
+
+    #[test]
+    fn distinct_ids_are_limited() {
+        let mut p = CsvParser::with_max_targets(3);
+        p.push_line("t_s,target_id,x_m,y_m,kind").unwrap();
+        for (k, id) in [5, 7, 5, 9, 7].iter().enumerate() {
+            p.push_line(&format!("{k},{id},0,0,walk")).unwrap();
+        }
+        let e = p.push_line("9,11,0,0,walk").unwrap_err();
+        assert_eq!(e, TargetsError::TooManyTargets { line: 7, id: 11, max: 3 });
+        assert_eq!(
+            e.to_string(),
+            "line 7: target id 11 is one more than the limit of 3 distinct target ids"
+        );
+        // The default: 100,000 distinct ids, each new id found in O(log n).
+        let mut p = CsvParser::new();
+        p.push_line("t_s,target_id,x_m,y_m,kind").unwrap();
+        for id in 0..CsvParser::DEFAULT_MAX_TARGETS {
+            p.push_line(&format!("0,{id},0,0,car")).unwrap();
+        }
+        assert!(matches!(
+            p.push_line("0,4000000000,0,0,car"),
+            Err(TargetsError::TooManyTargets { max: 100_000, .. })
+        ));
+    }
+
+    #[test]
+    fn tracks_rebuild_the_recording() {
+        let rec = RecordedTargets::parse_csv(&data("dut_roundabout_07_peds_cars.csv")).unwrap();
+        let tracks: Vec<_> =
+            rec.tracks().map(|t| (t.id, t.kind, t.t_s.to_vec(), t.pos_m.to_vec())).collect();
+        assert_eq!(tracks.len(), 51);
+        let again = RecordedTargets::from_tracks(tracks.clone()).unwrap();
+        assert_eq!(again, rec);
+        assert_eq!(again.max_gap_s().to_bits(), rec.max_gap_s().to_bits());
+        let bad = |f: &dyn Fn(&mut Vec<(u32, TargetKind, Vec<f64>, Vec<[f64; 2]>)>)| {
+            let mut t = tracks.clone();
+            f(&mut t);
+            RecordedTargets::from_tracks(t).unwrap_err().to_string()
+        };
+        assert!(bad(&|t| t.swap(0, 1)).contains("strictly increasing"));
+        assert!(bad(&|t| t[3].2.clear()).contains("no samples"));
+        assert!(
+            bad(&|t| {
+                t[3].2.pop();
+            })
+            .contains("different numbers")
+        );
+        assert!(bad(&|t| t[3].2[1] = t[3].2[0]).contains("sample times"));
+        assert!(bad(&|t| t[3].2[0] = f64::NAN).contains("sample times"));
+        assert!(bad(&|t| t[3].3[0][1] = f64::INFINITY).contains("position"));
+        assert_eq!(RecordedTargets::from_tracks(Vec::new()), Err(TargetsError::Empty));
     }
 
     proptest::proptest! {
