@@ -92,733 +92,736 @@
       <Integer min="-1" max="15" start="-1"/>
     </ScalarVariable>
     <!-- index="16" -->
+    <ScalarVariable name="csv_max_rows" valueReference="34" description="CSV: most lines read from csv_path (header and blank lines count); a longer file is refused" causality="parameter" variability="fixed">
+      <Integer min="1" max="2147483647" start="1000000"/>
+    </ScalarVariable>
+    <!-- index="17" -->
     <ScalarVariable name="source" valueReference="40" description="synthetic | group | csv" causality="parameter" variability="fixed">
       <String start="synthetic"/>
     </ScalarVariable>
-    <!-- index="17" -->
+    <!-- index="18" -->
     <ScalarVariable name="kind" valueReference="41" description="Synthetic: walk | bike | car | mixed" causality="parameter" variability="fixed">
       <String start="walk"/>
     </ScalarVariable>
-    <!-- index="18" -->
+    <!-- index="19" -->
     <ScalarVariable name="csv_path" valueReference="42" description="CSV file t_s,target_id,x_m,y_m,kind (relative: resources, then working directory)" causality="parameter" variability="fixed">
       <String start=""/>
     </ScalarVariable>
-    <!-- index="19" -->
+    <!-- index="20" -->
     <ScalarVariable name="target_ids" valueReference="43" description="CSV: comma-separated ids to replay (empty: the `count` longest present)" causality="parameter" variability="fixed">
       <String start=""/>
     </ScalarVariable>
-    <!-- index="20" -->
+    <!-- index="21" -->
     <ScalarVariable name="valid_count" valueReference="90" description="Number of slots with a valid target" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="21" -->
+    <!-- index="22" -->
     <ScalarVariable name="target[0].id" valueReference="100" description="Target id in this slot (-1: empty)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="22" -->
+    <!-- index="23" -->
     <ScalarVariable name="target[0].valid" valueReference="101" description="The target exists now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="23" -->
+    <!-- index="24" -->
     <ScalarVariable name="target[0].kind" valueReference="102" description="0 walk, 1 bike, 2 car, 3 other" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="24" -->
+    <!-- index="25" -->
     <ScalarVariable name="target[0].x_m" valueReference="103" description="True position east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="25" -->
+    <!-- index="26" -->
     <ScalarVariable name="target[0].y_m" valueReference="104" description="True position north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="26" -->
+    <!-- index="27" -->
     <ScalarVariable name="target[0].vx_m_s" valueReference="105" description="True velocity east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="27" -->
+    <!-- index="28" -->
     <ScalarVariable name="target[0].vy_m_s" valueReference="106" description="True velocity north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="28" -->
+    <!-- index="29" -->
     <ScalarVariable name="target[0].measured" valueReference="107" description="A measurement of this target is available" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="29" -->
+    <!-- index="30" -->
     <ScalarVariable name="target[0].x_meas_m" valueReference="108" description="Newest measured position east" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="30" -->
+    <!-- index="31" -->
     <ScalarVariable name="target[0].y_meas_m" valueReference="109" description="Newest measured position north" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="31" -->
+    <!-- index="32" -->
     <ScalarVariable name="target[0].t_meas_s" valueReference="110" description="Time of the newest measurement" causality="output" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index="32" -->
+    <!-- index="33" -->
     <ScalarVariable name="target[1].id" valueReference="111" description="Target id in this slot (-1: empty)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="33" -->
+    <!-- index="34" -->
     <ScalarVariable name="target[1].valid" valueReference="112" description="The target exists now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="34" -->
+    <!-- index="35" -->
     <ScalarVariable name="target[1].kind" valueReference="113" description="0 walk, 1 bike, 2 car, 3 other" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="35" -->
+    <!-- index="36" -->
     <ScalarVariable name="target[1].x_m" valueReference="114" description="True position east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="36" -->
+    <!-- index="37" -->
     <ScalarVariable name="target[1].y_m" valueReference="115" description="True position north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="37" -->
+    <!-- index="38" -->
     <ScalarVariable name="target[1].vx_m_s" valueReference="116" description="True velocity east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="38" -->
+    <!-- index="39" -->
     <ScalarVariable name="target[1].vy_m_s" valueReference="117" description="True velocity north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="39" -->
+    <!-- index="40" -->
     <ScalarVariable name="target[1].measured" valueReference="118" description="A measurement of this target is available" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="40" -->
+    <!-- index="41" -->
     <ScalarVariable name="target[1].x_meas_m" valueReference="119" description="Newest measured position east" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="41" -->
+    <!-- index="42" -->
     <ScalarVariable name="target[1].y_meas_m" valueReference="120" description="Newest measured position north" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="42" -->
+    <!-- index="43" -->
     <ScalarVariable name="target[1].t_meas_s" valueReference="121" description="Time of the newest measurement" causality="output" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index="43" -->
+    <!-- index="44" -->
     <ScalarVariable name="target[2].id" valueReference="122" description="Target id in this slot (-1: empty)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="44" -->
+    <!-- index="45" -->
     <ScalarVariable name="target[2].valid" valueReference="123" description="The target exists now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="45" -->
+    <!-- index="46" -->
     <ScalarVariable name="target[2].kind" valueReference="124" description="0 walk, 1 bike, 2 car, 3 other" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="46" -->
+    <!-- index="47" -->
     <ScalarVariable name="target[2].x_m" valueReference="125" description="True position east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="47" -->
+    <!-- index="48" -->
     <ScalarVariable name="target[2].y_m" valueReference="126" description="True position north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="48" -->
+    <!-- index="49" -->
     <ScalarVariable name="target[2].vx_m_s" valueReference="127" description="True velocity east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="49" -->
+    <!-- index="50" -->
     <ScalarVariable name="target[2].vy_m_s" valueReference="128" description="True velocity north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="50" -->
+    <!-- index="51" -->
     <ScalarVariable name="target[2].measured" valueReference="129" description="A measurement of this target is available" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="51" -->
+    <!-- index="52" -->
     <ScalarVariable name="target[2].x_meas_m" valueReference="130" description="Newest measured position east" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="52" -->
+    <!-- index="53" -->
     <ScalarVariable name="target[2].y_meas_m" valueReference="131" description="Newest measured position north" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="53" -->
+    <!-- index="54" -->
     <ScalarVariable name="target[2].t_meas_s" valueReference="132" description="Time of the newest measurement" causality="output" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index="54" -->
+    <!-- index="55" -->
     <ScalarVariable name="target[3].id" valueReference="133" description="Target id in this slot (-1: empty)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="55" -->
+    <!-- index="56" -->
     <ScalarVariable name="target[3].valid" valueReference="134" description="The target exists now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="56" -->
+    <!-- index="57" -->
     <ScalarVariable name="target[3].kind" valueReference="135" description="0 walk, 1 bike, 2 car, 3 other" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="57" -->
+    <!-- index="58" -->
     <ScalarVariable name="target[3].x_m" valueReference="136" description="True position east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="58" -->
+    <!-- index="59" -->
     <ScalarVariable name="target[3].y_m" valueReference="137" description="True position north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="59" -->
+    <!-- index="60" -->
     <ScalarVariable name="target[3].vx_m_s" valueReference="138" description="True velocity east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="60" -->
+    <!-- index="61" -->
     <ScalarVariable name="target[3].vy_m_s" valueReference="139" description="True velocity north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="61" -->
+    <!-- index="62" -->
     <ScalarVariable name="target[3].measured" valueReference="140" description="A measurement of this target is available" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="62" -->
+    <!-- index="63" -->
     <ScalarVariable name="target[3].x_meas_m" valueReference="141" description="Newest measured position east" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="63" -->
+    <!-- index="64" -->
     <ScalarVariable name="target[3].y_meas_m" valueReference="142" description="Newest measured position north" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="64" -->
+    <!-- index="65" -->
     <ScalarVariable name="target[3].t_meas_s" valueReference="143" description="Time of the newest measurement" causality="output" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index="65" -->
+    <!-- index="66" -->
     <ScalarVariable name="target[4].id" valueReference="144" description="Target id in this slot (-1: empty)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="66" -->
+    <!-- index="67" -->
     <ScalarVariable name="target[4].valid" valueReference="145" description="The target exists now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="67" -->
+    <!-- index="68" -->
     <ScalarVariable name="target[4].kind" valueReference="146" description="0 walk, 1 bike, 2 car, 3 other" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="68" -->
+    <!-- index="69" -->
     <ScalarVariable name="target[4].x_m" valueReference="147" description="True position east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="69" -->
+    <!-- index="70" -->
     <ScalarVariable name="target[4].y_m" valueReference="148" description="True position north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="70" -->
+    <!-- index="71" -->
     <ScalarVariable name="target[4].vx_m_s" valueReference="149" description="True velocity east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="71" -->
+    <!-- index="72" -->
     <ScalarVariable name="target[4].vy_m_s" valueReference="150" description="True velocity north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="72" -->
+    <!-- index="73" -->
     <ScalarVariable name="target[4].measured" valueReference="151" description="A measurement of this target is available" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="73" -->
+    <!-- index="74" -->
     <ScalarVariable name="target[4].x_meas_m" valueReference="152" description="Newest measured position east" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="74" -->
+    <!-- index="75" -->
     <ScalarVariable name="target[4].y_meas_m" valueReference="153" description="Newest measured position north" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="75" -->
+    <!-- index="76" -->
     <ScalarVariable name="target[4].t_meas_s" valueReference="154" description="Time of the newest measurement" causality="output" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index="76" -->
+    <!-- index="77" -->
     <ScalarVariable name="target[5].id" valueReference="155" description="Target id in this slot (-1: empty)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="77" -->
+    <!-- index="78" -->
     <ScalarVariable name="target[5].valid" valueReference="156" description="The target exists now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="78" -->
+    <!-- index="79" -->
     <ScalarVariable name="target[5].kind" valueReference="157" description="0 walk, 1 bike, 2 car, 3 other" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="79" -->
+    <!-- index="80" -->
     <ScalarVariable name="target[5].x_m" valueReference="158" description="True position east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="80" -->
+    <!-- index="81" -->
     <ScalarVariable name="target[5].y_m" valueReference="159" description="True position north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="81" -->
+    <!-- index="82" -->
     <ScalarVariable name="target[5].vx_m_s" valueReference="160" description="True velocity east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="82" -->
+    <!-- index="83" -->
     <ScalarVariable name="target[5].vy_m_s" valueReference="161" description="True velocity north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="83" -->
+    <!-- index="84" -->
     <ScalarVariable name="target[5].measured" valueReference="162" description="A measurement of this target is available" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="84" -->
+    <!-- index="85" -->
     <ScalarVariable name="target[5].x_meas_m" valueReference="163" description="Newest measured position east" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="85" -->
+    <!-- index="86" -->
     <ScalarVariable name="target[5].y_meas_m" valueReference="164" description="Newest measured position north" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="86" -->
+    <!-- index="87" -->
     <ScalarVariable name="target[5].t_meas_s" valueReference="165" description="Time of the newest measurement" causality="output" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index="87" -->
+    <!-- index="88" -->
     <ScalarVariable name="target[6].id" valueReference="166" description="Target id in this slot (-1: empty)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="88" -->
+    <!-- index="89" -->
     <ScalarVariable name="target[6].valid" valueReference="167" description="The target exists now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="89" -->
+    <!-- index="90" -->
     <ScalarVariable name="target[6].kind" valueReference="168" description="0 walk, 1 bike, 2 car, 3 other" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="90" -->
+    <!-- index="91" -->
     <ScalarVariable name="target[6].x_m" valueReference="169" description="True position east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="91" -->
+    <!-- index="92" -->
     <ScalarVariable name="target[6].y_m" valueReference="170" description="True position north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="92" -->
+    <!-- index="93" -->
     <ScalarVariable name="target[6].vx_m_s" valueReference="171" description="True velocity east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="93" -->
+    <!-- index="94" -->
     <ScalarVariable name="target[6].vy_m_s" valueReference="172" description="True velocity north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="94" -->
+    <!-- index="95" -->
     <ScalarVariable name="target[6].measured" valueReference="173" description="A measurement of this target is available" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="95" -->
+    <!-- index="96" -->
     <ScalarVariable name="target[6].x_meas_m" valueReference="174" description="Newest measured position east" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="96" -->
+    <!-- index="97" -->
     <ScalarVariable name="target[6].y_meas_m" valueReference="175" description="Newest measured position north" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="97" -->
+    <!-- index="98" -->
     <ScalarVariable name="target[6].t_meas_s" valueReference="176" description="Time of the newest measurement" causality="output" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index="98" -->
+    <!-- index="99" -->
     <ScalarVariable name="target[7].id" valueReference="177" description="Target id in this slot (-1: empty)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="99" -->
+    <!-- index="100" -->
     <ScalarVariable name="target[7].valid" valueReference="178" description="The target exists now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="100" -->
+    <!-- index="101" -->
     <ScalarVariable name="target[7].kind" valueReference="179" description="0 walk, 1 bike, 2 car, 3 other" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="101" -->
+    <!-- index="102" -->
     <ScalarVariable name="target[7].x_m" valueReference="180" description="True position east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="102" -->
+    <!-- index="103" -->
     <ScalarVariable name="target[7].y_m" valueReference="181" description="True position north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="103" -->
+    <!-- index="104" -->
     <ScalarVariable name="target[7].vx_m_s" valueReference="182" description="True velocity east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="104" -->
+    <!-- index="105" -->
     <ScalarVariable name="target[7].vy_m_s" valueReference="183" description="True velocity north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="105" -->
+    <!-- index="106" -->
     <ScalarVariable name="target[7].measured" valueReference="184" description="A measurement of this target is available" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="106" -->
+    <!-- index="107" -->
     <ScalarVariable name="target[7].x_meas_m" valueReference="185" description="Newest measured position east" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="107" -->
+    <!-- index="108" -->
     <ScalarVariable name="target[7].y_meas_m" valueReference="186" description="Newest measured position north" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="108" -->
+    <!-- index="109" -->
     <ScalarVariable name="target[7].t_meas_s" valueReference="187" description="Time of the newest measurement" causality="output" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index="109" -->
+    <!-- index="110" -->
     <ScalarVariable name="target[8].id" valueReference="188" description="Target id in this slot (-1: empty)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="110" -->
+    <!-- index="111" -->
     <ScalarVariable name="target[8].valid" valueReference="189" description="The target exists now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="111" -->
+    <!-- index="112" -->
     <ScalarVariable name="target[8].kind" valueReference="190" description="0 walk, 1 bike, 2 car, 3 other" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="112" -->
+    <!-- index="113" -->
     <ScalarVariable name="target[8].x_m" valueReference="191" description="True position east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="113" -->
+    <!-- index="114" -->
     <ScalarVariable name="target[8].y_m" valueReference="192" description="True position north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="114" -->
+    <!-- index="115" -->
     <ScalarVariable name="target[8].vx_m_s" valueReference="193" description="True velocity east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="115" -->
+    <!-- index="116" -->
     <ScalarVariable name="target[8].vy_m_s" valueReference="194" description="True velocity north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="116" -->
+    <!-- index="117" -->
     <ScalarVariable name="target[8].measured" valueReference="195" description="A measurement of this target is available" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="117" -->
+    <!-- index="118" -->
     <ScalarVariable name="target[8].x_meas_m" valueReference="196" description="Newest measured position east" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="118" -->
+    <!-- index="119" -->
     <ScalarVariable name="target[8].y_meas_m" valueReference="197" description="Newest measured position north" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="119" -->
+    <!-- index="120" -->
     <ScalarVariable name="target[8].t_meas_s" valueReference="198" description="Time of the newest measurement" causality="output" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index="120" -->
+    <!-- index="121" -->
     <ScalarVariable name="target[9].id" valueReference="199" description="Target id in this slot (-1: empty)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="121" -->
+    <!-- index="122" -->
     <ScalarVariable name="target[9].valid" valueReference="200" description="The target exists now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="122" -->
+    <!-- index="123" -->
     <ScalarVariable name="target[9].kind" valueReference="201" description="0 walk, 1 bike, 2 car, 3 other" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="123" -->
+    <!-- index="124" -->
     <ScalarVariable name="target[9].x_m" valueReference="202" description="True position east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="124" -->
+    <!-- index="125" -->
     <ScalarVariable name="target[9].y_m" valueReference="203" description="True position north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="125" -->
+    <!-- index="126" -->
     <ScalarVariable name="target[9].vx_m_s" valueReference="204" description="True velocity east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="126" -->
+    <!-- index="127" -->
     <ScalarVariable name="target[9].vy_m_s" valueReference="205" description="True velocity north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="127" -->
+    <!-- index="128" -->
     <ScalarVariable name="target[9].measured" valueReference="206" description="A measurement of this target is available" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="128" -->
+    <!-- index="129" -->
     <ScalarVariable name="target[9].x_meas_m" valueReference="207" description="Newest measured position east" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="129" -->
+    <!-- index="130" -->
     <ScalarVariable name="target[9].y_meas_m" valueReference="208" description="Newest measured position north" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="130" -->
+    <!-- index="131" -->
     <ScalarVariable name="target[9].t_meas_s" valueReference="209" description="Time of the newest measurement" causality="output" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index="131" -->
+    <!-- index="132" -->
     <ScalarVariable name="target[10].id" valueReference="210" description="Target id in this slot (-1: empty)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="132" -->
+    <!-- index="133" -->
     <ScalarVariable name="target[10].valid" valueReference="211" description="The target exists now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="133" -->
+    <!-- index="134" -->
     <ScalarVariable name="target[10].kind" valueReference="212" description="0 walk, 1 bike, 2 car, 3 other" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="134" -->
+    <!-- index="135" -->
     <ScalarVariable name="target[10].x_m" valueReference="213" description="True position east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="135" -->
+    <!-- index="136" -->
     <ScalarVariable name="target[10].y_m" valueReference="214" description="True position north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="136" -->
+    <!-- index="137" -->
     <ScalarVariable name="target[10].vx_m_s" valueReference="215" description="True velocity east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="137" -->
+    <!-- index="138" -->
     <ScalarVariable name="target[10].vy_m_s" valueReference="216" description="True velocity north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="138" -->
+    <!-- index="139" -->
     <ScalarVariable name="target[10].measured" valueReference="217" description="A measurement of this target is available" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="139" -->
+    <!-- index="140" -->
     <ScalarVariable name="target[10].x_meas_m" valueReference="218" description="Newest measured position east" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="140" -->
+    <!-- index="141" -->
     <ScalarVariable name="target[10].y_meas_m" valueReference="219" description="Newest measured position north" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="141" -->
+    <!-- index="142" -->
     <ScalarVariable name="target[10].t_meas_s" valueReference="220" description="Time of the newest measurement" causality="output" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index="142" -->
+    <!-- index="143" -->
     <ScalarVariable name="target[11].id" valueReference="221" description="Target id in this slot (-1: empty)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="143" -->
+    <!-- index="144" -->
     <ScalarVariable name="target[11].valid" valueReference="222" description="The target exists now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="144" -->
+    <!-- index="145" -->
     <ScalarVariable name="target[11].kind" valueReference="223" description="0 walk, 1 bike, 2 car, 3 other" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="145" -->
+    <!-- index="146" -->
     <ScalarVariable name="target[11].x_m" valueReference="224" description="True position east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="146" -->
+    <!-- index="147" -->
     <ScalarVariable name="target[11].y_m" valueReference="225" description="True position north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="147" -->
+    <!-- index="148" -->
     <ScalarVariable name="target[11].vx_m_s" valueReference="226" description="True velocity east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="148" -->
+    <!-- index="149" -->
     <ScalarVariable name="target[11].vy_m_s" valueReference="227" description="True velocity north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="149" -->
+    <!-- index="150" -->
     <ScalarVariable name="target[11].measured" valueReference="228" description="A measurement of this target is available" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="150" -->
+    <!-- index="151" -->
     <ScalarVariable name="target[11].x_meas_m" valueReference="229" description="Newest measured position east" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="151" -->
+    <!-- index="152" -->
     <ScalarVariable name="target[11].y_meas_m" valueReference="230" description="Newest measured position north" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="152" -->
+    <!-- index="153" -->
     <ScalarVariable name="target[11].t_meas_s" valueReference="231" description="Time of the newest measurement" causality="output" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index="153" -->
+    <!-- index="154" -->
     <ScalarVariable name="target[12].id" valueReference="232" description="Target id in this slot (-1: empty)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="154" -->
+    <!-- index="155" -->
     <ScalarVariable name="target[12].valid" valueReference="233" description="The target exists now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="155" -->
+    <!-- index="156" -->
     <ScalarVariable name="target[12].kind" valueReference="234" description="0 walk, 1 bike, 2 car, 3 other" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="156" -->
+    <!-- index="157" -->
     <ScalarVariable name="target[12].x_m" valueReference="235" description="True position east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="157" -->
+    <!-- index="158" -->
     <ScalarVariable name="target[12].y_m" valueReference="236" description="True position north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="158" -->
+    <!-- index="159" -->
     <ScalarVariable name="target[12].vx_m_s" valueReference="237" description="True velocity east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="159" -->
+    <!-- index="160" -->
     <ScalarVariable name="target[12].vy_m_s" valueReference="238" description="True velocity north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="160" -->
+    <!-- index="161" -->
     <ScalarVariable name="target[12].measured" valueReference="239" description="A measurement of this target is available" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="161" -->
+    <!-- index="162" -->
     <ScalarVariable name="target[12].x_meas_m" valueReference="240" description="Newest measured position east" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="162" -->
+    <!-- index="163" -->
     <ScalarVariable name="target[12].y_meas_m" valueReference="241" description="Newest measured position north" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="163" -->
+    <!-- index="164" -->
     <ScalarVariable name="target[12].t_meas_s" valueReference="242" description="Time of the newest measurement" causality="output" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index="164" -->
+    <!-- index="165" -->
     <ScalarVariable name="target[13].id" valueReference="243" description="Target id in this slot (-1: empty)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="165" -->
+    <!-- index="166" -->
     <ScalarVariable name="target[13].valid" valueReference="244" description="The target exists now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="166" -->
+    <!-- index="167" -->
     <ScalarVariable name="target[13].kind" valueReference="245" description="0 walk, 1 bike, 2 car, 3 other" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="167" -->
+    <!-- index="168" -->
     <ScalarVariable name="target[13].x_m" valueReference="246" description="True position east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="168" -->
+    <!-- index="169" -->
     <ScalarVariable name="target[13].y_m" valueReference="247" description="True position north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="169" -->
+    <!-- index="170" -->
     <ScalarVariable name="target[13].vx_m_s" valueReference="248" description="True velocity east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="170" -->
+    <!-- index="171" -->
     <ScalarVariable name="target[13].vy_m_s" valueReference="249" description="True velocity north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="171" -->
+    <!-- index="172" -->
     <ScalarVariable name="target[13].measured" valueReference="250" description="A measurement of this target is available" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="172" -->
+    <!-- index="173" -->
     <ScalarVariable name="target[13].x_meas_m" valueReference="251" description="Newest measured position east" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="173" -->
+    <!-- index="174" -->
     <ScalarVariable name="target[13].y_meas_m" valueReference="252" description="Newest measured position north" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="174" -->
+    <!-- index="175" -->
     <ScalarVariable name="target[13].t_meas_s" valueReference="253" description="Time of the newest measurement" causality="output" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index="175" -->
+    <!-- index="176" -->
     <ScalarVariable name="target[14].id" valueReference="254" description="Target id in this slot (-1: empty)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="176" -->
+    <!-- index="177" -->
     <ScalarVariable name="target[14].valid" valueReference="255" description="The target exists now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="177" -->
+    <!-- index="178" -->
     <ScalarVariable name="target[14].kind" valueReference="256" description="0 walk, 1 bike, 2 car, 3 other" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="178" -->
+    <!-- index="179" -->
     <ScalarVariable name="target[14].x_m" valueReference="257" description="True position east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="179" -->
+    <!-- index="180" -->
     <ScalarVariable name="target[14].y_m" valueReference="258" description="True position north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="180" -->
+    <!-- index="181" -->
     <ScalarVariable name="target[14].vx_m_s" valueReference="259" description="True velocity east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="181" -->
+    <!-- index="182" -->
     <ScalarVariable name="target[14].vy_m_s" valueReference="260" description="True velocity north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="182" -->
+    <!-- index="183" -->
     <ScalarVariable name="target[14].measured" valueReference="261" description="A measurement of this target is available" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="183" -->
+    <!-- index="184" -->
     <ScalarVariable name="target[14].x_meas_m" valueReference="262" description="Newest measured position east" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="184" -->
+    <!-- index="185" -->
     <ScalarVariable name="target[14].y_meas_m" valueReference="263" description="Newest measured position north" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="185" -->
+    <!-- index="186" -->
     <ScalarVariable name="target[14].t_meas_s" valueReference="264" description="Time of the newest measurement" causality="output" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index="186" -->
+    <!-- index="187" -->
     <ScalarVariable name="target[15].id" valueReference="265" description="Target id in this slot (-1: empty)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="187" -->
+    <!-- index="188" -->
     <ScalarVariable name="target[15].valid" valueReference="266" description="The target exists now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="188" -->
+    <!-- index="189" -->
     <ScalarVariable name="target[15].kind" valueReference="267" description="0 walk, 1 bike, 2 car, 3 other" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="189" -->
+    <!-- index="190" -->
     <ScalarVariable name="target[15].x_m" valueReference="268" description="True position east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="190" -->
+    <!-- index="191" -->
     <ScalarVariable name="target[15].y_m" valueReference="269" description="True position north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="191" -->
+    <!-- index="192" -->
     <ScalarVariable name="target[15].vx_m_s" valueReference="270" description="True velocity east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="192" -->
+    <!-- index="193" -->
     <ScalarVariable name="target[15].vy_m_s" valueReference="271" description="True velocity north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="193" -->
+    <!-- index="194" -->
     <ScalarVariable name="target[15].measured" valueReference="272" description="A measurement of this target is available" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="194" -->
+    <!-- index="195" -->
     <ScalarVariable name="target[15].x_meas_m" valueReference="273" description="Newest measured position east" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="195" -->
+    <!-- index="196" -->
     <ScalarVariable name="target[15].y_meas_m" valueReference="274" description="Newest measured position north" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="196" -->
+    <!-- index="197" -->
     <ScalarVariable name="target[15].t_meas_s" valueReference="275" description="Time of the newest measurement" causality="output" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="20"/>
       <Unknown index="21"/>
       <Unknown index="22"/>
       <Unknown index="23"/>
@@ -995,9 +998,9 @@
       <Unknown index="194"/>
       <Unknown index="195"/>
       <Unknown index="196"/>
+      <Unknown index="197"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="20"/>
       <Unknown index="21"/>
       <Unknown index="22"/>
       <Unknown index="23"/>
@@ -1174,6 +1177,7 @@
       <Unknown index="194"/>
       <Unknown index="195"/>
       <Unknown index="196"/>
+      <Unknown index="197"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

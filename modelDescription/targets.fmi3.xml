@@ -46,6 +46,7 @@
     <Int32 name="seed" valueReference="31" description="Seed of the synthetic targets" causality="parameter" variability="fixed" min="0" max="2147483647" start="42"/>
     <Int32 name="measurement_seed" valueReference="32" description="Seed of the measurement noise and dropouts" causality="parameter" variability="fixed" min="0" max="2147483647" start="7"/>
     <Int32 name="rogue_index" valueReference="33" description="Synthetic: index of the rogue target (-1: none)" causality="parameter" variability="fixed" min="-1" max="15" start="-1"/>
+    <Int32 name="csv_max_rows" valueReference="34" description="CSV: most lines read from csv_path (header and blank lines count); a longer file is refused" causality="parameter" variability="fixed" min="1" max="2147483647" start="1000000"/>
     <String name="source" valueReference="40" description="synthetic | group | csv" causality="parameter" variability="fixed">
       <Start value="synthetic"/>
     </String>

@@ -130,6 +130,23 @@ impl LayerState {
 
 const INSTANCE_MAGIC: u64 = 0x5541_5654_494e_5354; // "UAVTINST"
 const SNAPSHOT_MAGIC: u64 = 0x5541_5654_534e_4150; // "UAVTSNAP"
+/// Largest serialized FMU state accepted by `fmi3DeserializeFMUState` /
+/// `fmi2DeSerializeFMUstate`, bytes (1 GiB): larger bytes are refused with an Error status
+/// before any of them is read. A model's own `deserialize` checks every count it reads
+/// against the bytes left (see [`crate::ByteReader`]), so it allocates at most about the
+/// size of the state it is given.
+pub const MAX_SERIALIZED_STATE_BYTES: usize = 1 << 30;
+
+fn check_state_size(len: usize, limit: usize) -> Result<(), String> {
+    if len > limit {
+        return Err(format!(
+            "serialized FMU state of {len} bytes refused: more than the limit of {limit} bytes \
+             this FMU deserializes"
+        ));
+    }
+    Ok(())
+}
+
 const SERIAL_MAGIC: &[u8; 8] = b"UAVTFMUS";
 const SERIAL_VERSION: u16 = 1;
 
@@ -865,6 +882,7 @@ impl<M: FmuModel> Instance<M> {
         bytes: &[u8],
     ) -> Result<Snapshot<M>, String> {
         self.require(fname, StateSet::ANY)?;
+        check_state_size(bytes.len(), MAX_SERIALIZED_STATE_BYTES)?;
         if bytes.len() < 8 + 8 {
             return Err(format!("serialized FMU state too short ({} bytes)", bytes.len()));
         }
@@ -1133,5 +1151,19 @@ impl<'a> Reader<'a> {
         let mut a = [0; N];
         a.copy_from_slice(s);
         Ok(a)
+    }
+}
+
+#[cfg(test)]
+mod state_size_tests {
+    #[test]
+    fn states_above_the_limit_are_refused_before_reading() {
+        assert!(super::check_state_size(10, 10).is_ok());
+        let e = super::check_state_size(11, 10).unwrap_err();
+        assert_eq!(
+            e,
+            "serialized FMU state of 11 bytes refused: more than the limit of 10 bytes this FMU deserializes"
+        );
+        assert_eq!(super::MAX_SERIALIZED_STATE_BYTES, 1 << 30);
     }
 }

@@ -43,7 +43,8 @@
 //!   an FMU-side running sum); variable step sizes are accepted.
 //! - FMU state: get/set clone the model and the layer state; serialization is a
 //!   versioned, checksummed byte format ([`Instance::serialize_snapshot`]); garbage
-//!   is refused with an Error, never a panic.
+//!   is refused with an Error, never a panic, and so is a state larger than
+//!   [`MAX_SERIALIZED_STATE_BYTES`] (1 GiB), before any of its bytes is read.
 //! - No global state: many instances per process, on different threads.
 //! - Logging: Error messages are always delivered to the callback; others only
 //!   with debug logging on and their category enabled (see [`log`]).
@@ -73,7 +74,9 @@ pub use description::{
     model_description_fmi3, xml_escape,
 };
 pub use ffi::decode_file_uri;
-pub use instance::{Instance, Snapshot, State, StateSet, TIME_TOLERANCE, panic_message};
+pub use instance::{
+    Instance, MAX_SERIALIZED_STATE_BYTES, Snapshot, State, StateSet, TIME_TOLERANCE, panic_message,
+};
 pub use log::{LogRecord, Logger, Status};
 pub use model::{
     Causality, DefaultExperiment, FmiVersion, FmuModel, Initial, InstantiateContext, InterfaceType,

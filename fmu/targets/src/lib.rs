@@ -13,9 +13,17 @@
 //! A CSV path that is relative is looked up in the FMU's resources directory first,
 //! then in the working directory of the process.
 //!
-//! Serialization writes the parameters, the CSV text and the journal of output
-//! times; deserializing rebuilds the source and replays the journal, which by
-//! determinism restores the state bit for bit.
+//! The CSV is read at initialization through `uavtrack-io`, one line at a time and never
+//! as a whole: it must be a regular file (a FIFO, device or directory is refused without
+//! being opened for reading, so nothing blocks), of at most `csv_max_rows` lines (default
+//! 1,000,000, header and blank lines included) of at most 64 KiB each, with at most
+//! 100,000 distinct target ids. Past a limit, initialization fails with an Error status
+//! and a logged message naming the file, the limit and the parameter that raises it; the
+//! host process is never at risk (memory stays near 24 bytes per row read).
+//!
+//! Serialization writes the parameters, the parsed recording (not the file: the state
+//! is self-contained) and the journal of output times; deserializing rebuilds the source
+//! and replays the journal, which by determinism restores the state bit for bit.
 
 use std::path::{Path, PathBuf};
 use std::sync::LazyLock;
@@ -26,8 +34,9 @@ use uavtrack_fmu_export::{
     ByteReader, DefaultExperiment, FmuModel, InstantiateContext, Logger, ModelInfo,
     STANDARD_LOG_CATEGORIES, StepOutcome, ValueRef, Variable, export_fmu,
 };
+use uavtrack_io::{LineLimits, Lines};
 use uavtrack_models::targets::{
-    GroupSettings, GroupTargets, Measurement, MeasurementModel, MeasurementSettings,
+    CsvParser, GroupSettings, GroupTargets, Measurement, MeasurementModel, MeasurementSettings,
     RecordedTargets, RogueSettings, SyntheticKind, SyntheticSettings, SyntheticTargets, TargetKind,
     TargetSource, TargetTruth,
 };
@@ -83,6 +92,13 @@ const I32_PARAMS: &[(&str, i32, i32, i32, &str)] = &[
     ("seed", 0, i32::MAX, 42, "Seed of the synthetic targets"),
     ("measurement_seed", 0, i32::MAX, 7, "Seed of the measurement noise and dropouts"),
     ("rogue_index", -1, N_SLOTS as i32 - 1, -1, "Synthetic: index of the rogue target (-1: none)"),
+    (
+        "csv_max_rows",
+        1,
+        i32::MAX,
+        uavtrack_io::limits::CSV_LINES as i32,
+        "CSV: most lines read from csv_path (header and blank lines count); a longer file is refused",
+    ),
 ];
 
 /// String parameters (name, start, description): vr 40.. in order.
@@ -217,8 +233,8 @@ pub struct TargetsFmu {
     i32p: Vec<i32>,
     strp: Vec<String>,
     resource_dir: Option<PathBuf>,
-    /// The CSV text read at initialization (kept so a serialized state is self-contained).
-    csv_text: Option<String>,
+    /// The recording of a deserialized state, used by the next build instead of the file.
+    restored: Option<RecordedTargets>,
     source: Option<Source>,
     measure: Option<MeasurementModel>,
     rng: ChaCha8Rng,
@@ -262,6 +278,30 @@ impl TargetsFmu {
             }
         }
         p.to_path_buf()
+    }
+
+    /// Reads `csv_path` line by line within the limits of the module doc.
+    fn read_csv(&self) -> Result<RecordedTargets, String> {
+        let path = self.s("csv_path");
+        if path.is_empty() {
+            return Err("source = csv needs csv_path".into());
+        }
+        let full = self.resolve(path);
+        let limits = LineLimits {
+            max_lines: u64::try_from(self.i("csv_max_rows")).unwrap_or(1),
+            lines_hint: Some(
+                "raise it with the parameter csv_max_rows (uavtrack: --set targets.csv_max_rows=N)"
+                    .into(),
+            ),
+            ..LineLimits::default()
+        };
+        let mut lines = Lines::open(&full, "csv_path", limits).map_err(|e| e.to_string())?;
+        let mut parser = CsvParser::new();
+        let parse = |e| format!("csv_path `{}`: {e}", full.display());
+        while let Some(line) = lines.next_line().map_err(|e| e.to_string())? {
+            parser.push_line(line).map_err(parse)?;
+        }
+        parser.finish().map_err(parse)
     }
 
     /// Builds the source and the measurement model from the parameters.
@@ -308,21 +348,10 @@ impl TargetsFmu {
                 .map_err(|e| e.to_string())?,
             ),
             "csv" => {
-                let text = match &self.csv_text {
-                    Some(t) => t.clone(),
-                    None => {
-                        let path = self.s("csv_path").to_string();
-                        if path.is_empty() {
-                            return Err("source = csv needs csv_path".into());
-                        }
-                        let full = self.resolve(&path);
-                        std::fs::read_to_string(&full).map_err(|e| {
-                            format!("cannot read csv_path `{}`: {e}", full.display())
-                        })?
-                    }
+                let mut rec = match self.restored.take() {
+                    Some(r) => r,
+                    None => self.read_csv()?,
                 };
-                let mut rec =
-                    RecordedTargets::parse_csv(&text).map_err(|e| format!("csv_path: {e}"))?;
                 let ids: Vec<u32> = if self.s("target_ids").trim().is_empty() {
                     rec.auto_subset(count, 0.0)
                 } else {
@@ -342,7 +371,6 @@ impl TargetsFmu {
                     ));
                 }
                 rec.select_ids(&ids).map_err(|e| format!("target_ids: {e}"))?;
-                self.csv_text = Some(text);
                 Source::Recorded(rec)
             }
             other => return Err(format!("source = `{other}`: expected synthetic, group or csv")),
@@ -426,7 +454,7 @@ impl FmuModel for TargetsFmu {
             i32p: I32_PARAMS.iter().map(|p| p.3).collect(),
             strp: STR_PARAMS.iter().map(|p| p.1.to_string()).collect(),
             resource_dir: ctx.resource_dir.clone(),
-            csv_text: None,
+            restored: None,
             source: None,
             measure: None,
             rng: ChaCha8Rng::seed_from_u64(0),
@@ -506,12 +534,12 @@ impl FmuModel for TargetsFmu {
             return Err(format!("no String variable with value reference {r}"));
         }
         self.strp[r as usize - 40] = v.to_string();
-        self.csv_text = None;
+        self.restored = None;
         Ok(())
     }
 
     fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), String> {
-        self.csv_text = None;
+        self.restored = None;
         self.build()?;
         self.update(0.0);
         Ok(())
@@ -537,10 +565,14 @@ impl FmuModel for TargetsFmu {
             b.extend((s.len() as u32).to_le_bytes());
             b.extend(s.as_bytes());
         }
-        let csv = self.csv_text.as_deref().unwrap_or("");
         b.push(u8::from(self.source.is_some()));
-        b.extend((csv.len() as u64).to_le_bytes());
-        b.extend(csv.as_bytes());
+        match &self.source {
+            Some(Source::Recorded(rec)) => {
+                b.push(1);
+                write_recording(rec, &mut b);
+            }
+            _ => b.push(0),
+        }
         b.extend((self.journal.len() as u64).to_le_bytes());
         self.journal.iter().for_each(|t| b.extend(t.to_le_bytes()));
         b
@@ -561,9 +593,10 @@ impl FmuModel for TargetsFmu {
                 .map_err(|_| "targets state: string is not UTF-8")?;
         }
         let built = r.u8()? != 0;
-        let n = r.u64()? as usize;
-        let csv = String::from_utf8(r.take(n)?.to_vec())
-            .map_err(|_| "targets state: CSV is not UTF-8")?;
+        let restored = match r.u8()? {
+            0 => None,
+            _ => Some(read_recording(&mut r)?),
+        };
         let n = r.u64()? as usize;
         // Bounded by the bytes present, so a corrupt count cannot allocate wildly.
         let mut times = Vec::with_capacity(n.min(bytes.len() / 8));
@@ -571,7 +604,10 @@ impl FmuModel for TargetsFmu {
             times.push(r.f64()?);
         }
         r.finish()?;
-        next.csv_text = (!csv.is_empty()).then_some(csv);
+        if built && next.s("source") == "csv" && restored.is_none() {
+            return Err("targets state: a CSV source without its recording".into());
+        }
+        next.restored = restored;
         next.source = None;
         if built {
             next.build()?;
@@ -582,6 +618,44 @@ impl FmuModel for TargetsFmu {
         *self = next;
         Ok(())
     }
+}
+
+/// The recording in the state: track count (u64), then per track id (u32), kind code
+/// (u8), sample count n (u64), n times and n (x, y) positions (f64 LE).
+fn write_recording(rec: &RecordedTargets, b: &mut Vec<u8>) {
+    b.extend((rec.tracks().len() as u64).to_le_bytes());
+    for t in rec.tracks() {
+        b.extend(t.id.to_le_bytes());
+        b.push(kind_code(t.kind) as u8);
+        b.extend((t.t_s.len() as u64).to_le_bytes());
+        t.t_s.iter().for_each(|v| b.extend(v.to_le_bytes()));
+        t.pos_m.iter().flatten().for_each(|v| b.extend(v.to_le_bytes()));
+    }
+}
+
+/// Reads what [`write_recording`] wrote; every count is checked against the bytes left
+/// before anything is allocated.
+fn read_recording(r: &mut ByteReader<'_>) -> Result<RecordedTargets, String> {
+    let n = r.u64()?;
+    let mut tracks = Vec::new();
+    for _ in 0..n {
+        let id = r.u32()?;
+        let kind = match r.u8()? {
+            0 => TargetKind::Walk,
+            1 => TargetKind::Bike,
+            2 => TargetKind::Car,
+            3 => TargetKind::Other,
+            k => return Err(format!("targets state: bad kind code {k}")),
+        };
+        let samples = usize::try_from(r.u64()?).map_err(|_| "targets state: truncated")?;
+        let times = r.take(samples.checked_mul(8).ok_or("targets state: truncated")?)?;
+        let pos = r.take(samples.checked_mul(16).ok_or("targets state: truncated")?)?;
+        let f = |c: &[u8]| f64::from_le_bytes(c.try_into().expect("8 bytes"));
+        let t_s: Vec<f64> = times.chunks_exact(8).map(f).collect();
+        let pos_m: Vec<[f64; 2]> = pos.chunks_exact(16).map(|c| [f(&c[..8]), f(&c[8..])]).collect();
+        tracks.push((id, kind, t_s, pos_m));
+    }
+    RecordedTargets::from_tracks(tracks).map_err(|e| format!("targets state: {e}"))
 }
 
 export_fmu!(TargetsFmu);
