@@ -1,6 +1,6 @@
 //! The log's geometry is right: "in view" recomputed from the recorded `/tf` and
 //! `/camera/calibration` alone (compose the transforms, project through K, inside
-//! [0, width] × [0, height] with z > 0) equals `uavtrack_models::camera::CameraModel::in_view`
+//! [0, width] × [0, height] with z > 0) equals `uavtrack_models::tracking::camera::CameraModel::in_view`
 //! for random vehicle attitudes, camera mounts, fields of view and ground points; the
 //! `/scene` colors and metadata say the same.
 
@@ -11,7 +11,7 @@ use record_support::{
 };
 use serde_json::Value as Json;
 use uavtrack_analyzer::record::RecorderOptions;
-use uavtrack_models::camera::{CameraModel, CameraMount, CameraPose};
+use uavtrack_models::tracking::camera::{CameraModel, CameraMount, CameraPose};
 
 fn v3(j: &Json) -> [f64; 3] {
     [j["x"].as_f64().unwrap(), j["y"].as_f64().unwrap(), j["z"].as_f64().unwrap()]

@@ -1,5 +1,7 @@
 //! Benchmarks of one condensed MPC step on the known-answer case
-//! `shared/data/mpc/qp_case_gimbaled.json` (K = 25, 75 variables, 250 rows, 48 active).
+//! `shared/data/mpc/qp_case_gimbaled.json` (K = 25, 75 variables, 250 rows, 48 active),
+//! and of the QP layer alone on the same QP: the dual active-set solver, and Clarabel
+//! reused between solves against a new Clarabel solver per solve.
 
 // `criterion_group!` generates an undocumented public function.
 #![allow(missing_docs)]
@@ -7,8 +9,11 @@
 use criterion::{Criterion, black_box, criterion_group, criterion_main};
 use nalgebra::{DMatrix, DVector};
 use serde_json::Value;
-use uavtrack_models::linear::Discrete;
-use uavtrack_models::mpc::{CondensedMpc, MpcLimits, MpcSettings, MpcStatus, MpcWeights};
+use uavtrack_models::qp::{
+    ActiveSetSettings, ClarabelQp, ClarabelSettings, DualActiveSet, Qp, QpMatrices, QpSolver,
+};
+use uavtrack_models::tracking::linear::Discrete;
+use uavtrack_models::tracking::mpc::{CondensedMpc, MpcLimits, MpcSettings, MpcStatus, MpcWeights};
 
 const CASE: &str =
     concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data/mpc/qp_case_gimbaled.json");
@@ -61,7 +66,7 @@ fn bench_mpc(c: &mut Criterion) {
         b.iter(|| mpc.solve(black_box(&x1), black_box(&yr), Some(&plan)))
     });
 
-    // Clarabel with exact polish (the fallback path), for comparison.
+    // Clarabel (reused between solves) with exact polish (the fallback path).
     let (mut clar, _, _, _) =
         setup(&MpcSettings { active_set_enable: false, ..MpcSettings::default() });
     c.bench_function("mpc_constrained_clarabel_json_case", |b| {
@@ -81,5 +86,30 @@ fn bench_mpc(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench_mpc);
+fn bench_qp(c: &mut Criterion) {
+    let (mpc, _, x0, yr) = setup(&MpcSettings::default());
+    let data = mpc.qp(&x0, &yr);
+    let matrices = QpMatrices::new(data.h, data.a_ineq).unwrap();
+    let (f, b) = (data.f.as_slice().to_vec(), data.b_ineq.as_slice().to_vec());
+    let qp = Qp { f: &f, b: &b };
+
+    let mut active_set = DualActiveSet::new(&matrices, ActiveSetSettings::default()).unwrap();
+    assert!(!active_set.solve(&qp, None).unwrap().closed_form);
+    c.bench_function("qp_active_set_cold", |bch| {
+        bch.iter(|| active_set.solve(black_box(&qp), None))
+    });
+
+    // Built once (first solve), then only q and b are updated.
+    let mut reused = ClarabelQp::new(&matrices, ClarabelSettings::default()).unwrap();
+    reused.solve(&qp, None).unwrap();
+    c.bench_function("qp_clarabel_reused", |bch| bch.iter(|| reused.solve(black_box(&qp), None)));
+    c.bench_function("qp_clarabel_fresh", |bch| {
+        bch.iter(|| {
+            let mut fresh = ClarabelQp::new(&matrices, ClarabelSettings::default()).unwrap();
+            fresh.solve(black_box(&qp), None)
+        })
+    });
+}
+
+criterion_group!(benches, bench_mpc, bench_qp);
 criterion_main!(benches);

@@ -8,9 +8,9 @@ use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use std::hint::black_box;
-use uavtrack_models::accumulator::{MotionEstimate, MotionSigma};
-use uavtrack_models::particles::{ParticlePredictor, ParticleSettings, TargetPrediction};
-use uavtrack_models::target_motion::MotionParams;
+use uavtrack_models::tracking::accumulator::{MotionEstimate, MotionSigma};
+use uavtrack_models::tracking::particles::{ParticlePredictor, ParticleSettings, TargetPrediction};
+use uavtrack_models::tracking::target_motion::MotionParams;
 
 /// Ten walker-to-cyclist targets with the accumulator's default sigma floors.
 fn targets() -> Vec<MotionEstimate> {

@@ -8,13 +8,13 @@
 use std::time::{Duration, Instant};
 
 use criterion::{BenchmarkId, Criterion, black_box, criterion_group, criterion_main};
-use uavtrack_models::plant::PlantState;
-use uavtrack_models::sim::{ClosedLoopSettings, run};
-use uavtrack_models::targets::{
+use uavtrack_models::tracking::plant::PlantState;
+use uavtrack_models::tracking::sim::{ClosedLoopSettings, run};
+use uavtrack_models::tracking::targets::{
     Measurement, MeasurementModel, MeasurementSettings, SyntheticKind, SyntheticSettings,
     SyntheticTargets,
 };
-use uavtrack_models::tracker::{Tracker, TrackerSettings};
+use uavtrack_models::tracking::tracker::{Tracker, TrackerSettings};
 
 /// (t, vehicle state, measurements) at each tracker step of a 60 s closed loop.
 fn record(n_targets: usize) -> Vec<(f64, PlantState, Vec<Measurement>)> {

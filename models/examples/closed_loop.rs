@@ -3,9 +3,9 @@
 //!
 //! `cargo run --release -p uavtrack-models --example closed_loop [duration_s]`
 
-use uavtrack_models::camera::CameraMount;
-use uavtrack_models::sim::{ClosedLoopSettings, ScoreOptions, run, score};
-use uavtrack_models::targets::{
+use uavtrack_models::tracking::camera::CameraMount;
+use uavtrack_models::tracking::sim::{ClosedLoopSettings, ScoreOptions, run, score};
+use uavtrack_models::tracking::targets::{
     GroupSettings, GroupTargets, SyntheticKind, SyntheticSettings, SyntheticTargets, TargetSource,
 };
 

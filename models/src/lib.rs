@@ -2,8 +2,19 @@
 //!
 //! Everything a controller or plant needs — the nonlinear multirotor plant, its
 //! linearization, target motion prediction, the minimum-altitude reference, the
-//! condensed MPC, target rejection, camera geometry — lives here and is testable
-//! without loading a shared library.
+//! condensed MPC, target rejection, camera geometry, the homography visual servo —
+//! lives here and is testable without loading a shared library.
+//!
+//! - [`tracking`]: multi-target tracking from a multirotor (Miller & Rogers 2015), one
+//!   file per section of the paper (see its module docs for the table and the
+//!   dependency order);
+//! - [`servo`]: camera-independent homography visual servo tracking (Mehta & Dixon);
+//! - [`qp`]: the QP layer — dense convex QPs behind the [`qp::QpSolver`] trait, a dual
+//!   active-set solver and a reused Clarabel solver — which the tracking MPC
+//!   formulates its problems for;
+//! - [`frames`]: the leaf every module may use: rotation conventions and the ground
+//!   geometry of a camera (ray to ground, the nadir footprint, computed once);
+//! - [`error`]: the [`SettingsError`] of every settings struct's `validate()`.
 //!
 //! Architecture invariant: this crate knows nothing about FMI, MCAP or files. It does
 //! no I/O and holds no global state; randomness comes only from a seeded generator
@@ -16,8 +27,8 @@
 //! # Example: a closed loop
 //!
 //! ```
-//! use uavtrack_models::sim::{ClosedLoopSettings, ScoreOptions, run, score};
-//! use uavtrack_models::targets::{SyntheticSettings, SyntheticTargets};
+//! use uavtrack_models::tracking::sim::{ClosedLoopSettings, ScoreOptions, run, score};
+//! use uavtrack_models::tracking::targets::{SyntheticSettings, SyntheticTargets};
 //!
 //! let settings = ClosedLoopSettings { duration_s: 20.0, ..ClosedLoopSettings::default() };
 //! let walkers = SyntheticSettings { count: 5, roam_radius_m: Some(20.0), ..SyntheticSettings::default() };
@@ -31,9 +42,9 @@
 //! # Example: one tracker step
 //!
 //! ```
-//! use uavtrack_models::plant::PlantState;
-//! use uavtrack_models::targets::Measurement;
-//! use uavtrack_models::tracker::{Tracker, TrackerSettings};
+//! use uavtrack_models::tracking::plant::PlantState;
+//! use uavtrack_models::tracking::targets::Measurement;
+//! use uavtrack_models::tracking::tracker::{Tracker, TrackerSettings};
 //!
 //! let mut tracker = Tracker::new(TrackerSettings::default()).unwrap();
 //! let vehicle = PlantState::hover_at([0.0, 0.0, 30.0]);
@@ -42,19 +53,10 @@
 //! assert!(out.command.thrust.is_finite());
 //! ```
 
-pub mod accumulator;
-pub mod camera;
 pub mod error;
-pub mod linear;
-pub mod mpc;
-pub mod particles;
-pub mod plant;
-pub mod reference;
-pub mod rejection;
+pub mod frames;
+pub mod qp;
 pub mod servo;
-pub mod sim;
-pub mod target_motion;
-pub mod targets;
-pub mod tracker;
+pub mod tracking;
 
 pub use error::SettingsError;

@@ -2,12 +2,12 @@
 //! wind with gusts, default settings unless stated). Scores are recomputed from
 //! truth by `sim::score`; every test prints its numbers (`--nocapture` shows them).
 
-use uavtrack_models::camera::CameraMount;
-use uavtrack_models::rejection::RejectionEvent;
-use uavtrack_models::sim::{
+use uavtrack_models::tracking::camera::CameraMount;
+use uavtrack_models::tracking::rejection::RejectionEvent;
+use uavtrack_models::tracking::sim::{
     ClosedLoopResult, ClosedLoopSettings, ScoreOptions, Scores, WindSettings, run, score,
 };
-use uavtrack_models::targets::{
+use uavtrack_models::tracking::targets::{
     GroupSettings, GroupTargets, RecordedTargets, RogueSettings, SyntheticKind, SyntheticSettings,
     SyntheticTargets, TargetSource,
 };
@@ -44,7 +44,7 @@ fn report(name: &str, r: &ClosedLoopResult, sc: &Scores) {
     let fallbacks = r
         .tracker
         .iter()
-        .filter(|o| matches!(o.status, uavtrack_models::mpc::MpcStatus::Fallback { .. }))
+        .filter(|o| matches!(o.status, uavtrack_models::tracking::mpc::MpcStatus::Fallback { .. }))
         .count();
     println!(
         "{name}: all-in-view {:.2} %, mean retention {:.2} %, min retention {:.2} %, mean z {:.2} m, geometric min {:.2} m, ratio {:.3}, max z {:.1} m, fallbacks {fallbacks}",
@@ -179,7 +179,7 @@ fn same_seed_bit_identical_trajectories() {
     assert_eq!(a.samples.len(), b.samples.len());
     for (x, y) in a.samples.iter().zip(&b.samples) {
         // Bit-identical: compare the IEEE bit patterns (so NaN would also have to match).
-        let bits = |v: &uavtrack_models::plant::PlantState| {
+        let bits = |v: &uavtrack_models::tracking::plant::PlantState| {
             [v.pos_m, v.vel_m_s, [v.roll_rad, v.pitch_rad, v.thrust]]
                 .concat()
                 .iter()

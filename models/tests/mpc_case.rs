@@ -3,8 +3,8 @@
 
 use nalgebra::{DMatrix, DVector};
 use serde_json::Value;
-use uavtrack_models::linear::Discrete;
-use uavtrack_models::mpc::{
+use uavtrack_models::tracking::linear::Discrete;
+use uavtrack_models::tracking::mpc::{
     CondensedMpc, MpcLimits, MpcSettings, MpcStatus, MpcWeights, QpMethod, shift_plan,
 };
 
@@ -122,7 +122,8 @@ fn check_solution(case: &Case, mpc: &mut CondensedMpc, previous: Option<&DVector
     // Objective = objective_qp + objective_const, 1e-9 relative.
     let j = case.json["objective_qp"].as_f64().unwrap()
         + case.json["objective_const"].as_f64().unwrap();
-    assert!((sol.objective - j).abs() <= 1e-9 * j.abs(), "{} vs {j}", sol.objective);
+    let objective = sol.objective.expect("a solution has a cost");
+    assert!((objective - j).abs() <= 1e-9 * j.abs(), "{objective} vs {j}");
 }
 
 #[test]

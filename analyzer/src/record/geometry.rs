@@ -6,7 +6,7 @@
 //! Frames (see [`crate::format`]): world z up, x east, y north; the vehicle (body) frame is
 //! reached from world by pitch θ about world y, then roll φ about body x, so
 //! `world_from_vehicle` = R_y(θ) R_x(φ) (yaw is zero). The models' camera frame C has the
-//! boresight along −z, image right +x and image up +y (`uavtrack_models::camera`); the logged
+//! boresight along −z, image right +x and image up +y (`uavtrack_models::tracking::camera`); the logged
 //! camera frame is Foxglove's optical frame O (+x right, +y down, +z forward), so
 //! `C_from_O` = diag(1, −1, −1), a rotation by π about x.
 //!

@@ -13,7 +13,7 @@
 //!
 //! "In view" in the scene is computed from the logged geometry (tf and K), the same test
 //! the analyzer recomputes; `tests/record_geometry.rs` proves it equals
-//! `uavtrack_models::camera::CameraModel::in_view`.
+//! `uavtrack_models::tracking::camera::CameraModel::in_view`.
 
 use super::geometry::{self, Mount, PlacedCamera, TrackingIntrinsics};
 use super::{Batch, ChannelSpec, Outputs, Params, RecordError, RecorderOptions, colors, one_of};

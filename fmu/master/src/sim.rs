@@ -20,7 +20,7 @@
 //! source's latest outputs — those at t_n for sources later in the order (or not due), those
 //! after their step for sources earlier in the order (a Gauss–Seidel sweep; e.g. tracker
 //! before vehicle: the command computed from the state at t_n drives the vehicle over
-//! [t_n, t_n+1], exactly `uavtrack_models::sim::run`) — then `doStep(t_n, step_s_i)`, then
+//! [t_n, t_n+1], exactly `uavtrack_models::tracking::sim::run`) — then `doStep(t_n, step_s_i)`, then
 //! its outputs are read. After the sweep every instance's outputs form the snapshot at
 //! t_n+1 (an instance stepping k > 1 macro steps shows the outputs of its last step until
 //! its next one). The snapshot at t = 0 is taken after initialization.

@@ -1,5 +1,5 @@
 //! The `multirotor` FMU: the nonlinear 5-DOF multirotor of tracking.md §1
-//! (`uavtrack_models::plant`) — induced drag with wind, attitude and thrust lags,
+//! (`uavtrack_models::tracking::plant`) — induced drag with wind, attitude and thrust lags,
 //! command saturation, RK4 with a maximum internal step — and its camera footprint.
 //!
 //! Co-Simulation: `do_step` advances the plant with the inputs held. Model Exchange:
@@ -14,7 +14,7 @@ use uavtrack_fmu_export::{
     DefaultExperiment, FmuModel, InstantiateContext, Logger, ModelInfo, STANDARD_LOG_CATEGORIES,
     StepOutcome, ValueRef, Variable, export_fmu,
 };
-use uavtrack_models::plant::{self, PlantCommand, PlantParams, PlantState};
+use uavtrack_models::tracking::plant::{self, PlantCommand, PlantParams, PlantState};
 
 /// Value references (one table, used by the code and the modelDescription alike).
 pub mod vr {
@@ -378,15 +378,8 @@ impl FmuModel for Multirotor {
     }
 
     fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), String> {
-        let p = &self.params;
-        // The pair first: each bound alone passes its [min, max], and
-        // `PlantParams::validate` would name only thrust_max for thrust_min = thrust_max = 1.
-        if p.thrust_min >= p.thrust_max {
-            return Err(format!(
-                "thrust_min = {} must be below thrust_max = {}",
-                p.thrust_min, p.thrust_max
-            ));
-        }
+        // `PlantParams::validate` checks the pair thrust_min < thrust_max first and
+        // names both bounds.
         self.params.validate().map_err(|e| e.to_string())?;
         if !self.state.is_finite() {
             return Err("the initial state (start values of x_m … thrust) must be finite".into());

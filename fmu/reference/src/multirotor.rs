@@ -2,7 +2,7 @@
 //! the inputs held, from the initial state given by the start values of the state
 //! outputs (hover at 20 m by default).
 
-use uavtrack_models::plant::{self, PlantCommand, PlantParams, PlantState};
+use uavtrack_models::tracking::plant::{self, PlantCommand, PlantParams, PlantState};
 
 use crate::Case;
 use crate::io::{BoundInputs, Cell, OutputTable, parse_f64};

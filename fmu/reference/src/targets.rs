@@ -9,7 +9,7 @@
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use uavtrack_models::targets::{
+use uavtrack_models::tracking::targets::{
     GroupSettings, GroupTargets, Measurement, MeasurementModel, MeasurementSettings, RogueSettings,
     SyntheticKind, SyntheticSettings, SyntheticTargets, TargetKind, TargetSource, TargetTruth,
 };

@@ -11,11 +11,11 @@
 
 use std::collections::BTreeMap;
 
-use uavtrack_models::camera::CameraMount;
-use uavtrack_models::mpc::MpcStatus;
-use uavtrack_models::plant::PlantState;
-use uavtrack_models::targets::Measurement;
-use uavtrack_models::tracker::{Tracker, TrackerOutput, TrackerSettings};
+use uavtrack_models::tracking::camera::CameraMount;
+use uavtrack_models::tracking::mpc::MpcStatus;
+use uavtrack_models::tracking::plant::PlantState;
+use uavtrack_models::tracking::targets::Measurement;
+use uavtrack_models::tracking::tracker::{Tracker, TrackerOutput, TrackerSettings};
 
 use crate::Case;
 use crate::io::{BoundInputs, Cell, OutputTable, parse_bool, parse_f64, parse_i32};

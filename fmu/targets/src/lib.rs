@@ -26,7 +26,7 @@ use uavtrack_fmu_export::{
     ByteReader, DefaultExperiment, FmuModel, InstantiateContext, Logger, ModelInfo,
     STANDARD_LOG_CATEGORIES, StepOutcome, ValueRef, Variable, export_fmu,
 };
-use uavtrack_models::targets::{
+use uavtrack_models::tracking::targets::{
     GroupSettings, GroupTargets, Measurement, MeasurementModel, MeasurementSettings,
     RecordedTargets, RogueSettings, SyntheticKind, SyntheticSettings, SyntheticTargets, TargetKind,
     TargetSource, TargetTruth,

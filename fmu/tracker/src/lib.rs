@@ -1,4 +1,4 @@
-//! The `tracker` FMU: the multi-target tracking controller of `uavtrack_models::tracker`
+//! The `tracker` FMU: the multi-target tracking controller of `uavtrack_models::tracking::tracker`
 //! (accumulator, particle prediction, rejection, minimum-altitude reference, MPC) as a
 //! sampled Co-Simulation FMU.
 //!
@@ -8,7 +8,7 @@
 //! 0.2 s period with a 0.2 s or shorter communication step runs it exactly at t_k).
 //! The outputs read after that `doStep` are the command for [t_k, t_k + period).
 //! A master that steps the tracker first in each macro step and then hands its
-//! outputs to the plant reproduces `uavtrack_models::sim::run` exactly.
+//! outputs to the plant reproduces `uavtrack_models::tracking::sim::run` exactly.
 //!
 //! Targets come in through `N_SLOTS` fixed slots: `target[i].id`, `.measured`
 //! (a measurement is available), `.x_meas_m`, `.y_meas_m`, `.t_meas_s`. A slot's
@@ -25,11 +25,11 @@ use uavtrack_fmu_export::{
     ByteReader, DefaultExperiment, FmuModel, InstantiateContext, Logger, ModelInfo,
     STANDARD_LOG_CATEGORIES, StepOutcome, ValueRef, Variable, export_fmu,
 };
-use uavtrack_models::camera::CameraMount;
-use uavtrack_models::mpc::MpcStatus;
-use uavtrack_models::plant::{PlantCommand, PlantState};
-use uavtrack_models::targets::Measurement;
-use uavtrack_models::tracker::{Tracker, TrackerOutput, TrackerSettings};
+use uavtrack_models::tracking::camera::CameraMount;
+use uavtrack_models::tracking::mpc::MpcStatus;
+use uavtrack_models::tracking::plant::{PlantCommand, PlantState};
+use uavtrack_models::tracking::targets::Measurement;
+use uavtrack_models::tracking::tracker::{Tracker, TrackerOutput, TrackerSettings};
 
 /// Number of target slots.
 pub const N_SLOTS: usize = 16;
@@ -366,13 +366,8 @@ impl Defaults {
         s.seed = self.i32[3] as u64;
         s.rejection.enabled = self.bool[0];
         s.attitude_feedforward = self.bool[1];
-        // The pair first, as in the multirotor FMU: name both bounds.
-        if s.plant.thrust_min >= s.plant.thrust_max {
-            return Err(format!(
-                "thrust_min = {} must be below thrust_max = {}",
-                s.plant.thrust_min, s.plant.thrust_max
-            ));
-        }
+        // `PlantParams::validate` (inside) checks thrust_min < thrust_max first and
+        // names both bounds.
         s.validate().map_err(|e| e.to_string())?;
         Ok(s)
     }

@@ -16,12 +16,17 @@
 //! Outputs: gimbaled y_G = [x, y, z, φ, θ]; fixed camera y_NG = y_G plus the
 //! small-angle footprint x_cam ≈ x − z_i θ, y_cam ≈ y + z_i φ, linearized at the
 //! altitude z_i of the band the vehicle is in ([`AltitudeBands`]).
+//!
+//! Dependencies: this module derives its constants from the plant's parameters
+//! (`LinearParams::from(&PlantParams)`) and picks the outputs by camera mount; the
+//! plant and the camera know nothing of it.
 
 use nalgebra::{DMatrix, SMatrix};
 
 use crate::SettingsError;
-use crate::camera::CameraMount;
 use crate::error::positive;
+use crate::tracking::camera::CameraMount;
+use crate::tracking::plant::PlantParams;
 
 /// Number of states of the linear model.
 pub const NX: usize = 11;
@@ -87,9 +92,23 @@ pub struct LinearParams {
 }
 
 impl Default for LinearParams {
+    /// The constants of the default plant.
     fn default() -> Self {
-        let p = crate::plant::PlantParams::default();
-        p.linear()
+        Self::from(&PlantParams::default())
+    }
+}
+
+impl From<&PlantParams> for LinearParams {
+    /// The constants of the linearization of the plant `p`.
+    fn from(p: &PlantParams) -> Self {
+        Self {
+            g_m_s2: p.g_m_s2,
+            c_dx_s_m: p.c_dx_s_m,
+            c_dy_s_m: p.c_dy_s_m,
+            tau_roll_s: p.tau_roll_s,
+            tau_pitch_s: p.tau_pitch_s,
+            tau_thrust_s: p.tau_thrust_s,
+        }
     }
 }
 

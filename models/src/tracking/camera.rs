@@ -4,8 +4,9 @@
 //! analyzer (recompute "target in view" from ground truth). Exact geometry: no small
 //! angle approximations, flat ground z = 0 for the footprint.
 //!
-//! Frames. Inertial I: z up, x east, y north. Body B: from I by pitch θ about J_I,
-//! then roll φ about I_B, so `inertial_from_body` = R_y(θ) R_x(φ) (yaw is zero). Camera
+//! Frames ([`crate::frames`]). Inertial I: z up, x east, y north. Body B: from I by
+//! pitch θ about J_I, then roll φ about I_B, so `inertial_from_body` = R_y(θ) R_x(φ)
+//! (yaw is zero). Camera
 //! C: the optical axis (boresight) is the camera's **−z**; image "right" is camera +x
 //! and image "up" is camera +y.
 //!
@@ -21,10 +22,10 @@
 //! (full field-of-view angles fov_x, fov_y).
 
 use crate::SettingsError;
-use crate::plant::PlantState;
-
-/// A 3×3 rotation matrix, row-major: `m[row][col]`.
-pub type Mat3 = [[f64; 3]; 3];
+use crate::frames::{
+    IDENTITY, Mat3, ground_point, inertial_from_body, mat_mul, mat_t_vec, mat_vec, rot_x, rot_y,
+};
+use crate::tracking::plant::PlantState;
 
 /// How the camera is attached to the vehicle.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -95,54 +96,6 @@ impl From<&PlantState> for CameraPose {
     }
 }
 
-/// Rotation by `a` about x: R_x(a).
-#[must_use]
-pub fn rot_x(a_rad: f64) -> Mat3 {
-    let (s, c) = a_rad.sin_cos();
-    [[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]]
-}
-
-/// Rotation by `a` about y: R_y(a).
-#[must_use]
-pub fn rot_y(a_rad: f64) -> Mat3 {
-    let (s, c) = a_rad.sin_cos();
-    [[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]]
-}
-
-fn mat_mul(a: &Mat3, b: &Mat3) -> Mat3 {
-    let mut m = [[0.0; 3]; 3];
-    for i in 0..3 {
-        for j in 0..3 {
-            m[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
-        }
-    }
-    m
-}
-
-fn mat_vec(a: &Mat3, v: [f64; 3]) -> [f64; 3] {
-    [
-        a[0][0] * v[0] + a[0][1] * v[1] + a[0][2] * v[2],
-        a[1][0] * v[0] + a[1][1] * v[1] + a[1][2] * v[2],
-        a[2][0] * v[0] + a[2][1] * v[1] + a[2][2] * v[2],
-    ]
-}
-
-fn mat_t_vec(a: &Mat3, v: [f64; 3]) -> [f64; 3] {
-    [
-        a[0][0] * v[0] + a[1][0] * v[1] + a[2][0] * v[2],
-        a[0][1] * v[0] + a[1][1] * v[1] + a[2][1] * v[2],
-        a[0][2] * v[0] + a[1][2] * v[1] + a[2][2] * v[2],
-    ]
-}
-
-/// `inertial_from_body` = R_y(θ) R_x(φ): its columns are I_B, J_B, K_B in I
-/// (the axes of [`crate::plant::body_axes`]).
-#[must_use]
-pub fn rotation_inertial_from_body(roll_rad: f64, pitch_rad: f64) -> Mat3 {
-    let [ib, jb, kb] = crate::plant::body_axes(roll_rad, pitch_rad);
-    [[ib[0], jb[0], kb[0]], [ib[1], jb[1], kb[1]], [ib[2], jb[2], kb[2]]]
-}
-
 fn check_tilt(field: &'static str, value: f64) -> Result<(), SettingsError> {
     if value.is_finite() && value.abs() < std::f64::consts::FRAC_PI_2 {
         Ok(())
@@ -191,11 +144,11 @@ impl CameraModel {
     #[must_use]
     pub fn rotation_inertial_from_camera(&self, pose: &CameraPose) -> Mat3 {
         match self.mount {
-            CameraMount::Gimbaled => [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+            CameraMount::Gimbaled => IDENTITY,
             CameraMount::Fixed { tilt_pitch_rad, tilt_roll_rad } => {
-                let inertial_from_body = rotation_inertial_from_body(pose.roll_rad, pose.pitch_rad);
+                let body = inertial_from_body(pose.roll_rad, pose.pitch_rad);
                 let body_from_camera = mat_mul(&rot_y(tilt_pitch_rad), &rot_x(tilt_roll_rad));
-                mat_mul(&inertial_from_body, &body_from_camera)
+                mat_mul(&body, &body_from_camera)
             }
         }
     }
@@ -255,18 +208,12 @@ impl CameraModel {
     /// ground and the ray points downward (hits the ground ahead).
     #[must_use]
     pub fn ray_ground_point(&self, pose: &CameraPose, u: f64, v: f64) -> Option<[f64; 2]> {
-        let r = mat_vec(&self.rotation_inertial_from_camera(pose), [u, v, -1.0]);
-        let h = pose.pos_m[2];
-        if !(h > 0.0 && r[2] < 0.0) {
-            return None;
-        }
-        let s = -h / r[2];
-        Some([pose.pos_m[0] + s * r[0], pose.pos_m[1] + s * r[1]])
+        ground_point(pose.pos_m, mat_vec(&self.rotation_inertial_from_camera(pose), [u, v, -1.0]))
     }
 
     /// Ground point (z = 0) on the boresight; `None` when it does not hit the ground
     /// ahead. For a fixed nadir camera this is paper Eqs. 6–7
-    /// ([`crate::plant::fixed_camera_footprint_center`]).
+    /// ([`crate::frames::nadir_boresight_ground_point`], to rounding).
     #[must_use]
     pub fn boresight_ground_point(&self, pose: &CameraPose) -> Option<[f64; 2]> {
         self.ray_ground_point(pose, 0.0, 0.0)
@@ -384,7 +331,7 @@ mod tests {
             s.roll_rad = roll;
             s.pitch_rad = pitch;
             let got = c.boresight_ground_point(&CameraPose::from(&s)).unwrap();
-            let want = crate::plant::fixed_camera_footprint_center(&s);
+            let want = crate::tracking::plant::fixed_camera_footprint_center(&s);
             assert_relative_eq!(got[0], want[0], epsilon = 1e-12);
             assert_relative_eq!(got[1], want[1], epsilon = 1e-12);
         }

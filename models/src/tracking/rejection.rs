@@ -16,7 +16,7 @@
 //! keeps z_req at or below ceiling · (1 − margin) continuously for the hold time.
 //!
 //! z_req(S) is the largest unclamped required altitude over the horizon steps
-//! ([`crate::reference::required_altitude`] of the expected locations at each
+//! ([`crate::tracking::reference::required_altitude`] of the expected locations at each
 //! step), and r_j uses the expected locations at the end of the horizon — where a
 //! target that is leaving the group is furthest from it.
 
@@ -24,7 +24,7 @@ use std::collections::BTreeMap;
 
 use crate::SettingsError;
 use crate::error::{in_range, non_negative};
-use crate::reference::{GroundBox, required_altitude};
+use crate::tracking::reference::{GroundBox, required_altitude};
 
 /// Settings of target rejection.
 #[derive(Debug, Clone, Copy, PartialEq)]

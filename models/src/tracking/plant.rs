@@ -21,7 +21,7 @@
 
 use crate::SettingsError;
 use crate::error::{in_range, non_negative, positive};
-use crate::linear::LinearParams;
+use crate::frames::{body_axes, nadir_boresight_ground_point};
 
 /// Physical parameters of the plant. Defaults are typical of a 1.5 kg quadrotor (the
 /// paper's table is not in the extract).
@@ -70,8 +70,8 @@ impl Default for PlantParams {
 }
 
 impl PlantParams {
-    /// Checks every field and their consistency (thrust_min < 1 < thrust_max so the
-    /// vehicle can hover).
+    /// Checks every field and their consistency: thrust_min < thrust_max first (the
+    /// error names both), then thrust_min < 1 < thrust_max so the vehicle can hover.
     pub fn validate(&self) -> Result<(), SettingsError> {
         positive("mass_kg", self.mass_kg)?;
         positive("g_m_s2", self.g_m_s2)?;
@@ -81,6 +81,15 @@ impl PlantParams {
         positive("tau_pitch_s", self.tau_pitch_s)?;
         positive("tau_thrust_s", self.tau_thrust_s)?;
         in_range("tilt_max_rad", self.tilt_max_rad, 1e-3, 1.5)?;
+        // The pair first: each bound alone may pass its own range (thrust_min =
+        // thrust_max = 1 would otherwise be reported as a bad thrust_max only).
+        if self.thrust_min >= self.thrust_max {
+            return Err(SettingsError::new(
+                "thrust_min",
+                self.thrust_min,
+                format!("must be below thrust_max = {}", self.thrust_max),
+            ));
+        }
         in_range("thrust_min", self.thrust_min, 0.0, 1.0)?;
         if !(self.thrust_max.is_finite() && self.thrust_max > 1.0) {
             return Err(SettingsError::new(
@@ -97,19 +106,6 @@ impl PlantParams {
             ));
         }
         in_range("max_step_s", self.max_step_s, 1e-6, 1.0)
-    }
-
-    /// The constants of the linearized model.
-    #[must_use]
-    pub fn linear(&self) -> LinearParams {
-        LinearParams {
-            g_m_s2: self.g_m_s2,
-            c_dx_s_m: self.c_dx_s_m,
-            c_dy_s_m: self.c_dy_s_m,
-            tau_roll_s: self.tau_roll_s,
-            tau_pitch_s: self.tau_pitch_s,
-            tau_thrust_s: self.tau_thrust_s,
-        }
     }
 
     /// The command after saturation.
@@ -183,14 +179,6 @@ pub struct PlantCommand {
 impl PlantCommand {
     /// Level hover command.
     pub const HOVER: Self = Self { roll_rad: 0.0, pitch_rad: 0.0, thrust: 1.0 };
-}
-
-/// Body axes (I_B, J_B, K_B) expressed in I for roll φ and pitch θ (yaw zero).
-#[must_use]
-pub fn body_axes(roll_rad: f64, pitch_rad: f64) -> [[f64; 3]; 3] {
-    let (sp, cp) = roll_rad.sin_cos();
-    let (st, ct) = pitch_rad.sin_cos();
-    [[ct, 0.0, -st], [st * sp, cp, ct * sp], [st * cp, -sp, ct * cp]]
 }
 
 fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
@@ -282,11 +270,11 @@ pub fn advance(
 }
 
 /// Ground point hit by the optical axis of a nadir-pointing body-fixed camera
-/// (along −K_B), paper Eqs. 6–7: x_cam = x − z tan θ, y_cam = y + z tan φ / cos θ.
+/// (along −K_B), paper Eqs. 6–7: x_cam = x − z tan θ, y_cam = y + z tan φ / cos θ
+/// ([`crate::frames::nadir_boresight_ground_point`] of the vehicle's pose).
 #[must_use]
 pub fn fixed_camera_footprint_center(s: &PlantState) -> [f64; 2] {
-    let [x, y, z] = s.pos_m;
-    [x - z * s.pitch_rad.tan(), y + z * s.roll_rad.tan() / s.pitch_rad.cos()]
+    nadir_boresight_ground_point(s.pos_m, s.roll_rad, s.pitch_rad)
 }
 
 /// Gimbal angles (roll, pitch) that keep a gimbaled camera nadir: (−φ, −θ).
@@ -307,20 +295,6 @@ mod tests {
         let s2 = advance(&p, &s, &PlantCommand::HOVER, [0.0; 3], 10.0);
         assert_relative_eq!(s2.pos_m[2], 30.0, epsilon = 1e-12);
         assert_eq!(s2.vel_m_s, [0.0; 3]);
-    }
-
-    #[test]
-    fn body_axes_are_orthonormal_and_match_the_spec() {
-        let [ib, jb, kb] = body_axes(0.3, -0.2);
-        for (a, b) in [(ib, jb), (jb, kb), (ib, kb)] {
-            assert!(dot(a, b).abs() < 1e-15);
-        }
-        for a in [ib, jb, kb] {
-            assert_relative_eq!(dot(a, a), 1.0, epsilon = 1e-15);
-        }
-        // K_B = (sθ cφ, −sφ, cθ cφ).
-        assert_relative_eq!(kb[0], (-0.2f64).sin() * 0.3f64.cos(), epsilon = 1e-15);
-        assert_relative_eq!(kb[1], -(0.3f64).sin(), epsilon = 1e-15);
     }
 
     #[test]
@@ -389,7 +363,7 @@ mod tests {
         s.roll_rad = -0.05;
         let [xc, yc] = fixed_camera_footprint_center(&s);
         // The ray along −K_B from r hits z = 0 at r − z K_B / K_B,z.
-        let [_, _, kb] = body_axes(s.roll_rad, s.pitch_rad);
+        let [_, _, kb] = crate::frames::body_axes(s.roll_rad, s.pitch_rad);
         assert_relative_eq!(xc, 5.0 - 20.0 * kb[0] / kb[2], epsilon = 1e-12);
         assert_relative_eq!(yc, -3.0 - 20.0 * kb[1] / kb[2], epsilon = 1e-12);
     }
@@ -398,6 +372,12 @@ mod tests {
     fn validate_names_the_field() {
         let p = PlantParams { thrust_min: 1.2, ..PlantParams::default() };
         assert_eq!(p.validate().unwrap_err().field, "thrust_min");
+        // thrust_min = thrust_max: the message names both bounds.
+        let p = PlantParams { thrust_min: 1.0, thrust_max: 1.0, ..PlantParams::default() };
+        let msg = p.validate().unwrap_err().to_string();
+        assert!(msg.contains("thrust_min") && msg.contains("thrust_max"), "{msg}");
+        let p = PlantParams { thrust_min: 0.99, thrust_max: 1.0, ..PlantParams::default() };
+        assert_eq!(p.validate().unwrap_err().field, "thrust_max");
         let p = PlantParams { tau_roll_s: f64::NAN, ..PlantParams::default() };
         assert_eq!(p.validate().unwrap_err().field, "tau_roll_s");
         assert!(PlantParams::default().validate().is_ok());

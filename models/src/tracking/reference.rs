@@ -19,6 +19,7 @@
 
 use crate::SettingsError;
 use crate::error::{non_negative, positive};
+use crate::frames::nadir_altitude_m;
 
 /// Settings of the reference generator.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -110,8 +111,8 @@ impl GroundBox {
 #[must_use]
 pub fn required_altitude(bbox: &GroundBox, buffer_m: f64, fov_x_rad: f64, fov_y_rad: f64) -> f64 {
     let [w, h] = bbox.size_m();
-    let zx = (w / 2.0 + buffer_m) / (fov_x_rad / 2.0).tan();
-    let zy = (h / 2.0 + buffer_m) / (fov_y_rad / 2.0).tan();
+    let zx = nadir_altitude_m(w / 2.0 + buffer_m, fov_x_rad);
+    let zy = nadir_altitude_m(h / 2.0 + buffer_m, fov_y_rad);
     zx.max(zy)
 }
 
@@ -150,6 +151,7 @@ pub fn write_output_reference(p: &ReferencePoint, out: &mut [f64]) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::frames::nadir_half_extent_m;
     use approx::assert_relative_eq;
     use proptest::prelude::*;
 
@@ -211,7 +213,7 @@ mod tests {
         ) {
             let s = ReferenceSettings { buffer_m: buffer, z_min_m: 1e-3, z_ceiling_m: 1e9 };
             let p = reference_point(&s, fov, fov, pts.iter().map(|&(x, y)| [x, y])).unwrap();
-            let half = p.z_required_m * (fov / 2.0).tan();
+            let half = nadir_half_extent_m(p.z_required_m, fov);
             let mut touching = false;
             for &(x, y) in &pts {
                 let d = (x - p.center_m[0]).abs().max((y - p.center_m[1]).abs());

@@ -14,7 +14,7 @@
 //!    the slope), σ_lat from first-order propagation √((v σ_ψ̇)² + (ψ̇ σ_v)²), each
 //!    floored at a configurable minimum (σ_ψ is also capped at π);
 //! 4. if "now" is later than the last sample, position, speed and heading are carried
-//!    forward with the closed-form motion ([`crate::target_motion`]).
+//!    forward with the closed-form motion ([`crate::tracking::target_motion`]).
 //!
 //! The standard errors treat the differences as independent. Consecutive differences
 //! of noisy positions share a sample and are negatively correlated, which makes these
@@ -37,7 +37,7 @@ use std::f64::consts::PI;
 
 use crate::SettingsError;
 use crate::error::{non_negative, positive};
-use crate::target_motion::{MotionParams, MotionState};
+use crate::tracking::target_motion::{MotionParams, MotionState};
 
 /// Settings of the accumulator.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -375,7 +375,7 @@ impl LineFit {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::target_motion::{displacement, heading, speed};
+    use crate::tracking::target_motion::{displacement, heading, speed};
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
     use rand_distr::{Distribution, StandardNormal};

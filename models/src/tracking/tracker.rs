@@ -26,18 +26,23 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 use crate::SettingsError;
-use crate::accumulator::{AccumulatorSettings, TargetHistory};
-use crate::camera::{CameraModel, CameraPose};
 use crate::error::{in_range, positive};
-use crate::linear::{AltitudeBands, NX, ix, output_count, output_matrix, zoh};
-use crate::mpc::{CondensedMpc, MpcLimits, MpcSettings, MpcStatus, MpcWeights};
-use crate::particles::{ParticlePredictor, ParticleSettings, TargetPrediction};
-use crate::plant::{PlantCommand, PlantParams, PlantState};
-use crate::reference::{
+use crate::frames::nadir_boresight_offset;
+use crate::tracking::accumulator::{AccumulatorSettings, TargetHistory};
+use crate::tracking::camera::{CameraModel, CameraPose};
+use crate::tracking::linear::{
+    AltitudeBands, Discrete, LinearParams, NX, ix, output_count, output_matrix, zoh,
+};
+use crate::tracking::mpc::{CondensedMpc, MpcLimits, MpcSettings, MpcStatus, MpcWeights};
+use crate::tracking::particles::{ParticlePredictor, ParticleSettings, TargetPrediction};
+use crate::tracking::plant::{PlantCommand, PlantParams, PlantState};
+use crate::tracking::reference::{
     ReferencePoint, ReferenceSettings, reference_point, write_output_reference,
 };
-use crate::rejection::{Candidate, Geometry, RejectionEvent, RejectionSettings, Rejector};
-use crate::targets::Measurement;
+use crate::tracking::rejection::{
+    Candidate, Geometry, RejectionEvent, RejectionSettings, Rejector,
+};
+use crate::tracking::targets::Measurement;
 
 /// Output weights Q (diagonal) and control weights R of the MPC cost.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -231,12 +236,14 @@ pub struct TargetStatus {
     pub rejected: bool,
     /// The estimated position is inside the camera's field of view at the current pose.
     pub predicted_in_view: bool,
-    /// Estimated position now, m.
-    pub pos_m: [f64; 2],
-    /// Expected position at the end of the horizon, m.
-    pub end_mean_m: [f64; 2],
-    /// Predicted position spread (√trace of the covariance) at the end of the horizon, m.
-    pub end_spread_m: f64,
+    /// Estimated position now, m; `None` while too few measurements exist for an
+    /// estimate.
+    pub pos_m: Option<[f64; 2]>,
+    /// Expected position at the end of the horizon, m; `None` without an estimate.
+    pub end_mean_m: Option<[f64; 2]>,
+    /// Predicted position spread (√trace of the covariance) at the end of the horizon,
+    /// m; `None` without an estimate (or with a single particle).
+    pub end_spread_m: Option<f64>,
 }
 
 /// The result of one tracker step.
@@ -292,7 +299,7 @@ pub struct Tracker {
     plan: Option<DVector<f64>>,
     y_ref: DVector<f64>,
     x0: DVector<f64>,
-    discrete: crate::linear::Discrete,
+    discrete: Discrete,
     ref_points: Vec<ReferencePoint>,
     wind_m_s: [f64; 2],
     /// Model state and first control of the last step, for the wind observer.
@@ -305,7 +312,7 @@ impl Tracker {
         settings.validate()?;
         let r = &settings.reference;
         let bands = AltitudeBands::new(r.z_min_m, r.z_ceiling_m, settings.altitude_bands)?;
-        let lin = settings.plant.linear();
+        let lin = LinearParams::from(&settings.plant);
         let a = DMatrix::from_fn(NX, NX, |i, j| lin.a()[(i, j)]);
         let b = DMatrix::from_fn(NX, 3, |i, j| lin.b()[(i, j)]);
         let discrete = zoh(&a, &b, settings.control_period_s);
@@ -452,7 +459,8 @@ impl Tracker {
         let mut tracked = Vec::with_capacity(cands.len());
         let mut events = Vec::new();
         self.rejector.update(&s.rejection, &geom, t_s, &cands, &mut tracked, &mut events);
-        let z_required_m = crate::rejection::set_required_altitude(&geom, &cands, &tracked);
+        let z_required_m =
+            crate::tracking::rejection::set_required_altitude(&geom, &cands, &tracked);
 
         // 4. Reference over the horizon.
         let kh = s.horizon_steps;
@@ -495,9 +503,11 @@ impl Tracker {
                 seg[3] = phi;
                 seg[4] = theta;
                 if ny == 7 {
-                    // Fixed camera: fly where the tilted boresight lands on the center.
-                    seg[0] += point.z_m * theta.tan();
-                    seg[1] -= point.z_m * phi.tan() / theta.cos();
+                    // Fixed camera: fly where the tilted boresight lands on the center
+                    // (the footprint offset of paper Eqs. 6–7, inverted).
+                    let [dx, dy] = nadir_boresight_offset(point.z_m, phi, theta);
+                    seg[0] -= dx;
+                    seg[1] -= dy;
                 }
             }
             // Air-mass frame: x̃ = x − ŵ t_k (the footprint outputs shift alike).
@@ -537,33 +547,24 @@ impl Tracker {
         };
 
         // 6. Diagnostics.
-        let pose = CameraPose {
-            pos_m: vehicle.pos_m,
-            roll_rad: vehicle.roll_rad,
-            pitch_rad: vehicle.pitch_rad,
-        };
+        let pose = CameraPose::from(vehicle);
         let mut targets = Vec::with_capacity(self.known.len());
         let mut ci = 0;
         for (id, k) in &self.known {
-            let pos = k.estimate_pos_m.unwrap_or([f64::NAN; 2]);
-            let (is_tracked, end_mean_m, end_spread_m) = if k.estimate_pos_m.is_some() {
+            let pos = k.estimate_pos_m;
+            let (is_tracked, end_mean_m, end_spread_m) = if pos.is_some() {
                 let p = &k.prediction;
-                let r = (
-                    tracked[ci],
-                    *p.mean_m.last().expect("K >= 1"),
-                    p.spread_m(kh - 1).unwrap_or(f64::NAN),
-                );
+                let r = (tracked[ci], Some(*p.mean_m.last().expect("K >= 1")), p.spread_m(kh - 1));
                 ci += 1;
                 r
             } else {
-                (false, pos, f64::NAN)
+                (false, None, None)
             };
             targets.push(TargetStatus {
                 id: *id,
                 tracked: is_tracked,
                 rejected: self.rejector.is_rejected(*id),
-                predicted_in_view: pos[0].is_finite()
-                    && s.camera.in_view(&pose, [pos[0], pos[1], 0.0]),
+                predicted_in_view: pos.is_some_and(|p| s.camera.in_view(&pose, [p[0], p[1], 0.0])),
                 pos_m: pos,
                 end_mean_m,
                 end_spread_m,
@@ -591,7 +592,7 @@ impl Tracker {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mpc::FallbackReason;
+    use crate::tracking::mpc::FallbackReason;
 
     fn meas(id: u32, t_s: f64, x: f64, y: f64) -> Measurement {
         Measurement { id, t_s, pos_m: [x, y] }

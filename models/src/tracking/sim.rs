@@ -15,14 +15,14 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 
 use crate::SettingsError;
-use crate::camera::{CameraModel, CameraPose};
 use crate::error::{in_range, non_negative, positive};
-use crate::plant::{PlantCommand, PlantParams, PlantState, advance};
-use crate::reference::{GroundBox, required_altitude};
-use crate::targets::{
+use crate::tracking::camera::{CameraModel, CameraPose};
+use crate::tracking::plant::{PlantCommand, PlantParams, PlantState, advance};
+use crate::tracking::reference::{GroundBox, required_altitude};
+use crate::tracking::targets::{
     Measurement, MeasurementModel, MeasurementSettings, TargetSource, TargetTruth,
 };
-use crate::tracker::{Tracker, TrackerError, TrackerOutput, TrackerSettings};
+use crate::tracking::tracker::{Tracker, TrackerError, TrackerOutput, TrackerSettings};
 
 /// Wind acting on the plant (inertial frame).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -292,6 +292,13 @@ pub struct ScoreOptions {
 
 /// Scores a run against the truth: in-view is recomputed from the true vehicle pose
 /// and target positions with the exact camera model, never taken from the tracker.
+///
+/// These are the rules of the analyzer (`uavtrack analyze`, `docs/analyzer.md`) applied
+/// to the run in memory, for the tests and examples of this crate, which cannot read
+/// logs: `analyzer/tests/sim_scores.rs` writes a run as a log and checks that the
+/// analyzer's all-in-view fraction, retentions and altitudes equal these (to one
+/// sample, and 1e-9 relative). A sample with no scored target counts here as "all in
+/// view"; the analyzer skips it.
 #[must_use]
 pub fn score(result: &ClosedLoopResult, opts: &ScoreOptions) -> Scores {
     use std::collections::BTreeMap;
