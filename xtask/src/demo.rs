@@ -37,8 +37,10 @@ fn run(cmd: &mut Command, what: &str) -> Result<()> {
 pub fn demo(root: &Path, target_dir: &Path, out: Option<PathBuf>) -> Result<()> {
     let started = Instant::now();
     let out = out.unwrap_or_else(|| target_dir.join("demo"));
-    println!("uavtrack demo: logs, reports and plots go to {}", out.display());
     std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
+    // Printed paths are absolute and normalized (no `xtask/..`).
+    let out = std::fs::canonicalize(&out).unwrap_or(out);
+    println!("uavtrack demo: logs, reports and plots go to {}", out.display());
 
     crate::build_fmus(false)?;
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
@@ -81,13 +83,17 @@ pub fn demo(root: &Path, target_dir: &Path, out: Option<PathBuf>) -> Result<()> 
     let plots = out.join("plots");
     let (tracking, servo): (Vec<&PathBuf>, Vec<&PathBuf>) =
         logs.iter().partition(|l| l.to_string_lossy().contains("tracking-"));
+    let mut summary = String::new();
     for (what, group, from) in [("tracking", &tracking, "10"), ("servo", &servo, "0")] {
-        println!("\n== {what} scores (uavtrack analyze --from {from})");
+        // Each group asks for its own score only, so a servo log is never reported as
+        // lacking tracking truth (and the command fails if the score cannot be computed).
+        let require = if what == "tracking" { "--tracking" } else { "--servo" };
+        println!("\n== {what} scores (uavtrack analyze --from {from} {require})");
         run(
             Command::new(&uavtrack)
                 .arg("analyze")
                 .args(group.iter())
-                .args(["--from", from, "--plots"])
+                .args(["--from", from, require, "--plots"])
                 .arg(&plots)
                 .arg("--csv")
                 .arg(out.join(format!("{what}-scores.csv"))),
@@ -96,14 +102,18 @@ pub fn demo(root: &Path, target_dir: &Path, out: Option<PathBuf>) -> Result<()> 
         let json = Command::new(&uavtrack)
             .arg("analyze")
             .args(group.iter())
-            .args(["--from", from, "--json"])
+            .args(["--from", from, "--json", require])
             .output()
             .context("starting uavtrack analyze --json")?;
         if !json.status.success() {
             bail!("uavtrack analyze --json failed: {}", String::from_utf8_lossy(&json.stderr));
         }
         std::fs::write(out.join(format!("{what}-scores.json")), &json.stdout)?;
+        let reports: serde_json::Value = serde_json::from_slice(&json.stdout)
+            .context("parsing the JSON report of uavtrack analyze")?;
+        summary.push_str(&crate::summary::explain(what, &reports));
     }
+    println!("\n== What the numbers mean\n{summary}");
 
     println!(
         "\nDone in {:.0} s ({:.0} s building, {:.0} s simulating and scoring).\n\

@@ -16,6 +16,7 @@
 
 mod demo;
 mod docs;
+mod summary;
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -42,12 +43,16 @@ const FMUS: &[Fmu] = &[
     Fmu { package: "uavtrack-fmu-servo", lib: "servo_fmu", identifier: "servo" },
 ];
 
+/// The workspace root, normalized (printed paths carry no `xtask/..`).
 fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
+    std::fs::canonicalize(&root).unwrap_or(root)
 }
 
 fn target_dir() -> PathBuf {
-    std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root().join("target"), PathBuf::from)
+    let dir =
+        std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root().join("target"), PathBuf::from);
+    std::fs::canonicalize(&dir).unwrap_or(dir)
 }
 
 fn description_path(id: &str, version: &str) -> PathBuf {

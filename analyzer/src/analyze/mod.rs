@@ -551,9 +551,12 @@ pub fn analyze_file(path: &Path, opts: &AnalyzeOptions) -> Result<Analysis, Anal
     let mut warnings = Vec::new();
     let truth_present = use_csv || d.truth_samples > 0;
     let servo_present = d.servo.has_state();
+    // A servo log carries `/camera/calibration` too (the live camera): alone it does not
+    // make a log a tracking log, so a servo run is not reported as missing tracking truth.
     let tracking_related = opts.want_tracking
         || (!servo_present && !opts.want_servo)
-        || [&m.pose_topic, &m.calibration_topic, &m.status_topic].iter().any(|t| has(t).is_some());
+        || [&m.pose_topic, &m.status_topic].iter().any(|t| has(t).is_some())
+        || (!servo_present && has(&m.calibration_topic).is_some());
     let mut tracking_report = None;
     let mut tracking_plot = None;
     if truth_present {
