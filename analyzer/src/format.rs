@@ -1,5 +1,5 @@
 //! The flight-log format, defined once for the recorder and the analyzer: topics, schema
-//! names, frames and the message types (`../shared/spec/flightlog.md`).
+//! names, frames and the message types (`docs/flight-log.md`).
 //!
 //! Every channel is JSON-encoded (`message_encoding = "json"`) with a `jsonschema` schema
 //! generated from the Rust type below ([`schema_json`]), so a reader that has never seen the

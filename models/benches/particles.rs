@@ -1,4 +1,4 @@
-//! Particle prediction: 10 targets × N_p particles × 25 steps (tracking.md §3 speed
+//! Particle prediction: 10 targets × N_p particles × 25 steps (`docs/tracking.md` §6 speed
 //! target: N_p = 200 in ≤ 0.2 ms on one core).
 
 // criterion_group! generates an undocumented `pub fn benches`.

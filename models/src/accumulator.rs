@@ -1,4 +1,4 @@
-//! The "accumulator" (tracking.md §3): motion estimates of one target from its recent
+//! The "accumulator" (`docs/tracking.md` §5): motion estimates of one target from its recent
 //! measured positions. The paper omits its equations; this is the project's choice.
 //!
 //! Over a sliding window (default 2 s) of measured positions (t_j, p_j):
@@ -54,7 +54,7 @@ pub struct AccumulatorSettings {
     /// Floor of σ_ψ, rad (default 0.05).
     pub sigma_psi_floor_rad: f64,
     /// Floor of σ_lon, m/s² (default 0.3; with a walker at 1.4 m/s about 18 % of the
-    /// particles then stop within 5 s, cf. the spec's 16 %).
+    /// particles then stop within 5 s, cf. `docs/tracking.md` §4.3).
     pub sigma_lon_floor_m_s2: f64,
     /// Floor of σ_lat, m/s² (default 0.3).
     pub sigma_lat_floor_m_s2: f64,

@@ -1,4 +1,4 @@
-//! The linear model the MPC plans with (tracking.md §2, paper Eqs. 9–22).
+//! The linear model the MPC plans with (`docs/tracking.md` §3, paper Eqs. 9–22).
 //!
 //! Linearized about hover (T̃₀ = 1, φ₀ = θ₀ = 0, no relative wind), with
 //! c̃_dx = g c_dx and c̃_dy = g c_dy:

@@ -1,4 +1,4 @@
-//! The condensed linear MPC (tracking.md §5, paper Sec. II.E) with box limits on the
+//! The condensed linear MPC (`docs/tracking.md` §9, paper Sec. II.E) with box limits on the
 //! commanded attitude, the thrust and the command rates, solved as a dense QP.
 //!
 //! Over a horizon of K steps the stacked controls U = [u₀; …; u_{K−1}] (3K) predict

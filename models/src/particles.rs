@@ -1,5 +1,5 @@
-//! Particle prediction of a target's location over the planning horizon (tracking.md
-//! §3, paper Eqs. 27–31).
+//! Particle prediction of a target's location over the planning horizon (`docs/tracking.md`
+//! §6, paper Eqs. 27–31).
 //!
 //! Every planning step, N_p particles start at the estimated position (they are
 //! regenerated, not resampled). Particle j draws, **in this order**, four standard

@@ -1,4 +1,4 @@
-//! The nonlinear 5-DOF multirotor plant (tracking.md §1, paper Eqs. 1, 3, 5–7).
+//! The nonlinear 5-DOF multirotor plant (`docs/tracking.md` §2, paper Eqs. 1, 3, 5–7).
 //!
 //! State: position r and velocity v of the mass center in I, roll φ, pitch θ and
 //! normalized thrust T̃ = T/(m g). With R = R_y(θ) R_x(φ) (body → inertial) and the

@@ -1,4 +1,4 @@
-//! The minimum-altitude reference generator (tracking.md §4, paper Sec. II.D).
+//! The minimum-altitude reference generator (`docs/tracking.md` §7, paper Sec. II.D).
 //!
 //! For each step k of the horizon, given the expected locations of the tracked
 //! targets, the desired vehicle position is the center of their bounding box at the

@@ -1,4 +1,4 @@
-//! Rejection of rogue targets (tracking.md §6; the paper's extract stops before it,
+//! Rejection of rogue targets (`docs/tracking.md` §8; the paper's extract stops before it,
 //! so this is the project's design on the paper's nomenclature).
 //!
 //! A rogue target is one that would drive the vehicle above the ceiling, or ruin

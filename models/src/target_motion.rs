@@ -1,4 +1,4 @@
-//! Constant-acceleration target motion on the ground plane (tracking.md §3, paper
+//! Constant-acceleration target motion on the ground plane (`docs/tracking.md` §4, paper
 //! Eqs. 23–26), in closed form.
 //!
 //! A target holds a longitudinal acceleration a = a_lon and a lateral acceleration
@@ -27,7 +27,7 @@
 //! underflow) switches to the straight-line formula Δ = w₀ t (v₀ + v)/2. ln(1+x)/x is
 //! evaluated by `ln_1p` except for |x| < 10⁻⁸, where the series 1 − x/2 + x²/3 is used.
 //!
-//! **Guards near zero speed** (the spec's "v → 0" rule), the same in the closed form and
+//! **Guards near zero speed** (`docs/tracking.md` §4.3), the same in the closed form and
 //! in [`displacement_numeric`]:
 //! - a negative v₀ is clamped to 0;
 //! - speed never goes negative: a decelerating target stops at t_stop = −v₀/a and stays;
@@ -512,7 +512,7 @@ mod tests {
 
     #[test]
     fn heading_formula_branches() {
-        // Tolerance 1e-12 rad against the spec's two formulas (no guard active).
+        // Tolerance 1e-12 rad against the two formulas of `docs/tracking.md` §4.1 (no guard).
         let p = mp(1.4, 0.3, 0.3, 0.5);
         let expect = 0.3 + 0.5 / 0.3 * ((1.4 + 0.3 * 4.0) / 1.4f64).ln();
         assert!((heading(&p, 4.0) - expect).abs() <= 1e-12);

@@ -1,5 +1,5 @@
 //! The multi-target tracking controller: accumulator → particle prediction →
-//! rejection → minimum-altitude reference → condensed MPC (tracking.md §3–§6).
+//! rejection → minimum-altitude reference → condensed MPC (`docs/tracking.md` §5–§11).
 //!
 //! [`Tracker::step`] runs once per control period (default 0.2 s, the MPC's Δt). It
 //! takes the vehicle state and the target measurements that arrived since the last

@@ -1,5 +1,5 @@
 //! Known-answer test of the condensed MPC against `shared/data/mpc/qp_case_gimbaled.json`
-//! (an independently built and solved QP of tracking.md §5, KKT-verified to ~1e-12).
+//! (an independently built and solved QP of `docs/tracking.md` §9, KKT-verified to ~1e-12).
 
 use nalgebra::{DMatrix, DVector};
 use serde_json::Value;

@@ -208,8 +208,8 @@ fn calibrated_errors_decay_at_k() {
 }
 
 /// With calibration error ė ≠ −k e: the residual is tens of percent, far above the
-/// finite-difference accuracy (the spec's "at rates k whatever the calibration" does
-/// not hold instantaneously).
+/// finite-difference accuracy (the earlier "at rates k whatever the calibration",
+/// `docs/servo.md` §11, does not hold instantaneously).
 #[test]
 fn uncalibrated_errors_do_not_decay_at_k() {
     for (name, s) in [

@@ -1,5 +1,5 @@
-//! Closed-loop acceptance of the homography visual servo (spec `shared/spec/servo.md`
-//! §5): regulation to F* and tracking of a moving taught trajectory, with exact and
+//! Closed-loop acceptance of the homography visual servo (`docs/servo.md`
+//! §9): regulation to F* and tracking of a moving taught trajectory, with exact and
 //! wrong calibration and with pixel noise. Every test prints its measured numbers
 //! (`cargo test --test servo_closed_loop -- --nocapture`).
 //!

@@ -70,7 +70,7 @@ def test_python_mcap_log_is_analyzed_correctly(uavtrack, tmp_path):
     assert s["converged"] is True
     c = r["tracking"]["controller"]
     assert c["steps"] == sc.STEPS + 1 and c["saturated_fraction"] == pytest.approx(21 / 201)
-    # The contract keys of the spec are all there.
+    # The contract keys of docs/analyzer.md are all there.
     for path in [
         "tracking.all_in_view_fraction", "tracking.mean_retention", "tracking.min_retention",
         "tracking.altitude_m.mean", "tracking.altitude_ratio_mean",

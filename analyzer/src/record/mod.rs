@@ -1,5 +1,5 @@
 //! The MCAP flight-log recorder: a [`Sink`] of the co-simulation master that writes the
-//! log of `../shared/spec/flightlog.md` in the format of [`crate::format`].
+//! log of `docs/flight-log.md` in the format of [`crate::format`].
 //!
 //! The file: chunked, zstd-compressed (single-threaded, so the bytes do not depend on the
 //! machine), with message indexes, chunk indexes, statistics and a summary section. One

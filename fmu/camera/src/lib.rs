@@ -1,5 +1,5 @@
 //! The `camera` FMU: the 6-DOF camera body of the homography visual servo
-//! (`shared/spec/servo.md` §6), built from `uavtrack_models::servo::{body, camera, teach}`.
+//! (`docs/servo.md` §7–8), built from `uavtrack_models::servo::{body, camera, teach}`.
 //!
 //! Frames: the world frame of the scene (the target points `point[i]` and the reference
 //! pose F* are given in it); the camera frame has z along the optical axis, x image

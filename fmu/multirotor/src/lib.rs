@@ -1,4 +1,4 @@
-//! The `multirotor` FMU: the nonlinear 5-DOF multirotor of tracking.md §1
+//! The `multirotor` FMU: the nonlinear 5-DOF multirotor of `docs/tracking.md` §2
 //! (`uavtrack_models::plant`) — induced drag with wind, attitude and thrust lags,
 //! command saturation, RK4 with a maximum internal step — and its camera footprint.
 //!

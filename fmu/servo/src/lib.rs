@@ -1,5 +1,5 @@
 //! The `servo` FMU: the homography visual servo controller of
-//! `uavtrack_models::servo::control` (`shared/spec/servo.md` §2–4, Mehta & Dixon,
+//! `uavtrack_models::servo::control` (`docs/servo.md` §2–6, Mehta & Dixon,
 //! teach by showing) as a Co-Simulation FMU.
 //!
 //! Inputs (fixed slots i = 0 … 7, the first `n_points` used):

@@ -1,7 +1,7 @@
 //! Camera-independent homography visual servo tracking (Mehta & Dixon, teach by
 //! showing): a camera must follow a trajectory recorded earlier as a sequence of images
 //! by another camera, both calibrations known only approximately. Output: 6-DOF
-//! velocity commands (v_c, ω_c) in the live camera frame. Spec: `shared/spec/servo.md`.
+//! velocity commands (v_c, ω_c) in the live camera frame. Math: `docs/servo.md`.
 //!
 //! - [`camera`]: pinhole camera, intrinsics A, pixel noise, image bounds.
 //! - [`homography`]: normalized DLT, Ĥ = Â⁻¹ G Â, decomposition and selection.

@@ -20,7 +20,7 @@ use crate::error::positive;
 /// The observed target and the reference pose F*.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scene {
-    /// Coplanar target points in the world frame, m; point 0 is "point 1" of the spec.
+    /// Coplanar target points in the world frame, m; point 0 is "point 1" (`docs/servo.md` §1).
     pub points_w_m: Vec<Vector3<f64>>,
     /// The reference pose F* (end of the taught trajectory).
     pub reference: Pose,

@@ -1,11 +1,11 @@
 //! Ground targets for simulation: truth sources and the measurement model
-//! (tracking.md §7).
+//! (`docs/tracking.md` §12).
 //!
 //! A [`TargetSource`] gives the ground truth of a fixed set of targets ("slots", one
 //! per id) at any time; a target that is absent at that time is reported with
 //! `valid = false`. Two sources exist:
 //!
-//! - [`SyntheticTargets`]: the constant-acceleration target model of tracking.md §3
+//! - [`SyntheticTargets`]: the constant-acceleration target model of `docs/tracking.md` §4
 //!   flown piecewise with random maneuvers, seeded, integrated at a fixed internal step
 //!   so the truth depends only on the seed and the query time;
 //! - [`GroupTargets`]: a group (convoy, bunch of cyclists) whose members keep slots in

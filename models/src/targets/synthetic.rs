@@ -1,4 +1,4 @@
-//! The synthetic target generator: the constant-acceleration model of tracking.md §3
+//! The synthetic target generator: the constant-acceleration model of `docs/tracking.md` §4
 //! flown in random segments.
 //!
 //! Each target has speed v ≥ 0, heading ψ (from north toward east) and holds a
