@@ -138,7 +138,7 @@ pub struct RecorderOptions {
     /// `/servo/state`, `/camera/pose/*`.
     pub state_period_s: f64,
     /// Tracking: period of `/targets/truth`, `/targets/measured` and `/tracker/status`, s
-    /// (default 0.1; 0 = every sample). The vehicle topics are written at every sample.
+    /// (default 0.1; 0 = every sample). The vehicle topics follow `state_period_s`.
     pub targets_period_s: f64,
     /// Tracking: period of `/scene`, s (default 0.1; 0 = every sample).
     pub scene_period_s: f64,
