@@ -6,8 +6,8 @@
 use std::ffi::c_char;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
-use fmi_sys::fmi2 as c;
-pub use fmi_sys::fmi2::{
+use uavtrack_fmi_abi::fmi2 as c;
+pub use uavtrack_fmi_abi::fmi2::{
     fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2EventInfo, fmi2FMUstate,
     fmi2Integer, fmi2Real, fmi2Status, fmi2StatusKind, fmi2String, fmi2Type, fmi2ValueReference,
 };
@@ -21,11 +21,11 @@ use crate::model::{FmiVersion, FmuModel, InstantiateContext, InterfaceType};
 #[must_use]
 pub const fn status2(s: Status) -> fmi2Status {
     match s {
-        Status::Ok => c::fmi2Status_fmi2OK,
-        Status::Warning => c::fmi2Status_fmi2Warning,
-        Status::Discard => c::fmi2Status_fmi2Discard,
-        Status::Error => c::fmi2Status_fmi2Error,
-        Status::Fatal => c::fmi2Status_fmi2Fatal,
+        Status::Ok => c::fmi2OK,
+        Status::Warning => c::fmi2Warning,
+        Status::Discard => c::fmi2Discard,
+        Status::Error => c::fmi2Error,
+        Status::Fatal => c::fmi2Fatal,
     }
 }
 
@@ -74,8 +74,8 @@ pub unsafe fn instantiate<M: FmuModel>(
                 let guid = unsafe { c_str(guid, "fmuGUID") }?
                     .ok_or_else(|| "fmuGUID is null".to_owned())?;
                 let interface = match fmu_type {
-                    c::fmi2Type_fmi2CoSimulation => InterfaceType::CoSimulation,
-                    c::fmi2Type_fmi2ModelExchange => InterfaceType::ModelExchange,
+                    c::fmi2CoSimulation => InterfaceType::CoSimulation,
+                    c::fmi2ModelExchange => InterfaceType::ModelExchange,
                     other => return Err(format!("unknown fmuType {other}")),
                 };
                 let resource_dir = match unsafe { c_str(resource_location, "fmuResourceLocation") }?
@@ -315,7 +315,7 @@ pub unsafe fn get_real_status<M: FmuModel>(
 ) -> fmi2Status {
     status2(unsafe {
         run::<M>(i, "fmi2GetRealStatus", |inst| {
-            if kind == c::fmi2StatusKind_fmi2LastSuccessfulTime {
+            if kind == c::fmi2LastSuccessfulTime {
                 write_out(v, inst.time_s(), "value")?;
                 Ok(inst.done())
             } else {
@@ -332,7 +332,7 @@ pub unsafe fn get_boolean_status<M: FmuModel>(
 ) -> fmi2Status {
     status2(unsafe {
         run::<M>(i, "fmi2GetBooleanStatus", |inst| {
-            if kind == c::fmi2StatusKind_fmi2Terminated {
+            if kind == c::fmi2Terminated {
                 write_out(v, fmi2Boolean::from(inst.terminate_requested()), "value")?;
                 Ok(inst.done())
             } else {

@@ -8,8 +8,8 @@
 use std::ffi::c_char;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
-use fmi_sys::fmi3 as c;
-pub use fmi_sys::fmi3::{
+use uavtrack_fmi_abi::fmi3 as c;
+pub use uavtrack_fmi_abi::fmi3::{
     fmi3Boolean, fmi3Byte, fmi3FMUState, fmi3Float64, fmi3Instance, fmi3InstanceEnvironment,
     fmi3Int32, fmi3IntermediateUpdateCallback, fmi3LogMessageCallback, fmi3Status, fmi3String,
     fmi3ValueReference,
@@ -24,11 +24,11 @@ use crate::model::{FmiVersion, FmuModel, InstantiateContext, InterfaceType};
 #[must_use]
 pub const fn status3(s: Status) -> fmi3Status {
     match s {
-        Status::Ok => c::fmi3Status_fmi3OK,
-        Status::Warning => c::fmi3Status_fmi3Warning,
-        Status::Discard => c::fmi3Status_fmi3Discard,
-        Status::Error => c::fmi3Status_fmi3Error,
-        Status::Fatal => c::fmi3Status_fmi3Fatal,
+        Status::Ok => c::fmi3OK,
+        Status::Warning => c::fmi3Warning,
+        Status::Discard => c::fmi3Discard,
+        Status::Error => c::fmi3Error,
+        Status::Fatal => c::fmi3Fatal,
     }
 }
 

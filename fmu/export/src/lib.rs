@@ -7,7 +7,9 @@
 //! generate the matching `modelDescription.xml` from the same table.
 //!
 //! This crate must not depend on the models (`uavtrack-models`) or on anything but
-//! the official C types (`fmi-sys`) and std; the FMU crates depend on it.
+//! the project's FMI C declarations (`uavtrack-fmi-abi`, checked against the official
+//! headers by a drift test) and std; the FMU crates depend on it. Building it needs only
+//! the Rust toolchain.
 //!
 //! # The state machine
 //!
@@ -83,7 +85,7 @@ pub use model::{
 pub use table::{KNOWN_UNITS, UnitDef, find_unit, validate_table};
 
 #[doc(hidden)]
-pub use fmi_sys as __sys;
+pub use uavtrack_fmi_abi as __sys;
 
 #[cfg(test)]
 mod tests;

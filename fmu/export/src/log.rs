@@ -57,9 +57,9 @@ pub(crate) enum Sink {
     /// Collected in memory (tests).
     Memory(Vec<LogRecord>),
     /// FMI 3.0 `logMessage(instanceEnvironment, status, category, message)`.
-    Fmi3 { cb: fmi_sys::fmi3::fmi3LogMessageCallback, env: *mut c_void },
+    Fmi3 { cb: uavtrack_fmi_abi::fmi3::fmi3LogMessageCallback, env: *mut c_void },
     /// FMI 2.0 variadic `logger(componentEnvironment, instanceName, status, category, fmt, ...)`.
-    Fmi2 { cb: fmi_sys::fmi2::fmi2CallbackLogger, env: *mut c_void, name: CString },
+    Fmi2 { cb: uavtrack_fmi_abi::fmi2::fmi2CallbackLogger, env: *mut c_void, name: CString },
 }
 
 /// The logger handed to model code. Messages with status Warning raise the status
