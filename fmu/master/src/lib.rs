@@ -7,8 +7,10 @@
 //!
 //! - [`scenario`]: the TOML scenario format, the built-ins, `--set` keys ([`keys`]), seeds.
 //! - [`locate`]: where an instance's `.fmu` is found.
-//! - [`fmu`]: one instance through the `fmi` crate (and its fmi-schema workaround), typed
-//!   errors with the FMU's log messages.
+//! - [`fmu`]: one instance through the master's own importer (the archive extracted with
+//!   `zip`, the modelDescription read with `roxmltree`, the binary loaded with `libloading`,
+//!   the functions typed by `uavtrack-fmi-abi`), typed errors with the FMU's log messages.
+//!   Its `ffi` submodule is the master's only `unsafe` code.
 //! - [`sim`]: building and stepping (the documented Gauss–Seidel order), [`Simulation`].
 //! - [`sink`]: the contract with recorders; [`csv`]: a CSV sink and an in-memory sink.
 //!
