@@ -1,4 +1,4 @@
-"""`fmu-master` (Rust, the fmi crate) against fmpy_master.py (Python, fmpy's low-level API):
+"""`fmu-master` (Rust, its own importer) against fmpy_master.py (Python, fmpy's low-level API):
 the same resolved scenario gives bit-identical trajectories — every output of every
 instance at every communication point, compared as IEEE-754 bit patterns (tolerance 0:
 both masters call the same FMU binaries with the same inputs in the same order, and the
