@@ -3,7 +3,8 @@
 //! from ground truth ([`analyze`], [`mapping`]), its tables ([`table`]) and plots ([`plot`]),
 //! and the `uavtrack` command line ([`cli`]).
 //!
-//! Architecture invariant: only this crate knows MCAP and polars; the log format is defined
+//! Architecture invariant: only this crate knows MCAP and the table formats (its own CSV and
+//! Parquet code, [`table`]); the log format is defined
 //! once in [`format`] and used by both the recorder and the analyzer. The analyzer never
 //! trusts a controller's claims where truth allows recomputing them.
 

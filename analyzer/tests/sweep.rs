@@ -1,7 +1,9 @@
 //! `uavtrack sweep` and `uavtrack merge` end to end (needs the FMUs: `cargo xtask fmu`).
 //!
 //! - The tables of shards 1/3, 2/3, 3/3 merged are byte-identical to the table of the whole
-//!   grid run on one machine with a different number of workers (determinism of rows).
+//!   grid run on one machine with a different number of workers (determinism of rows); so is
+//!   the Parquet file merge writes from the merged CSV to the one the sweep wrote (the CSV
+//!   read back with the sweep's column types).
 //! - The grid's values reach the runs: a wider field of view gives a lower mean altitude.
 //! - A bad grid value is refused before any run; a missing shard is reported by merge.
 
@@ -37,7 +39,15 @@ const GRID: [&str; 8] = [
 fn shards_merge_into_the_single_machine_table() {
     let tmp = tempfile::tempdir().unwrap();
     let whole = tmp.path().join("whole");
-    let mut args = vec!["sweep", "tracking-gimbaled", "--out", whole.to_str().unwrap(), "-j", "2"];
+    let mut args = vec![
+        "sweep",
+        "tracking-gimbaled",
+        "--out",
+        whole.to_str().unwrap(),
+        "-j",
+        "2",
+        "--parquet",
+    ];
     args.extend(GRID);
     ok(&uavtrack(&args));
     let single = std::fs::read_to_string(whole.join("runs.csv")).unwrap();
@@ -68,11 +78,16 @@ fn shards_merge_into_the_single_machine_table() {
     assert_eq!(runs, ["0", "3"]);
 
     let merged = tmp.path().join("merged.csv");
-    let mut args = vec!["merge", "--out", merged.to_str().unwrap()];
+    let merged_pq = tmp.path().join("merged.parquet");
+    let mut args =
+        vec!["merge", "--out", merged.to_str().unwrap(), "--parquet", merged_pq.to_str().unwrap()];
     let names: Vec<String> = tables.iter().rev().map(|p| p.display().to_string()).collect();
     args.extend(names.iter().map(String::as_str));
     ok(&uavtrack(&args));
     assert_eq!(std::fs::read_to_string(&merged).unwrap(), single);
+    let parquet = std::fs::read(whole.join("runs.parquet")).unwrap();
+    assert_eq!(&parquet[..4], b"PAR1");
+    assert!(std::fs::read(&merged_pq).unwrap() == parquet, "merged Parquet differs");
 
     // The grid reached the runs: mean altitude falls as the field of view widens, for
     // both cameras (columns read by name).

@@ -6,7 +6,7 @@ use std::process::ExitCode;
 
 use anyhow::Context as _;
 
-use crate::table::{TableFormat, write_frame};
+use crate::table::{TableFormat, write_table};
 
 /// Arguments of `uavtrack merge`.
 #[derive(Debug, clap::Args)]
@@ -38,15 +38,15 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let rows = text.lines().count().saturating_sub(1);
     println!("{}: {rows} runs from {} tables", args.out.display(), args.tables.len());
     if args.parquet.is_some() || args.plots.is_some() {
-        let mut df = crate::sweep::run::read_csv(&args.out)
+        let table = crate::table::csv::from_csv(&text, &crate::sweep::run::sweep_column_type)
             .with_context(|| format!("reading back {}", args.out.display()))?;
         if let Some(p) = &args.parquet {
-            write_frame(&mut df, p, TableFormat::Parquet)?;
+            write_table(&table, p, TableFormat::Parquet)?;
             println!("{}", p.display());
         }
         if let Some(dir) = &args.plots {
             let plots =
-                crate::sweep::plot::write_sweep_plots(&df, dir).map_err(anyhow::Error::msg)?;
+                crate::sweep::plot::write_sweep_plots(&table, dir).map_err(anyhow::Error::msg)?;
             println!("{} plots in {}", plots.len(), dir.display());
         }
     }

@@ -11,8 +11,8 @@ use uavtrack_master::{Scenario, SimOptions};
 
 use crate::analyze::AnalyzeOptions;
 use crate::sweep::run::{log_name, table_name};
-use crate::sweep::{Axis, Grid, Shard, SweepSpec, run_sweep, sweep_frame};
-use crate::table::{TableFormat, write_frame};
+use crate::sweep::{Axis, Grid, Shard, SweepSpec, run_sweep, sweep_table};
+use crate::table::{TableFormat, write_table};
 
 const AFTER_HELP: &str = "\
 Examples:
@@ -174,20 +174,20 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let simulated: f64 = results.iter().map(|r| r.simulated_s).sum();
     let failed = results.iter().filter(|r| r.status != "ok").count();
 
-    let mut df = sweep_frame(&spec.base, &spec.grid, &results)?;
+    let table = sweep_table(&spec.base, &spec.grid, &results)?;
     let csv = args.out.join(table_name(spec.shard, "csv"));
-    write_frame(&mut df, &csv, TableFormat::Csv)?;
+    write_table(&table, &csv, TableFormat::Csv)?;
     let mut written = vec![csv.display().to_string()];
     if args.parquet {
         let pq = args.out.join(table_name(spec.shard, "parquet"));
-        write_frame(&mut df, &pq, TableFormat::Parquet)?;
+        write_table(&table, &pq, TableFormat::Parquet)?;
         written.push(pq.display().to_string());
     }
     if spec.keep_logs {
         written.push(format!("{}/{}…", spec.log_dir.display(), log_name(0)));
     }
     if !args.no_plots && spec.shard == Shard::ALL {
-        let plots = crate::sweep::plot::write_sweep_plots(&df, &args.out.join("plots"))
+        let plots = crate::sweep::plot::write_sweep_plots(&table, &args.out.join("plots"))
             .map_err(anyhow::Error::msg)?;
         if !plots.is_empty() {
             written.push(format!("{} plots in {}/plots", plots.len(), args.out.display()));

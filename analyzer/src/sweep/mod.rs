@@ -5,4 +5,4 @@ pub mod plot;
 pub mod run;
 
 pub use grid::{Axis, Grid, GridError, GridPoint, Shard};
-pub use run::{RunResult, SweepSpec, merge_csv, run_sweep, sweep_frame};
+pub use run::{RunResult, SweepSpec, merge_csv, run_sweep, sweep_table};

@@ -6,7 +6,8 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use plotters::prelude::*;
-use polars::prelude::*;
+
+use crate::table::Table;
 
 /// The scores plotted when the table has them: (column, axis label).
 pub const METRICS: &[(&str, &str)] = &[
@@ -20,28 +21,16 @@ pub const METRICS: &[(&str, &str)] = &[
     ("servo_pixel_rms_final_px", "final pixel RMS (px)"),
 ];
 
-fn strings(df: &DataFrame, name: &str) -> Option<Vec<Option<String>>> {
-    let c = df.column(name).ok()?.cast(&DataType::String).ok()?;
-    let s = c.str().ok()?;
-    Some((0..s.len()).map(|i| s.get(i).map(str::to_owned)).collect())
-}
-
-fn numbers(df: &DataFrame, name: &str) -> Option<Vec<Option<f64>>> {
-    let c = df.column(name).ok()?.cast(&DataType::Float64).ok()?;
-    let s = c.f64().ok()?;
-    Some((0..s.len()).map(|i| s.get(i).filter(|x| x.is_finite())).collect())
-}
-
 /// The grid keys of a sweep table: the columns between `scenario` and `status`.
 #[must_use]
-pub fn grid_keys(df: &DataFrame) -> Vec<String> {
-    let names: Vec<String> = df.get_column_names().iter().map(|s| s.to_string()).collect();
+pub fn grid_keys(table: &Table) -> Vec<String> {
+    let names: Vec<&str> = table.names();
     let (Some(a), Some(b)) =
-        (names.iter().position(|n| n == "scenario"), names.iter().position(|n| n == "status"))
+        (names.iter().position(|n| *n == "scenario"), names.iter().position(|n| *n == "status"))
     else {
         return Vec::new();
     };
-    names[a + 1..b].to_vec()
+    names[a + 1..b].iter().map(|&n| n.to_owned()).collect()
 }
 
 fn is_seed(key: &str) -> bool {
@@ -56,14 +45,14 @@ type Line = BTreeMap<usize, (f64, f64, f64, usize)>;
 ///
 /// # Errors
 /// The folder or a file cannot be written.
-pub fn write_sweep_plots(df: &DataFrame, dir: &Path) -> Result<Vec<PathBuf>, String> {
+pub fn write_sweep_plots(table: &Table, dir: &Path) -> Result<Vec<PathBuf>, String> {
     crate::plot::register_font();
-    let keys = grid_keys(df);
+    let keys = grid_keys(table);
     let Some(x_key) = keys.iter().find(|k| !is_seed(k)).cloned() else {
         return Ok(Vec::new());
     };
     let others: Vec<&String> = keys.iter().filter(|k| **k != x_key && !is_seed(k)).collect();
-    let x_text = strings(df, &x_key).ok_or("no x column")?;
+    let x_text = table.strings(&x_key).ok_or("no x column")?;
     // x positions in first-appearance order (the grid order); numeric when every value is.
     let mut labels: Vec<String> = Vec::new();
     for v in x_text.iter().flatten() {
@@ -73,12 +62,12 @@ pub fn write_sweep_plots(df: &DataFrame, dir: &Path) -> Result<Vec<PathBuf>, Str
     }
     let numeric: Option<Vec<f64>> = labels.iter().map(|l| l.parse::<f64>().ok()).collect();
     let other_text: Vec<Vec<Option<String>>> =
-        others.iter().filter_map(|k| strings(df, k)).collect();
-    let status = strings(df, "status").unwrap_or_default();
+        others.iter().filter_map(|k| table.strings(k)).collect();
+    let status = table.strings("status").unwrap_or_default();
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let mut written = Vec::new();
     for (metric, label) in METRICS {
-        let Some(y) = numbers(df, metric) else { continue };
+        let Some(y) = table.numbers(metric) else { continue };
         let mut lines: BTreeMap<String, Line> = BTreeMap::new();
         for (i, yv) in y.iter().enumerate() {
             let (Some(yv), Some(Some(xv))) = (yv, x_text.get(i)) else { continue };

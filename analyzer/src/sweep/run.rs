@@ -17,13 +17,13 @@ use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
-use polars::prelude::*;
 use uavtrack_master::{Scenario, SimOptions};
 
 use super::grid::{Grid, GridPoint, Shard};
 use crate::analyze::report::Report;
 use crate::analyze::{AnalyzeOptions, analyze_file};
 use crate::record::{McapRecorder, RecorderOptions};
+use crate::table::{Column, ColumnType, Table, TableError};
 
 /// What a sweep runs.
 #[derive(Debug, Clone)]
@@ -162,34 +162,50 @@ pub fn key_column(key: &str) -> String {
 }
 
 /// The sweep table: `run`, `grid_runs`, `scenario`, one column per grid key (the values as
-/// given), `status`, then the analyzer's per-run columns (`uavtrack analyze --csv`), with
-/// `file` renamed `log`.
+/// given, strings), `status`, then the analyzer's per-run columns (`uavtrack analyze --csv`),
+/// with `file` renamed `log`.
 ///
 /// # Errors
-/// Polars could not build the frame.
-pub fn sweep_frame(base: &Scenario, grid: &Grid, results: &[RunResult]) -> PolarsResult<DataFrame> {
+/// A grid key named like one of the other columns.
+pub fn sweep_table(
+    base: &Scenario,
+    grid: &Grid,
+    results: &[RunResult],
+) -> Result<Table, TableError> {
     let reports: Vec<Report> = results
         .iter()
         .map(|r| r.report.clone().unwrap_or_else(|| Report::empty(String::new(), None)))
         .collect();
-    let mut metrics = crate::table::runs_frame(&reports)?;
-    metrics.rename("file", "log".into())?;
-    let mut cols: Vec<Column> = vec![
-        Series::new("run".into(), results.iter().map(|r| r.point.run).collect::<Vec<u64>>()).into(),
-        Series::new("grid_runs".into(), vec![grid.len(); results.len()]).into(),
-        Series::new("scenario".into(), vec![base.name.clone(); results.len()]).into(),
+    let mut metrics = crate::table::runs_table(&reports)?;
+    metrics.rename("file", "log")?;
+    let mut cols = vec![
+        Column::required("run", results.iter().map(|r| r.point.run).collect::<Vec<u64>>()),
+        Column::required("grid_runs", vec![grid.len(); results.len()]),
+        Column::required("scenario", vec![base.name.clone(); results.len()]),
     ];
     for (a, axis) in grid.axes.iter().enumerate() {
         let v: Vec<String> = results.iter().map(|r| r.point.settings[a].1.clone()).collect();
-        cols.push(Series::new(key_column(&axis.key).into(), v).into());
+        cols.push(Column::required(key_column(&axis.key), v));
     }
-    cols.push(
-        Series::new("status".into(), results.iter().map(|r| r.status.clone()).collect::<Vec<_>>())
-            .into(),
-    );
-    let mut df = DataFrame::new(results.len(), cols)?;
-    df.hstack_mut(metrics.columns())?;
-    Ok(df)
+    cols.push(Column::required(
+        "status",
+        results.iter().map(|r| r.status.clone()).collect::<Vec<_>>(),
+    ));
+    cols.extend(metrics.into_columns());
+    Table::new(cols)
+}
+
+/// Type and nullability of a column of a sweep table, by name: `run` and `grid_runs` are
+/// required `u64`, the analyzer's columns as in [`crate::table::runs_table`] (`file` is
+/// `log`), everything else (scenario, grid keys, status) a required string.
+#[must_use]
+pub fn sweep_column_type(name: &str) -> (ColumnType, bool) {
+    if name == "run" || name == "grid_runs" {
+        return (ColumnType::U64, false);
+    }
+    let metrics = crate::table::runs_table(&[]).expect("the empty table is well formed");
+    let name = if name == "log" { "file" } else { name };
+    metrics.column(name).map_or((ColumnType::Str, false), |c| (c.values.column_type(), c.nullable))
 }
 
 /// File name of a shard's table: `runs.csv` for the whole grid, `runs-shard-K-of-N.csv`
@@ -275,14 +291,79 @@ pub fn merge_csv(paths: &[PathBuf]) -> anyhow::Result<(String, Vec<u64>)> {
     Ok((out, missing))
 }
 
-/// Reads a merged or single sweep CSV table back (for plots and Parquet output).
+/// Reads a merged or single sweep CSV table back (for plots and Parquet output), with the
+/// column types the sweep wrote ([`sweep_column_type`]), so the table equals the one
+/// [`sweep_table`] built.
 ///
 /// # Errors
-/// Polars could not parse it.
-pub fn read_csv(path: &Path) -> PolarsResult<DataFrame> {
-    CsvReadOptions::default()
-        .with_has_header(true)
-        .with_infer_schema_length(None)
-        .try_into_reader_with_file_path(Some(path.to_path_buf()))?
-        .finish()
+/// Unreadable file, malformed CSV, a value that does not fit its column.
+pub fn read_csv(path: &Path) -> anyhow::Result<Table> {
+    use anyhow::Context;
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    crate::table::csv::from_csv(&text, &|name: &str| sweep_column_type(name))
+        .with_context(|| format!("reading {}", path.display()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sweep::grid::Axis;
+    use crate::table::csv::{from_csv, to_csv};
+
+    #[test]
+    fn the_sweep_table_reads_back_as_written() {
+        let base = Scenario::builtin("tracking-gimbaled").unwrap();
+        let grid = Grid::new(vec![
+            Axis::parse("tracker.fov_deg=40,70").unwrap(),
+            Axis::parse("camera=gimbaled,fixed").unwrap(),
+        ])
+        .unwrap();
+        let results: Vec<RunResult> = (0..grid.len())
+            .map(|i| {
+                let point = grid.point(i).unwrap();
+                let (report, status) = if i == 2 {
+                    (None, "error: bad value, \"x\"".to_owned())
+                } else {
+                    (Some(Report::empty(String::new(), None)), "ok".to_owned())
+                };
+                RunResult { point, report, status, wall_s: 1.0, simulated_s: 2.0 }
+            })
+            .collect();
+        let table = sweep_table(&base, &grid, &results).unwrap();
+        for c in table.columns() {
+            assert_eq!(
+                (c.values.column_type(), c.nullable),
+                sweep_column_type(&c.name),
+                "{}",
+                c.name
+            );
+        }
+        let text = to_csv(&table);
+        assert!(text.starts_with("run,grid_runs,scenario,tracker.fov_deg,camera,status,log,"));
+        assert!(text.contains(",\"error: bad value, \"\"x\"\"\",\"\","), "{text}");
+        let back = from_csv(&text, &sweep_column_type).unwrap();
+        assert_eq!(back, table);
+        assert_eq!(to_csv(&back), text);
+    }
+
+    /// The committed trade-study tables (written by the previous, polars-based writer) read
+    /// back and write out byte for byte: same quoting, nulls and float text.
+    #[test]
+    fn committed_trade_study_tables_are_rewritten_byte_identically() {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/trade-studies");
+        let mut n = 0;
+        for study in std::fs::read_dir(&dir).unwrap() {
+            let path = study.unwrap().path().join("runs.csv");
+            if !path.is_file() {
+                continue;
+            }
+            let text = std::fs::read_to_string(&path).unwrap();
+            let table = read_csv(&path).unwrap();
+            assert!(table.rows() > 0);
+            assert_eq!(crate::table::csv::to_csv(&table), text, "{}", path.display());
+            n += 1;
+        }
+        assert!(n >= 5, "{n} tables in {}", dir.display());
+    }
 }
