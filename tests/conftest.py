@@ -9,6 +9,14 @@
 The folders' own conftest.py files turn these into the fixtures their tests use
 (`built_fmus`, `fmu_master`, `uavtrack`), so a full `pytest tests` run compiles each thing
 once instead of once per folder.
+
+Test data (`fixtures/README.md`): files that may be redistributed are committed in
+`fixtures/` (ROOT / "fixtures" / ...). The recordings whose terms do not allow it are in
+`../shared/data` beside the checkout only, and a test reaches them through the
+`shared_data` fixture below, the one place that decides what happens when that folder is
+absent: the test is skipped with a one-line reason, or fails under
+UAVTRACK_REQUIRE_SHARED=1 (CI). Every skipped test, whatever the reason, is also appended
+to the file named by UAVTRACK_SKIP_LOG when that is set (scripts/test.sh lists them).
 """
 
 import json
@@ -19,6 +27,39 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
+FIXTURES = ROOT / "fixtures"
+SHARED_DATA = ROOT.parent / "shared" / "data"
+
+
+@pytest.fixture(scope="session")
+def shared_data():
+    """A function (path relative to ../shared/data) -> Path of that file. When
+    ../shared/data is absent it skips the calling test with the reason, or fails it when
+    UAVTRACK_REQUIRE_SHARED=1; a file missing from a present folder is a failure."""
+
+    def get(rel):
+        if not SHARED_DATA.is_dir():
+            reason = f"needs ../shared/data (not present beside the checkout): {rel}"
+            if os.environ.get("UAVTRACK_REQUIRE_SHARED") == "1":
+                pytest.fail(f"UAVTRACK_REQUIRE_SHARED=1, and this test {reason} "
+                            f"(looked for {SHARED_DATA})", pytrace=False)
+            pytest.skip(reason)
+        path = SHARED_DATA / rel
+        assert path.is_file(), f"{path} missing although {SHARED_DATA} is present"
+        return path
+
+    return get
+
+
+def pytest_runtest_logreport(report):
+    """Appends `<test id>: <reason>` of every skipped test to $UAVTRACK_SKIP_LOG."""
+    log = os.environ.get("UAVTRACK_SKIP_LOG")
+    if not (log and report.skipped) or hasattr(report, "wasxfail"):
+        return
+    reason = report.longrepr[2] if isinstance(report.longrepr, tuple) else str(report.longrepr)
+    reason = reason.removeprefix("Skipped: ")
+    with open(log, "a") as f:
+        f.write(f"{report.nodeid}: {reason}\n")
 
 
 def target_dir():

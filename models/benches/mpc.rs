@@ -1,5 +1,5 @@
 //! Benchmarks of one condensed MPC step on the known-answer case
-//! `shared/data/mpc/qp_case_gimbaled.json` (K = 25, 75 variables, 250 rows, 48 active).
+//! `fixtures/mpc/qp_case_gimbaled.json` (K = 25, 75 variables, 250 rows, 48 active).
 
 // `criterion_group!` generates an undocumented public function.
 #![allow(missing_docs)]
@@ -10,8 +10,7 @@ use serde_json::Value;
 use uavtrack_models::linear::Discrete;
 use uavtrack_models::mpc::{CondensedMpc, MpcLimits, MpcSettings, MpcStatus, MpcWeights};
 
-const CASE: &str =
-    concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data/mpc/qp_case_gimbaled.json");
+const CASE: &str = "mpc/qp_case_gimbaled.json"; // in fixtures/
 
 fn vector(v: &Value) -> DVector<f64> {
     let a = v.as_array().unwrap();
@@ -29,7 +28,7 @@ fn matrix(v: &Value) -> DMatrix<f64> {
 }
 
 fn setup(settings: &MpcSettings) -> (CondensedMpc, Discrete, DVector<f64>, DVector<f64>) {
-    let json: Value = serde_json::from_str(&std::fs::read_to_string(CASE).unwrap()).unwrap();
+    let json: Value = serde_json::from_str(&uavtrack_fixtures::read(CASE)).unwrap();
     let discrete = Discrete { a: matrix(&json["Ad"]), b: matrix(&json["Bd"]), dt_s: 0.2 };
     let r = vector(&json["R"]);
     let weights = MpcWeights { q: vector(&json["Q"]).as_slice().to_vec(), r: [r[0], r[1], r[2]] };

@@ -338,11 +338,9 @@ mod tests {
 
     #[test]
     fn zoh_of_the_tracking_model_matches_the_reference_case() {
-        // The discrete matrices of ../shared/data/mpc/qp_case_gimbaled.json were
-        // computed independently (scipy) for the default parameters; 1e-12 absolute.
-        let path =
-            concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data/mpc/qp_case_gimbaled.json");
-        let text = std::fs::read_to_string(path).expect("shared data present");
+        // The discrete matrices of fixtures/mpc/qp_case_gimbaled.json were computed
+        // independently (scipy) for the default parameters; 1e-12 absolute.
+        let text = uavtrack_fixtures::read("mpc/qp_case_gimbaled.json");
         let case: serde_json::Value = serde_json::from_str(&text).unwrap();
         let p = LinearParams::default();
         let a = DMatrix::from_row_slice(NX, NX, p.a().transpose().as_slice());

@@ -106,11 +106,11 @@ fn bikers_and_cars_are_reported() {
 
 #[test]
 fn recorded_roundabout_gimbaled_per_target_retention() {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../shared/data/targets/dut_roundabout_07_peds_cars.csv"
-    );
-    let text = std::fs::read_to_string(path).expect("shared data beside the checkout");
+    // Not redistributable: in ../shared/data only (skipped with the reason when absent).
+    let Some(text) = uavtrack_fixtures::read_shared("targets/dut_roundabout_07_peds_cars.csv")
+    else {
+        return;
+    };
     let mut rec = RecordedTargets::parse_csv(&text).unwrap();
     let ids = rec.auto_subset(16, 0.0);
     assert_eq!(ids.len(), 16);

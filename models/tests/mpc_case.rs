@@ -1,4 +1,4 @@
-//! Known-answer test of the condensed MPC against `shared/data/mpc/qp_case_gimbaled.json`
+//! Known-answer test of the condensed MPC against `fixtures/mpc/qp_case_gimbaled.json`
 //! (an independently built and solved QP of tracking.md §5, KKT-verified to ~1e-12).
 
 use nalgebra::{DMatrix, DVector};
@@ -8,8 +8,7 @@ use uavtrack_models::mpc::{
     CondensedMpc, MpcLimits, MpcSettings, MpcStatus, MpcWeights, QpMethod, shift_plan,
 };
 
-const CASE: &str =
-    concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data/mpc/qp_case_gimbaled.json");
+const CASE: &str = "mpc/qp_case_gimbaled.json"; // in fixtures/
 
 struct Case {
     json: Value,
@@ -38,7 +37,7 @@ fn matrix(v: &Value) -> DMatrix<f64> {
 }
 
 fn load() -> Case {
-    let json: Value = serde_json::from_str(&std::fs::read_to_string(CASE).unwrap()).unwrap();
+    let json: Value = serde_json::from_str(&uavtrack_fixtures::read(CASE)).unwrap();
     let discrete = Discrete {
         a: matrix(&json["Ad"]),
         b: matrix(&json["Bd"]),

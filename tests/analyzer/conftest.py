@@ -8,7 +8,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 HERE = Path(__file__).resolve().parent
-DATA = ROOT.parent / "shared" / "data"
+FIXTURES = ROOT / "fixtures"  # foreign logs committed with their licenses (fixtures/README.md)
 
 
 @pytest.fixture(scope="session")

@@ -13,9 +13,11 @@ from mcap.reader import make_reader
 from mcap_protobuf.decoder import DecoderFactory
 
 import scenario as sc
-from conftest import DATA, write_with
+from conftest import FIXTURES, write_with
 
-LOGS = sorted((DATA / "logs").glob("*/*.mcap"))
+# MCAP files written by other tools (rosbag2 test bags, the Foxglove SDK), in fixtures/logs/.
+LOGS = sorted((FIXTURES / "logs").glob("*/*.mcap"))
+assert LOGS, "no MCAP file in fixtures/logs"  # an empty list would skip the tests below
 
 
 def analyze_json(uavtrack, *args):
@@ -120,7 +122,7 @@ def python_counts(path):
 
 @pytest.mark.parametrize("path", LOGS, ids=[p.name for p in LOGS])
 @pytest.mark.parametrize("scan", [False, True], ids=["summary", "scan"])
-def test_info_of_every_shared_log_matches_the_python_reader(uavtrack, path, scan):
+def test_info_of_every_foreign_log_matches_the_python_reader(uavtrack, path, scan):
     chans, counts, meta, att = python_counts(path)
     p = uavtrack("info", "--json", path, *(["--scan"] if scan else []))
     assert p.returncode == 0, p.stderr
@@ -155,7 +157,7 @@ def test_analyze_names_what_is_missing_without_panicking(uavtrack, path):
     assert any("/targets/truth" in m for m in r["missing"]), r["missing"]
 
 
-PX4 = DATA / "logs" / "px4" / "px4_events_foxglove_sdk.mcap"
+PX4 = FIXTURES / "logs" / "px4" / "px4_events_foxglove_sdk.mcap"
 FOV_DEG = (70.0, 50.0)
 
 

@@ -16,10 +16,11 @@ process survives and the instance recovers through reset).
 State probes (get/set, serialize, reset, two instances, threads) run on four
 scenarios: the multirotor with varying commands and wind, the targets FMU synthetic
 (with noise and dropouts, so its random generator is part of the state) and replaying
-a CSV file, the tracker fed a moving vehicle and five circling targets for a few
-seconds (so particles, accumulator and MPC warm start are non-trivial state), the
-camera in servo mode with pixel noise and in teach mode, and the servo fed moving live
-and desired images (selection continuity is state).
+a CSV file (the DUT roundabout crowd of ../shared/data: skipped when that is absent),
+the tracker fed a moving vehicle and five circling targets for a few seconds (so
+particles, accumulator and MPC warm start are non-trivial state), the camera in servo
+mode with pixel noise and in teach mode, and the servo fed moving live and desired images
+(selection continuity is state).
 """
 
 import math
@@ -34,7 +35,13 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 from fmuwrap import ROOT, Slave, expect_error  # noqa: E402
 
-CSV = (ROOT / ".." / "shared" / "data" / "targets" / "dut_roundabout_07_peds_cars.csv").resolve()
+# A valid CSV for the misuse probes (committed, redistributable; one target).
+CSV = ROOT / "fixtures" / "targets" / "gps_car_bus304_limerick.csv"
+# The crowd replayed by the targets_csv state probes (51 targets, up to 24 at once): not
+# redistributable, so in ../shared/data only; the pytest side passes its path (fixture
+# `shared_data`: skipped when ../shared is absent) as the probe's last argument.
+REPLAY_CSV = "targets/dut_roundabout_07_peds_cars.csv"
+replay_csv = None
 N_SLOTS = 16
 
 # ------------------------------------------------------------------ scenarios
@@ -86,7 +93,8 @@ class TargetsSynthetic:
 class TargetsCsv(TargetsSynthetic):
     @staticmethod
     def params(variant=0):
-        p = {"source": "csv", "csv_path": str(CSV), "count": 8, "noise_sigma_m": 0.3,
+        assert replay_csv, "the replayed CSV is the probe's last argument"
+        p = {"source": "csv", "csv_path": str(replay_csv), "count": 8, "noise_sigma_m": 0.3,
              "dropout_prob": 0.1}
         if variant:
             p.update(count=3, measurement_seed=5)
@@ -659,10 +667,16 @@ def test_misuse(fmus, probe, version):
 @pytest.mark.parametrize("version", [3, 2])
 @pytest.mark.parametrize("scenario", list(SCENARIOS))
 @pytest.mark.parametrize("probe", STATE_PROBES)
-def test_state(fmus, probe, scenario, version):
-    spawn(probe, version, scenario)
+def test_state(fmus, shared_data, probe, scenario, version):
+    if scenario == "targets_csv":
+        spawn(probe, version, scenario, shared_data(REPLAY_CSV))
+    else:
+        spawn(probe, version, scenario)
 
 
 if __name__ == "__main__":
-    globals()["probe_" + sys.argv[1]](int(sys.argv[2]), *sys.argv[3:])
+    probe, version, *rest = sys.argv[1:]
+    if rest[:1] == ["targets_csv"]:
+        rest, replay_csv = rest[:1], rest[1]
+    globals()["probe_" + probe](int(version), *rest)
     print("PROBE OK")

@@ -3,7 +3,7 @@
 - the sample logs in logs/ (listed in logs/logs.txt): the Python `mcap` reader decodes every
   record; `pymcap-cli doctor` finds no error, warning or info; every JSON message validates
   against the jsonschema embedded in the file, and the foxglove.* channels also against
-  Foxglove's own schemas (../shared/data/foxglove-jsonschema); the Foxglove SDK's message
+  Foxglove's own schemas (fixtures/foxglove-jsonschema); the Foxglove SDK's message
   classes are constructed from every foxglove.* message (strict: unknown fields, wrong types
   and enum values outside the enum fail);
 - determinism, with fresh runs of `uavtrack simulate`: the same scenario and seed twice give
@@ -26,7 +26,7 @@ from mcap.stream_reader import StreamReader
 
 ROOT = Path(__file__).resolve().parents[2]
 LOGS = ROOT / "logs"
-FOXGLOVE_SCHEMAS = ROOT / ".." / "shared" / "data" / "foxglove-jsonschema"
+FOXGLOVE_SCHEMAS = ROOT / "fixtures" / "foxglove-jsonschema"
 PYMCAP_CLI = Path(sys.executable).parent / "pymcap-cli"
 
 

@@ -1,6 +1,6 @@
 //! Replay of recorded target trajectories from CSV text.
 //!
-//! Format (see `shared/data/targets/README`): a header line naming the columns
+//! Format (see `fixtures/targets/README.md`): a header line naming the columns
 //! `t_s,target_id,x_m,y_m,kind` (any order; other columns are ignored), then one row per
 //! sample, sorted by time (nondecreasing `t_s`). `kind` is one of walk, bike, car,
 //! other and must not change for an id. Blank lines are skipped. The caller reads the
@@ -419,9 +419,16 @@ impl TargetSource for RecordedTargets {
 mod tests {
     use super::*;
 
-    fn data(name: &str) -> String {
-        let path = format!("{}/../../shared/data/targets/{name}", env!("CARGO_MANIFEST_DIR"));
-        std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
+    /// A recording that may be redistributed, committed in `fixtures/targets/`.
+    fn fixture(name: &str) -> String {
+        uavtrack_fixtures::read(&format!("targets/{name}"))
+    }
+
+    /// A recording of `../shared/data/targets/` (not redistributable): `None` when that
+    /// folder is absent, and the test returns (skipped, with the reason printed).
+    #[track_caller]
+    fn shared(name: &str) -> Option<String> {
+        uavtrack_fixtures::read_shared(&format!("targets/{name}"))
     }
 
     fn truth(rec: &mut RecordedTargets, t: f64) -> Vec<TargetTruth> {
@@ -434,7 +441,8 @@ mod tests {
     fn dut_roundabout_matches_its_readme() {
         // README: 47 pedestrians + 4 cars (ids 1000–1003), up to 24 at once, mean 18.3,
         // 25.9 s at dt = 0.125 s (≈ 8 Hz).
-        let mut rec = RecordedTargets::parse_csv(&data("dut_roundabout_07_peds_cars.csv")).unwrap();
+        let Some(text) = shared("dut_roundabout_07_peds_cars.csv") else { return };
+        let mut rec = RecordedTargets::parse_csv(&text).unwrap();
         let ids = rec.all_ids();
         assert_eq!(ids.len(), 51);
         let cars: Vec<u32> =
@@ -447,11 +455,8 @@ mod tests {
         // Median interval 0.125 s → default max gap 0.3125 s (tolerance 1e-9 s).
         assert!((rec.max_gap_s() - 0.3125).abs() < 1e-9);
         // Count valid targets at every sample time of the file.
-        let mut times: Vec<f64> = data("dut_roundabout_07_peds_cars.csv")
-            .lines()
-            .skip(1)
-            .map(|l| l.split(',').next().unwrap().parse().unwrap())
-            .collect();
+        let mut times: Vec<f64> =
+            text.lines().skip(1).map(|l| l.split(',').next().unwrap().parse().unwrap()).collect();
         times.dedup();
         let counts: Vec<usize> =
             times.iter().map(|&t| truth(&mut rec, t).iter().filter(|x| x.valid).count()).collect();
@@ -470,7 +475,8 @@ mod tests {
 
     #[test]
     fn dut_auto_subset_picks_the_longest_present() {
-        let rec = RecordedTargets::parse_csv(&data("dut_roundabout_07_peds_cars.csv")).unwrap();
+        let Some(text) = shared("dut_roundabout_07_peds_cars.csv") else { return };
+        let rec = RecordedTargets::parse_csv(&text).unwrap();
         let sub = rec.auto_subset(8, 0.0);
         assert_eq!(sub.len(), 8);
         assert!(sub.windows(2).all(|w| w[0] < w[1]));
@@ -494,7 +500,8 @@ mod tests {
         // README: one target, 19 min (last fix 1139 s), 1 Hz typical, 9 gaps of
         // 20–204 s. Default max gap 2.5 × 1 s; with 19.5 s exactly the 9 long gaps are
         // invalid stretches.
-        let mut rec = RecordedTargets::parse_csv(&data("gps_walk_geolife010.csv")).unwrap();
+        let Some(text) = shared("gps_walk_geolife010.csv") else { return };
+        let mut rec = RecordedTargets::parse_csv(&text).unwrap();
         assert_eq!(rec.ids(), &[1]);
         assert_eq!(rec.kind(1), Some(TargetKind::Walk));
         assert_eq!(rec.time_span(), Some((0.0, 1139.0)));
@@ -515,19 +522,31 @@ mod tests {
         assert!(rec.set_max_gap_s(-1.0).is_err());
     }
 
+    fn check_one_gps_track(name: &str, text: &str, kind: TargetKind) {
+        let rec = RecordedTargets::parse_csv(text).unwrap();
+        assert_eq!(rec.all_ids(), [1], "{name}");
+        assert_eq!(rec.kind(1), Some(kind));
+        assert_eq!(rec.sample_count(1), Some(text.lines().count() - 1), "{name}");
+    }
+
     #[test]
     fn gps_car_and_bike_parse() {
         for (name, kind) in [
             ("gps_car_bus304_limerick.csv", TargetKind::Car),
-            ("gps_car_geolife010_taxi.csv", TargetKind::Car),
-            ("gps_bike_geolife020.csv", TargetKind::Bike),
             ("gps_bike_fit_edge810.csv", TargetKind::Bike),
         ] {
-            let text = data(name);
-            let rec = RecordedTargets::parse_csv(&text).unwrap();
-            assert_eq!(rec.all_ids(), [1], "{name}");
-            assert_eq!(rec.kind(1), Some(kind));
-            assert_eq!(rec.sample_count(1), Some(text.lines().count() - 1), "{name}");
+            check_one_gps_track(name, &fixture(name), kind);
+        }
+    }
+
+    #[test]
+    fn geolife_car_and_bike_parse() {
+        for (name, kind) in [
+            ("gps_car_geolife010_taxi.csv", TargetKind::Car),
+            ("gps_bike_geolife020.csv", TargetKind::Bike),
+        ] {
+            let Some(text) = shared(name) else { return };
+            check_one_gps_track(name, &text, kind);
         }
     }
 
