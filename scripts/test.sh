@@ -1,11 +1,33 @@
 #!/usr/bin/env bash
 # The whole test suite: formatting, lints, Rust unit/property/closed-loop tests, doc
 # tests, then the FMUs built and exercised through fmpy (Python tests in tests/).
-# Usage: scripts/test.sh   — installs what it needs: Debian's libclang-dev (bindgen of
-# fmi-sys) if missing, and the pinned Python tools of tests/requirements.txt into .venv.
+# Usage: scripts/test.sh   — first installs what the tests need (scripts/setup-tests.sh):
+# the pinned Python tools of tests/requirements.txt into .venv, and Debian's libclang-dev
+# while a dependency still runs bindgen.
+# ../shared/data beside the checkout is optional: the tests that read its recordings (not
+# redistributable, fixtures/README.md) are skipped without it, and listed at the end.
+# UAVTRACK_REQUIRE_SHARED=1 (set by .ci/run) makes them fail instead.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-source scripts/setup.sh
+source scripts/setup-tests.sh
+
+# Every skipped test, Rust (uavtrack_fixtures) and pytest (tests/conftest.py), is appended
+# here: one line `<test>: <reason>`.
+UAVTRACK_SKIP_LOG=$(mktemp)
+export UAVTRACK_SKIP_LOG
+skip_summary() {
+  echo "== skipped"
+  if [ ! -s "$UAVTRACK_SKIP_LOG" ]; then
+    echo "skipped: nothing"
+    return
+  fi
+  local n shared
+  n=$(wc -l < "$UAVTRACK_SKIP_LOG")
+  shared=$(grep -c 'needs ../shared/data' "$UAVTRACK_SKIP_LOG" || true)
+  echo "skipped: $n tests, $shared of them because they need ../shared/data (not present beside the checkout; fixtures/README.md):"
+  sed 's/^/  /' "$UAVTRACK_SKIP_LOG"
+}
+trap 'rm -f "$UAVTRACK_SKIP_LOG"' EXIT
 
 echo "== cargo fmt --check"
 cargo fmt --all --check
@@ -22,4 +44,10 @@ fi
 echo "== doc tests"
 cargo test --workspace --locked --doc
 echo "== FMUs through fmpy (pytest)"
-.venv/bin/python -m pytest
+rc=0
+.venv/bin/python -m pytest -rs || rc=$?
+if [ "$rc" -eq 5 ]; then
+  echo "error: pytest collected no tests (exit code 5)" >&2
+fi
+skip_summary
+exit "$rc"
