@@ -63,6 +63,8 @@ pub mod ffi;
 pub mod ffi2;
 pub mod ffi3;
 mod instance;
+#[cfg(feature = "leak-check")]
+pub mod leakcheck;
 pub mod log;
 mod model;
 mod table;
