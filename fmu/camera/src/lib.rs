@@ -44,7 +44,7 @@
 //! inputs, body state, the generator's position and the outputs; the taught sequence
 //! is recomputed from the parameters (deterministic).
 
-use std::sync::LazyLock;
+use std::borrow::Cow;
 
 use nalgebra::{Matrix3, Quaternion, Rotation3, UnitQuaternion, Vector3};
 use rand::SeedableRng;
@@ -131,10 +131,6 @@ const F64_PARAMS: &[(&str, &str, f64, f64, &str)] = &[
 /// Extra coplanar points (world plane z = 0) for the slots beyond the default scene's four.
 const EXTRA_POINTS: [[f64; 3]; 4] =
     [[0.05, 0.3, 0.0], [0.32, -0.03, 0.0], [-0.04, -0.28, 0.0], [-0.31, 0.02, 0.0]];
-
-fn leak(s: String) -> &'static str {
-    Box::leak(s.into_boxed_str())
-}
 
 /// The parameters.
 #[derive(Debug, Clone, PartialEq)]
@@ -288,7 +284,8 @@ fn quaternion_of(r: &Matrix3<f64>) -> [f64; 4] {
     [s * q.w, s * q.i, s * q.j, s * q.k]
 }
 
-static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
+/// The variable table, built for each instance (see `FmuModel::variables`).
+fn table() -> Vec<Variable> {
     let d = Params::new();
     let mut v = vec![Variable::time(0)];
     for (i, (name, unit, lo, hi, desc)) in F64_PARAMS.iter().enumerate() {
@@ -302,19 +299,17 @@ static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
         );
     }
     for i in 0..N_SLOTS {
-        for (k, axis) in ["x", "y", "z"].iter().enumerate() {
+        for (k, axis) in ["x_m", "y_m", "z_m"].iter().enumerate() {
             v.push(
-                Variable::float64(
-                    vr::POINT0 + 3 * i as u32 + k as u32,
-                    leak(format!("point[{i}].{axis}_m")),
-                )
-                .parameter()
-                .start_f64(d.points[i][k])
-                .range(-1e6, 1e6)
-                .unit("m")
-                .description(
-                    "Target point on the plane (world frame); the first n_points are used",
-                ),
+                Variable::float64(vr::POINT0 + 3 * i as u32 + k as u32, axis)
+                    .in_array("point", i)
+                    .parameter()
+                    .start_f64(d.points[i][k])
+                    .range(-1e6, 1e6)
+                    .unit("m")
+                    .description(
+                        "Target point on the plane (world frame); the first n_points are used",
+                    ),
             );
         }
     }
@@ -375,7 +370,8 @@ static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
         .enumerate()
         {
             v.push(
-                Variable::float64(r + k as u32, leak(format!("feature[{i}].{n}")))
+                Variable::float64(r + k as u32, n)
+                    .in_array("feature", i)
                     .output()
                     .unit(unit)
                     .description(desc)
@@ -383,25 +379,27 @@ static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
             );
         }
         v.push(
-            Variable::boolean(vr::IN_FRONT0 + i as u32, leak(format!("feature[{i}].in_front")))
+            Variable::boolean(vr::IN_FRONT0 + i as u32, "in_front")
+                .in_array("feature", i)
                 .output()
                 .description("The point is in front of the camera (depth > min_depth_m)"),
         );
         v.push(
-            Variable::boolean(vr::IN_IMAGE0 + i as u32, leak(format!("feature[{i}].in_image")))
+            Variable::boolean(vr::IN_IMAGE0 + i as u32, "in_image")
+                .in_array("feature", i)
                 .output()
                 .description("The pixel lies inside the image [0, width] x [0, height]"),
         );
         for (k, n) in ["u_px", "v_px"].iter().enumerate() {
             v.push(
-                Variable::float64(
-                    vr::REFERENCE0 + 2 * i as u32 + k as u32,
-                    leak(format!("reference[{i}].{n}")),
-                )
-                .output()
-                .unit("px")
-                .description("Reference pixels p* (teach: last taught frame; servo: seen from F*)")
-                .discrete(),
+                Variable::float64(vr::REFERENCE0 + 2 * i as u32 + k as u32, n)
+                    .in_array("reference", i)
+                    .output()
+                    .unit("px")
+                    .description(
+                        "Reference pixels p* (teach: last taught frame; servo: seen from F*)",
+                    )
+                    .discrete(),
             );
         }
     }
@@ -426,7 +424,7 @@ static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
         );
     }
     v
-});
+}
 
 /// The values the master reads.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -623,8 +621,8 @@ impl FmuModel for CameraFmu {
         log_categories: STANDARD_LOG_CATEGORIES,
     };
 
-    fn variables() -> &'static [Variable] {
-        &VARIABLES
+    fn variables() -> Cow<'static, [Variable]> {
+        Cow::Owned(table())
     }
 
     fn new(_ctx: &InstantiateContext) -> Result<Self, String> {

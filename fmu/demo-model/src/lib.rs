@@ -163,8 +163,8 @@ impl FmuModel for Demo {
         log_categories: STANDARD_LOG_CATEGORIES,
     };
 
-    fn variables() -> &'static [Variable] {
-        VARIABLES
+    fn variables() -> std::borrow::Cow<'static, [Variable]> {
+        std::borrow::Cow::Borrowed(VARIABLES)
     }
 
     fn new(_ctx: &InstantiateContext) -> Result<Self, String> {

@@ -34,10 +34,10 @@ fn bound(v: &Variable, x: f64) -> String {
     if v.ty == VarType::Int32 { format!("{}", x as i64) } else { num(x) }
 }
 
-fn units_used<M: FmuModel>() -> Vec<&'static UnitDef> {
+fn units_used(vars: &[Variable]) -> Vec<&'static UnitDef> {
     crate::table::KNOWN_UNITS
         .iter()
-        .filter(|u| M::variables().iter().any(|v| v.unit == Some(u.name)))
+        .filter(|u| vars.iter().any(|v| v.unit == Some(u.name)))
         .collect()
 }
 
@@ -106,7 +106,7 @@ fn initial_attr(v: &Variable) -> String {
 }
 
 fn common_attrs(v: &Variable) -> String {
-    let mut a = format!(" name=\"{}\" valueReference=\"{}\"", xml_escape(v.name), v.vr);
+    let mut a = format!(" name=\"{}\" valueReference=\"{}\"", xml_escape(&v.name), v.vr);
     if !v.description.is_empty() {
         let _ = write!(a, " description=\"{}\"", xml_escape(v.description));
     }
@@ -170,7 +170,8 @@ fn header(o: &mut String) {
 #[must_use]
 pub fn model_description_fmi3<M: FmuModel>() -> String {
     let info = M::INFO;
-    let vars = M::variables();
+    let table = M::variables();
+    let vars: &[Variable] = &table;
     let mut o = String::new();
     header(&mut o);
     let _ = writeln!(
@@ -193,7 +194,7 @@ pub fn model_description_fmi3<M: FmuModel>() -> String {
         "  <CoSimulation modelIdentifier=\"{id}\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" canHandleVariableCommunicationStepSize=\"{}\" hasEventMode=\"false\"/>",
         info.can_handle_variable_step
     );
-    write_units(&mut o, &units_used::<M>());
+    write_units(&mut o, &units_used(vars));
     write_log_categories::<M>(&mut o);
     write_default_experiment::<M>(&mut o);
     o.push_str("  <ModelVariables>\n");
@@ -235,7 +236,8 @@ pub fn model_description_fmi3<M: FmuModel>() -> String {
 #[must_use]
 pub fn model_description_fmi2<M: FmuModel>() -> String {
     let info = M::INFO;
-    let vars = M::variables();
+    let table = M::variables();
+    let vars: &[Variable] = &table;
     let index_of = |vr: u32| vars.iter().position(|v| v.vr == vr).map_or(0, |i| i + 1);
     let mut o = String::new();
     header(&mut o);
@@ -260,7 +262,7 @@ pub fn model_description_fmi2<M: FmuModel>() -> String {
         "  <CoSimulation modelIdentifier=\"{id}\" canHandleVariableCommunicationStepSize=\"{}\" canInterpolateInputs=\"false\" maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" {common}/>",
         info.can_handle_variable_step
     );
-    write_units(&mut o, &units_used::<M>());
+    write_units(&mut o, &units_used(vars));
     write_log_categories::<M>(&mut o);
     write_default_experiment::<M>(&mut o);
     o.push_str("  <ModelVariables>\n");

@@ -92,23 +92,6 @@ pub(crate) unsafe fn instance<'a, M: FmuModel>(p: *mut c_void) -> Option<&'a mut
     i.is_valid().then_some(i)
 }
 
-/// The snapshot behind an FMU state pointer.
-///
-/// # Safety
-/// A non-null aligned `p` must come from this crate's get/deserialize FMU state
-/// functions for the same `M` and not have been freed.
-pub(crate) unsafe fn snapshot<'a, M: FmuModel>(
-    p: *mut c_void,
-) -> Result<&'a mut Snapshot<M>, String> {
-    let p = p.cast::<Snapshot<M>>();
-    if p.is_null() || !p.is_aligned() {
-        return Err("FMU state pointer is null or misaligned".to_owned());
-    }
-    // SAFETY: per the caller.
-    let s = unsafe { &mut *p };
-    if s.is_valid() { Ok(s) } else { Err("FMU state pointer is not a live FMU state".to_owned()) }
-}
-
 /// Runs `f` on the instance behind `p` under `catch_unwind`: a returned `Err` or a
 /// caught panic is logged through the instance's callback, puts the instance into
 /// the Error state, and gives `Status::Error`. A null or invalid instance pointer
@@ -158,37 +141,37 @@ pub(crate) fn into_raw<M: FmuModel>(i: Instance<M>) -> *mut c_void {
     Box::into_raw(Box::new(i)).cast()
 }
 
-/// Stores a snapshot through an FMU state output pointer: reuses `*out` if it is a
-/// live snapshot, otherwise allocates.
+/// Stores a snapshot through an FMU state output pointer: in place of `*out` if it
+/// is not null (it must then be a live state of this instance), otherwise as a new
+/// state. The instance owns every state it hands out (see [`Instance::store_fmu_state`]).
 ///
 /// # Safety
-/// `out` must be null or point to a writable pointer that is null or a live snapshot.
+/// `out` must be null or point to a readable and writable pointer.
 pub(crate) unsafe fn store_snapshot<M: FmuModel>(
+    inst: &mut Instance<M>,
     out: *mut *mut c_void,
     s: Snapshot<M>,
 ) -> Result<(), String> {
     if out.is_null() || !out.is_aligned() {
         return Err("FMU state output pointer is null or misaligned".to_owned());
     }
-    // SAFETY: checked non-null and aligned.
+    // SAFETY: checked non-null and aligned; readable per the caller.
     let cur = unsafe { *out };
-    if !cur.is_null() {
-        // SAFETY: per the caller, a non-null *out is a live snapshot.
-        let existing = unsafe { snapshot::<M>(cur) }?;
-        *existing = s;
-        return Ok(());
-    }
-    let raw = Box::into_raw(Box::new(s)).cast::<c_void>();
-    // SAFETY: checked above.
-    unsafe { *out = raw };
+    let p = inst.store_fmu_state(cur, s)?;
+    // SAFETY: as above, writable per the caller.
+    unsafe { *out = p };
     Ok(())
 }
 
-/// Frees a snapshot through an FMU state pointer (null or `*p == null` is ignored).
+/// Frees the FMU state `*p` of this instance and sets `*p` to null (null `p` or
+/// `*p == null` is ignored).
 ///
 /// # Safety
-/// As [`store_snapshot`].
-pub(crate) unsafe fn free_snapshot<M: FmuModel>(p: *mut *mut c_void) -> Result<(), String> {
+/// `p` must be null or point to a readable and writable pointer.
+pub(crate) unsafe fn free_snapshot<M: FmuModel>(
+    inst: &mut Instance<M>,
+    p: *mut *mut c_void,
+) -> Result<(), String> {
     if p.is_null() {
         return Ok(());
     }
@@ -200,11 +183,7 @@ pub(crate) unsafe fn free_snapshot<M: FmuModel>(p: *mut *mut c_void) -> Result<(
     if cur.is_null() {
         return Ok(());
     }
-    // SAFETY: per the caller.
-    let s = unsafe { snapshot::<M>(cur) }?;
-    s.invalidate();
-    // SAFETY: created by Box::into_raw in store_snapshot.
-    drop(unsafe { Box::from_raw(std::ptr::from_mut(s)) });
+    inst.free_fmu_state(cur)?;
     // SAFETY: checked above.
     unsafe { *p = std::ptr::null_mut() };
     Ok(())

@@ -363,7 +363,7 @@ pub unsafe fn get_fmu_state<M: FmuModel>(i: Comp, out: *mut fmi2FMUstate) -> fmi
     status2(unsafe {
         run::<M>(i, f, |inst| {
             let s = inst.get_fmu_state(f)?;
-            ffi::store_snapshot(out, s)?;
+            ffi::store_snapshot(inst, out, s)?;
             Ok(inst.done())
         })
     })
@@ -371,13 +371,13 @@ pub unsafe fn get_fmu_state<M: FmuModel>(i: Comp, out: *mut fmi2FMUstate) -> fmi
 
 pub unsafe fn set_fmu_state<M: FmuModel>(i: Comp, state: fmi2FMUstate) -> fmi2Status {
     let f = "fmi2SetFMUstate";
-    status2(unsafe { run::<M>(i, f, |inst| inst.set_fmu_state(f, ffi::snapshot::<M>(state)?)) })
+    status2(unsafe { run::<M>(i, f, |inst| inst.set_fmu_state_at(f, state)) })
 }
 
 pub unsafe fn free_fmu_state<M: FmuModel>(i: Comp, state: *mut fmi2FMUstate) -> fmi2Status {
     status2(unsafe {
         run::<M>(i, "fmi2FreeFMUstate", |inst| {
-            ffi::free_snapshot::<M>(state)?;
+            ffi::free_snapshot(inst, state)?;
             Ok(inst.done())
         })
     })
@@ -390,7 +390,7 @@ pub unsafe fn serialized_fmu_state_size<M: FmuModel>(
 ) -> fmi2Status {
     status2(unsafe {
         run::<M>(i, "fmi2SerializedFMUstateSize", |inst| {
-            let s = ffi::snapshot::<M>(state)?;
+            let s = inst.fmu_state(state)?;
             write_out(size, Instance::<M>::serialize_snapshot(s).len(), "size")?;
             Ok(inst.done())
         })
@@ -405,7 +405,7 @@ pub unsafe fn serialize_fmu_state<M: FmuModel>(
 ) -> fmi2Status {
     status2(unsafe {
         run::<M>(i, "fmi2SerializeFMUstate", |inst| {
-            let s = ffi::snapshot::<M>(state)?;
+            let s = inst.fmu_state(state)?;
             let bytes = Instance::<M>::serialize_snapshot(s);
             if size < bytes.len() {
                 return Err(format!("buffer of {size} bytes too small for {} bytes", bytes.len()));
@@ -427,7 +427,7 @@ pub unsafe fn deserialize_fmu_state<M: FmuModel>(
         run::<M>(i, f, |inst| {
             let bytes = slice(buf.cast::<u8>(), size, "serializedState")?;
             let s = inst.deserialize_snapshot(f, bytes)?;
-            ffi::store_snapshot(out, s)?;
+            ffi::store_snapshot(inst, out, s)?;
             Ok(inst.done())
         })
     })

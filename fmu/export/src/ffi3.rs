@@ -400,7 +400,7 @@ pub unsafe fn get_fmu_state<M: FmuModel>(i: Inst, out: *mut fmi3FMUState) -> fmi
     status3(unsafe {
         run::<M>(i, f, |inst| {
             let s = inst.get_fmu_state(f)?;
-            ffi::store_snapshot(out, s)?;
+            ffi::store_snapshot(inst, out, s)?;
             Ok(inst.done())
         })
     })
@@ -408,19 +408,14 @@ pub unsafe fn get_fmu_state<M: FmuModel>(i: Inst, out: *mut fmi3FMUState) -> fmi
 
 pub unsafe fn set_fmu_state<M: FmuModel>(i: Inst, state: fmi3FMUState) -> fmi3Status {
     let f = "fmi3SetFMUState";
-    status3(unsafe {
-        run::<M>(i, f, |inst| {
-            let s = ffi::snapshot::<M>(state)?;
-            inst.set_fmu_state(f, s)
-        })
-    })
+    status3(unsafe { run::<M>(i, f, |inst| inst.set_fmu_state_at(f, state)) })
 }
 
 pub unsafe fn free_fmu_state<M: FmuModel>(i: Inst, state: *mut fmi3FMUState) -> fmi3Status {
     let f = "fmi3FreeFMUState";
     status3(unsafe {
         run::<M>(i, f, |inst| {
-            ffi::free_snapshot::<M>(state)?;
+            ffi::free_snapshot(inst, state)?;
             Ok(inst.done())
         })
     })
@@ -434,7 +429,7 @@ pub unsafe fn serialized_fmu_state_size<M: FmuModel>(
     let f = "fmi3SerializedFMUStateSize";
     status3(unsafe {
         run::<M>(i, f, |inst| {
-            let s = ffi::snapshot::<M>(state)?;
+            let s = inst.fmu_state(state)?;
             write_out(size, Instance::<M>::serialize_snapshot(s).len(), "size")?;
             Ok(inst.done())
         })
@@ -450,7 +445,7 @@ pub unsafe fn serialize_fmu_state<M: FmuModel>(
     let f = "fmi3SerializeFMUState";
     status3(unsafe {
         run::<M>(i, f, |inst| {
-            let s = ffi::snapshot::<M>(state)?;
+            let s = inst.fmu_state(state)?;
             let bytes = Instance::<M>::serialize_snapshot(s);
             if size < bytes.len() {
                 return Err(format!("buffer of {size} bytes too small for {} bytes", bytes.len()));
@@ -472,7 +467,7 @@ pub unsafe fn deserialize_fmu_state<M: FmuModel>(
         run::<M>(i, f, |inst| {
             let bytes = slice(buf, size, "serializedState")?;
             let s = inst.deserialize_snapshot(f, bytes)?;
-            ffi::store_snapshot(out, s)?;
+            ffi::store_snapshot(inst, out, s)?;
             Ok(inst.done())
         })
     })

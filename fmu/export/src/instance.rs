@@ -1,14 +1,15 @@
 //! The safe core of one FMU instance: state machine, checked getters and setters,
 //! time keeping, FMU state snapshots and their byte format. No C types, no `unsafe`.
 
-use std::ffi::{CString, c_char};
+use std::borrow::Cow;
+use std::ffi::{CString, c_char, c_void};
 
 use crate::log::{Logger, Status};
 use crate::model::{
     Causality, FmiVersion, FmuModel, Initial, InstantiateContext, InterfaceType, Start,
     StepOutcome, ValueRef, VarType, Variability, Variable,
 };
-use crate::table::validate_table;
+use crate::table::validate_variables;
 
 /// The states of an instance (FMI 3.0 names; FMI 2.0 maps onto the same set:
 /// stepComplete = StepMode).
@@ -129,45 +130,43 @@ impl LayerState {
 }
 
 const INSTANCE_MAGIC: u64 = 0x5541_5654_494e_5354; // "UAVTINST"
-const SNAPSHOT_MAGIC: u64 = 0x5541_5654_534e_4150; // "UAVTSNAP"
 const SERIAL_MAGIC: &[u8; 8] = b"UAVTFMUS";
 const SERIAL_VERSION: u16 = 1;
 
 /// A saved FMU state: a clone of the model and of the layer state.
 #[derive(Debug, Clone)]
 pub struct Snapshot<M> {
-    pub(crate) magic: u64,
     token: &'static str,
     model: M,
     layer: LayerState,
-}
-
-impl<M> Snapshot<M> {
-    pub(crate) fn is_valid(&self) -> bool {
-        self.magic == SNAPSHOT_MAGIC
-    }
-
-    pub(crate) fn invalidate(&mut self) {
-        self.magic = 0;
-    }
 }
 
 /// Relative tolerance of the communication point check in `do_step`.
 pub const TIME_TOLERANCE: f64 = 1e-9;
 
 /// One FMU instance: the model plus the layer's state machine, logger and caches.
+/// Everything the instance allocates is owned here and freed with it: the variable
+/// table, the strings and the FMU states handed to the master.
 pub struct Instance<M: FmuModel> {
     pub(crate) magic: u64,
     model: M,
     pub(crate) log: Logger,
     ctx: InstantiateContext,
     layer: LayerState,
+    /// The model's variable table (built by [`FmuModel::variables`] at instantiation).
+    vars: Cow<'static, [Variable]>,
     /// `(vr, index into the table)`, sorted by vr.
     index: Vec<(ValueRef, usize)>,
     states: Vec<ValueRef>,
     derivatives: Vec<ValueRef>,
     /// Strings handed out by the last string getter (valid until the next one).
     strings: Vec<CString>,
+    /// FMU states handed out by get / deserialize FMU state, until the master frees
+    /// them — or the instance is freed: FMI's freeInstance frees all memory the
+    /// instance allocated, and a state cannot be freed through a freed instance. The
+    /// master's FMU state pointer is the address of the boxed snapshot, only ever
+    /// compared, never dereferenced.
+    fmu_states: Vec<Box<Snapshot<M>>>,
 }
 
 impl<M: FmuModel> std::fmt::Debug for Instance<M> {
@@ -204,7 +203,8 @@ impl<M: FmuModel> Instance<M> {
             );
             return Err((log, msg));
         }
-        if let Err(e) = validate_table::<M>() {
+        let vars = M::variables();
+        if let Err(e) = validate_variables::<M>(&vars) {
             return Err((log, format!("invalid variable table: {e}")));
         }
         if ctx.interface == InterfaceType::ModelExchange && !M::INFO.supports_model_exchange {
@@ -220,7 +220,6 @@ impl<M: FmuModel> Instance<M> {
                 return Err((log, format!("panic in model creation: {}", panic_message(&*p))));
             }
         };
-        let vars = M::variables();
         let mut index: Vec<(ValueRef, usize)> =
             vars.iter().enumerate().map(|(i, v)| (v.vr, i)).collect();
         index.sort_unstable();
@@ -234,10 +233,12 @@ impl<M: FmuModel> Instance<M> {
             log,
             ctx,
             layer: LayerState::fresh(),
+            vars,
             index,
             states,
             derivatives,
             strings: Vec::new(),
+            fmu_states: Vec::new(),
         };
         if let Err(e) = inst.apply_start_values() {
             return Err((inst.log, e));
@@ -329,15 +330,20 @@ impl<M: FmuModel> Instance<M> {
         self.log.take_worst()
     }
 
-    fn var(&self, vr: ValueRef) -> Result<&'static Variable, String> {
-        let vars = M::variables();
+    fn var(&self, vr: ValueRef) -> Result<&Variable, String> {
         self.index
             .binary_search_by_key(&vr, |&(v, _)| v)
-            .map(|i| &vars[self.index[i].1])
+            .map(|i| &self.vars[self.index[i].1])
             .map_err(|_| format!("unknown value reference {vr}"))
     }
 
-    fn typed_var(&self, vr: ValueRef, ty: VarType) -> Result<&'static Variable, String> {
+    /// The message of a value the model refused (`what` names the kind of value).
+    fn refused(&self, what: &str, vr: ValueRef, e: &str) -> String {
+        let name = self.var(vr).map_or("?", |v| &v.name);
+        format!("{what} \"{name}\": {e}")
+    }
+
+    fn typed_var(&self, vr: ValueRef, ty: VarType) -> Result<&Variable, String> {
         let v = self.var(vr)?;
         if v.ty == ty {
             Ok(v)
@@ -418,7 +424,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     fn apply_start_values(&mut self) -> Result<(), String> {
-        for v in M::variables() {
+        for v in self.vars.iter() {
             if v.effective_initial() == Some(Initial::Calculated) {
                 continue;
             }
@@ -567,8 +573,7 @@ impl<M: FmuModel> Instance<M> {
             Self::check_range(v, *x)?;
         }
         for (vr, x) in vrs.iter().zip(vals) {
-            let v = self.var(*vr)?;
-            self.model.set_f64(*vr, *x).map_err(|e| format!("variable \"{}\": {e}", v.name))?;
+            self.model.set_f64(*vr, *x).map_err(|e| self.refused("variable", *vr, &e))?;
         }
         Ok(self.done())
     }
@@ -591,8 +596,7 @@ impl<M: FmuModel> Instance<M> {
             Self::check_range(v, f64::from(*x))?;
         }
         for (vr, x) in vrs.iter().zip(vals) {
-            let v = self.var(*vr)?;
-            self.model.set_i32(*vr, *x).map_err(|e| format!("variable \"{}\": {e}", v.name))?;
+            self.model.set_i32(*vr, *x).map_err(|e| self.refused("variable", *vr, &e))?;
         }
         Ok(self.done())
     }
@@ -614,8 +618,7 @@ impl<M: FmuModel> Instance<M> {
             self.check_settable(v)?;
         }
         for (vr, x) in vrs.iter().zip(vals) {
-            let v = self.var(*vr)?;
-            self.model.set_bool(*vr, *x).map_err(|e| format!("variable \"{}\": {e}", v.name))?;
+            self.model.set_bool(*vr, *x).map_err(|e| self.refused("variable", *vr, &e))?;
         }
         Ok(self.done())
     }
@@ -637,8 +640,7 @@ impl<M: FmuModel> Instance<M> {
             self.check_settable(v)?;
         }
         for (vr, x) in vrs.iter().zip(vals) {
-            let v = self.var(*vr)?;
-            self.model.set_str(*vr, x).map_err(|e| format!("variable \"{}\": {e}", v.name))?;
+            self.model.set_str(*vr, x).map_err(|e| self.refused("variable", *vr, &e))?;
         }
         Ok(self.done())
     }
@@ -771,7 +773,8 @@ impl<M: FmuModel> Instance<M> {
         Ok(self.done())
     }
 
-    /// Back to the freshly instantiated state with start values (logging settings kept).
+    /// Back to the freshly instantiated state with start values (logging settings
+    /// kept, and the FMU states handed out: they are the master's until it frees them).
     ///
     /// # Errors
     /// Model creation failure.
@@ -808,7 +811,6 @@ impl<M: FmuModel> Instance<M> {
     pub fn get_fmu_state(&mut self, fname: &str) -> Result<Snapshot<M>, String> {
         self.require(fname, StateSet::NOT_ERROR)?;
         Ok(Snapshot {
-            magic: SNAPSHOT_MAGIC,
             token: M::INFO.instantiation_token,
             model: self.model.clone(),
             layer: self.layer,
@@ -821,12 +823,89 @@ impl<M: FmuModel> Instance<M> {
     /// A snapshot of another model.
     pub fn set_fmu_state(&mut self, fname: &str, s: &Snapshot<M>) -> Result<Status, String> {
         self.require(fname, StateSet::ANY)?;
-        if !s.is_valid() || s.token != M::INFO.instantiation_token {
-            return Err("FMU state is invalid or belongs to another model".to_owned());
+        if s.token != M::INFO.instantiation_token {
+            return Err("FMU state belongs to another model".to_owned());
         }
         self.model = s.model.clone();
         self.layer = s.layer;
         Ok(self.done())
+    }
+
+    // ------------------------------------------------- FMU states held for the master
+
+    fn fmu_state_index(&self, p: *mut c_void) -> Result<usize, String> {
+        self.fmu_states
+            .iter()
+            .position(|b| std::ptr::eq(&raw const **b, p.cast::<Snapshot<M>>()))
+            .ok_or_else(|| {
+                "FMU state pointer is not a live FMU state of this instance (freed, or \
+                 from another instance)"
+                    .to_owned()
+            })
+    }
+
+    /// Keeps `s` as an FMU state handed to the master and returns its pointer: in
+    /// place of the live state `cur` when it is not null (FMI 3.0 §2.2.6.4: a
+    /// non-null `*FMUState` is reused), a new one otherwise.
+    ///
+    /// # Errors
+    /// A non-null `cur` that is not a live state of this instance.
+    pub(crate) fn store_fmu_state(
+        &mut self,
+        cur: *mut c_void,
+        s: Snapshot<M>,
+    ) -> Result<*mut c_void, String> {
+        if cur.is_null() {
+            let b = Box::new(s);
+            let p = std::ptr::from_ref::<Snapshot<M>>(&*b).cast_mut().cast::<c_void>();
+            self.fmu_states.push(b);
+            Ok(p)
+        } else {
+            let i = self.fmu_state_index(cur)?;
+            *self.fmu_states[i] = s;
+            Ok(cur)
+        }
+    }
+
+    /// The live FMU state behind the master's pointer `p`.
+    ///
+    /// # Errors
+    /// `p` is not a live state of this instance.
+    pub(crate) fn fmu_state(&self, p: *mut c_void) -> Result<&Snapshot<M>, String> {
+        Ok(&self.fmu_states[self.fmu_state_index(p)?])
+    }
+
+    /// [`Self::set_fmu_state`] from the master's pointer `p`.
+    ///
+    /// # Errors
+    /// `p` is not a live state of this instance.
+    pub(crate) fn set_fmu_state_at(
+        &mut self,
+        fname: &str,
+        p: *mut c_void,
+    ) -> Result<Status, String> {
+        self.require(fname, StateSet::ANY)?;
+        let i = self.fmu_state_index(p)?;
+        let (model, layer) = (self.fmu_states[i].model.clone(), self.fmu_states[i].layer);
+        self.model = model;
+        self.layer = layer;
+        Ok(self.done())
+    }
+
+    /// Frees the FMU state behind the master's pointer `p`.
+    ///
+    /// # Errors
+    /// `p` is not a live state of this instance.
+    pub(crate) fn free_fmu_state(&mut self, p: *mut c_void) -> Result<(), String> {
+        let i = self.fmu_state_index(p)?;
+        drop(self.fmu_states.swap_remove(i));
+        Ok(())
+    }
+
+    /// The number of FMU states handed out and not freed yet.
+    #[must_use]
+    pub fn live_fmu_states(&self) -> usize {
+        self.fmu_states.len()
     }
 
     /// The versioned byte format of a snapshot: magic `UAVTFMUS`, format version
@@ -900,7 +979,6 @@ impl<M: FmuModel> Instance<M> {
         let mut model = self.model.clone();
         model.deserialize(mbytes).map_err(|e| format!("serialized FMU state: model: {e}"))?;
         Ok(Snapshot {
-            magic: SNAPSHOT_MAGIC,
             token: M::INFO.instantiation_token,
             model,
             layer: LayerState {
@@ -955,9 +1033,8 @@ impl<M: FmuModel> Instance<M> {
                 return Err(format!("state \"{}\": value {} is not finite", v.name, fmt_f64(*xi)));
             }
         }
-        for (vr, xi) in self.states.clone().iter().zip(x) {
-            let v = self.var(*vr)?;
-            self.model.set_f64(*vr, *xi).map_err(|e| format!("state \"{}\": {e}", v.name))?;
+        for (&vr, xi) in self.states.iter().zip(x) {
+            self.model.set_f64(vr, *xi).map_err(|e| self.refused("state", vr, &e))?;
         }
         Ok(self.done())
     }

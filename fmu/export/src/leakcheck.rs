@@ -713,7 +713,8 @@ impl Path {
     }
 }
 
-fn run_path<M: FmuModel>(v: Version, path: Path, plan: &Plan, n: &Names) {
+/// Runs one cycle of `path`; false when the path does not apply to the model.
+fn run_path<M: FmuModel>(v: Version, path: Path, plan: &Plan, n: &Names) -> bool {
     let name = path.name();
     let new = |me| Fmu::<M>::new(v, n, me, name);
     match path {
@@ -782,7 +783,7 @@ fn run_path<M: FmuModel>(v: Version, path: Path, plan: &Plan, n: &Names) {
             f.free();
         }
         Path::Panic => {
-            let Some(vr) = plan.panic_vr else { return };
+            let Some(vr) = plan.panic_vr else { return false };
             let mut f = new(false);
             let s = f.set_bool(vr, true);
             f.check(s, Status::Ok, "set test_panic_in_do_step");
@@ -900,7 +901,7 @@ fn run_path<M: FmuModel>(v: Version, path: Path, plan: &Plan, n: &Names) {
         }
         Path::ModelExchange => {
             if !M::INFO.supports_model_exchange {
-                return;
+                return false;
             }
             let mut f = new(true);
             f.init();
@@ -909,22 +910,36 @@ fn run_path<M: FmuModel>(v: Version, path: Path, plan: &Plan, n: &Names) {
             f.free();
         }
     }
+    true
 }
 
-/// Leaks found by [`check`]: `(path, FMI version, cycle 1 or 2, what stayed live)`.
+/// One measured cycle: a path, through one FMI version, the first or second time.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Cycle {
+    /// What the cycle does.
+    pub path: &'static str,
+    /// `"fmi3"` or `"fmi2"`.
+    pub version: &'static str,
+    /// 1 or 2: a leak only in 1 is memory kept once per process (or per library load).
+    pub repetition: usize,
+    /// Heap still allocated after `freeInstance`; `None`: the path does not apply.
+    pub left: Option<Live>,
+}
+
+/// What [`check`] measured.
 #[derive(Debug, Default)]
 pub struct Report {
     /// The model name.
     pub model: &'static str,
-    /// Every cycle's net allocation after `freeInstance`, zeros included.
-    pub cycles: Vec<(&'static str, &'static str, usize, Live)>,
+    /// Every cycle, in the order run.
+    pub cycles: Vec<Cycle>,
 }
 
 impl Report {
     /// The cycles that left memory behind.
     #[must_use]
-    pub fn leaks(&self) -> Vec<&(&'static str, &'static str, usize, Live)> {
-        self.cycles.iter().filter(|c| c.3 != Live::default()).collect()
+    pub fn leaks(&self) -> Vec<&Cycle> {
+        self.cycles.iter().filter(|c| c.left.is_some_and(|l| l != Live::default())).collect()
     }
 }
 
@@ -932,22 +947,34 @@ impl std::fmt::Display for Report {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         writeln!(
             f,
-            "{}: heap still allocated after freeInstance, per cycle (bytes / blocks)",
+            "{}: heap still allocated after freeInstance, bytes / blocks (-: does not apply)",
             self.model
         )?;
-        writeln!(f, "  {:<48} {:>8} {:>16} {:>16}", "path", "version", "cycle 1", "cycle 2")?;
-        let mut i = 0;
-        while i < self.cycles.len() {
-            let (path, v, _, a) = self.cycles[i];
-            let b = self.cycles.get(i + 1).filter(|c| c.0 == path && c.1 == v && c.2 == 2);
-            let cell = |l: Live| format!("{} / {}", l.bytes, l.blocks);
-            let mut line = format!("  {path:<48} {v:>8} {:>16}", cell(a));
-            if let Some(b) = b {
-                let _ = write!(line, " {:>16}", cell(b.3));
-                i += 1;
+        let cols = [("fmi3", 1), ("fmi3", 2), ("fmi2", 1), ("fmi2", 2)];
+        let mut head = format!("  {:<48}", "path");
+        for (v, r) in cols {
+            let _ = write!(head, " {:>14}", format!("{v} #{r}"));
+        }
+        writeln!(f, "{head}")?;
+        let mut paths: Vec<&str> = Vec::new();
+        for c in &self.cycles {
+            if !paths.contains(&c.path) {
+                paths.push(c.path);
             }
-            writeln!(f, "{line}")?;
-            i += 1;
+        }
+        for p in paths {
+            let mut line = format!("  {p:<48}");
+            for (v, r) in cols {
+                let cell = self
+                    .cycles
+                    .iter()
+                    .find(|c| c.path == p && c.version == v && c.repetition == r)
+                    .map_or(String::new(), |c| {
+                        c.left.map_or("-".to_owned(), |l| format!("{} / {}", l.bytes, l.blocks))
+                    });
+                let _ = write!(line, " {cell:>14}");
+            }
+            writeln!(f, "{}", line.trim_end())?;
         }
         Ok(())
     }
@@ -972,7 +999,8 @@ pub fn check<M: FmuModel>() -> Report {
     // that grows): a silent hook for the duration of the check.
     let hook = std::panic::take_hook();
     std::panic::set_hook(Box::new(|_| {}));
-    let mut report = Report { model: M::INFO.model_name, cycles: Vec::with_capacity(160) };
+    let mut report =
+        Report { model: M::INFO.model_name, cycles: Vec::with_capacity(4 * PATHS.len() + 1) };
 
     // First cycle: nothing of the model has run yet (no table read by the driver).
     let base = live();
@@ -984,7 +1012,12 @@ pub fn check<M: FmuModel>() -> Report {
         f.free();
     }
     let first = live() - base;
-    report.cycles.push(("first cycle of the process (FMI 3.0, 20 steps)", "fmi3", 1, first));
+    report.cycles.push(Cycle {
+        path: "first cycle of the process (20 steps)",
+        version: "fmi3",
+        repetition: 1,
+        left: Some(first),
+    });
 
     let plan = Plan::new::<M>();
     for v in [Version::Fmi3, Version::Fmi2] {
@@ -993,11 +1026,16 @@ pub fn check<M: FmuModel>() -> Report {
             Version::Fmi2 => "fmi2",
         };
         for path in PATHS {
-            for cycle in 1..=2 {
+            for repetition in 1..=2 {
                 let base = live();
-                run_path::<M>(v, path, &plan, &names);
+                let ran = run_path::<M>(v, path, &plan, &names);
                 let left = live() - base;
-                report.cycles.push((path.name(), vname, cycle, left));
+                report.cycles.push(Cycle {
+                    path: path.name(),
+                    version: vname,
+                    repetition,
+                    left: ran.then_some(left),
+                });
             }
         }
     }

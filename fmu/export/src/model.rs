@@ -1,6 +1,7 @@
 //! What a model author writes: the variable table, the model information and the
 //! [`FmuModel`] trait. Everything here is safe Rust and knows nothing about C.
 
+use std::borrow::Cow;
 use std::path::PathBuf;
 
 use crate::log::Logger;
@@ -144,11 +145,12 @@ pub enum Start {
 
 /// One row of the variable table. Build it with the `const` constructors and
 /// builder methods, e.g.
-/// `Variable::float64(1, "k").parameter().fixed().start_f64(1.0).range(0.0, 10.0).unit("1/s")`.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// `Variable::float64(1, "k").parameter().fixed().start_f64(1.0).range(0.0, 10.0).unit("1/s")`;
+/// generated names of array elements with [`Variable::in_array`].
+#[derive(Debug, Clone, PartialEq)]
 pub struct Variable {
-    /// Structured name, e.g. `target[3].x`.
-    pub name: &'static str,
+    /// Structured name, e.g. `target[3].x`: a literal, or owned when generated.
+    pub name: Cow<'static, str>,
     /// Value reference, unique across all variables of the model.
     pub vr: ValueRef,
     /// The type.
@@ -176,7 +178,7 @@ pub struct Variable {
 impl Variable {
     const fn new(vr: ValueRef, name: &'static str, ty: VarType, variability: Variability) -> Self {
         Self {
-            name,
+            name: Cow::Borrowed(name),
             vr,
             ty,
             causality: Causality::Local,
@@ -363,6 +365,16 @@ impl Variable {
         self
     }
 
+    /// Makes the name an element of a structured array: `"x_m"` becomes
+    /// `"{array}[{index}].x_m"` (e.g. `Variable::float64(vr, "x_m").in_array("target", 3)`
+    /// is `target[3].x_m`). The name is then owned by the table, which the instance
+    /// that built it frees (see [`FmuModel::variables`]).
+    #[must_use]
+    pub fn in_array(mut self, array: &str, index: usize) -> Self {
+        self.name = Cow::Owned(format!("{array}[{index}].{}", self.name));
+        self
+    }
+
     /// Marks this Float64 variable as the derivative of the state with value reference `state`.
     #[must_use]
     pub const fn derivative_of(mut self, state: ValueRef) -> Self {
@@ -498,8 +510,18 @@ pub trait FmuModel: Clone + Send + 'static {
     /// The model information.
     const INFO: ModelInfo;
 
-    /// The variable table.
-    fn variables() -> &'static [Variable];
+    /// The variable table. Each instance calls this once, at instantiation, and
+    /// keeps the table until it is freed; the modelDescription generator calls it
+    /// too. Return `Cow::Borrowed` of a `static` table written with the `const`
+    /// builders, or `Cow::Owned` of a table built in this call (e.g. slots named
+    /// with [`Variable::in_array`]).
+    ///
+    /// Never build the table once into a static (`LazyLock`, `OnceLock`,
+    /// `Box::leak`ed names): statics are never freed, and a master may unload the
+    /// library after every `freeInstance` and load it again (fmpy does), which then
+    /// loses the whole table at every instance (issue 19). The `leak-check` feature's
+    /// test requires every byte to be freed by `freeInstance`, from the first on.
+    fn variables() -> Cow<'static, [Variable]>;
 
     /// A fresh model (start values are applied by the layer afterwards).
     ///

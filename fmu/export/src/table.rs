@@ -1,6 +1,6 @@
 //! Checks of a variable table and the unit table used by the modelDescription.
 
-use crate::model::{Causality, FmuModel, Initial, Start, VarType, Variability};
+use crate::model::{Causality, FmuModel, Initial, Start, VarType, Variability, Variable};
 
 /// A unit as SI base-unit exponents (FMI `BaseUnit`), with a factor to SI.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -89,7 +89,11 @@ fn legal(c: Causality, v: Variability, i: Option<Initial>) -> bool {
 /// # Errors
 /// The first problem found, naming the variable.
 pub fn validate_table<M: FmuModel>() -> Result<(), String> {
-    let vars = M::variables();
+    validate_variables::<M>(&M::variables())
+}
+
+/// [`validate_table`] of an already built table of `M`.
+pub(crate) fn validate_variables<M: FmuModel>(vars: &[Variable]) -> Result<(), String> {
     let info = M::INFO;
     if !is_c_identifier(info.model_identifier) {
         return Err(format!(
@@ -97,7 +101,7 @@ pub fn validate_table<M: FmuModel>() -> Result<(), String> {
             info.model_identifier
         ));
     }
-    let mut names: Vec<&str> = vars.iter().map(|v| v.name).collect();
+    let mut names: Vec<&str> = vars.iter().map(|v| &*v.name).collect();
     names.sort_unstable();
     if let Some(w) = names.windows(2).find(|w| w[0] == w[1]) {
         return Err(format!("variable name \"{}\" is not unique", w[0]));
@@ -113,7 +117,7 @@ pub fn validate_table<M: FmuModel>() -> Result<(), String> {
         return Err("exactly one independent Float64 variable (time) is required".to_owned());
     }
     for v in vars {
-        let n = v.name;
+        let n = &v.name;
         if n.is_empty() {
             return Err(format!("variable with value reference {} has an empty name", v.vr));
         }

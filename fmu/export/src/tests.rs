@@ -51,8 +51,8 @@ impl FmuModel for T {
         supports_model_exchange: true,
         log_categories: STANDARD_LOG_CATEGORIES,
     };
-    fn variables() -> &'static [Variable] {
-        VARS
+    fn variables() -> std::borrow::Cow<'static, [Variable]> {
+        VARS.into()
     }
     fn new(_: &InstantiateContext) -> Result<Self, String> {
         Ok(Self {
@@ -368,8 +368,8 @@ fn invalid_tables_are_refused() {
         &[Variable::time(0), Variable::float64(1, "p").parameter(), Variable::float64(1, "q")];
     impl FmuModel for Bad {
         const INFO: ModelInfo = T::INFO;
-        fn variables() -> &'static [Variable] {
-            BAD
+        fn variables() -> std::borrow::Cow<'static, [Variable]> {
+            BAD.into()
         }
         fn new(_: &InstantiateContext) -> Result<Self, String> {
             Ok(Self)
@@ -482,5 +482,58 @@ fn entry_points_catch_panics_and_null_pointers() {
         );
         assert!(j.is_null());
         assert!(log.last().unwrap().contains("does not match"));
+    }
+}
+
+#[test]
+fn fmu_states_belong_to_their_instance() {
+    let mut log: Vec<String> = Vec::new();
+    let env = std::ptr::from_mut(&mut log).cast::<c_void>();
+    let null = std::ptr::null_mut::<c_void>();
+    unsafe {
+        let new = || {
+            ffi3::instantiate_cs::<T>(
+                c"i".as_ptr(),
+                c"{t}".as_ptr(),
+                std::ptr::null(),
+                false,
+                false,
+                false,
+                false,
+                std::ptr::null(),
+                0,
+                env,
+                Some(collect),
+                None,
+            )
+        };
+        let (a, b) = (new(), new());
+        let ok = ffi3::status3(Status::Ok);
+        let err = ffi3::status3(Status::Error);
+        let mut s = null;
+        assert_eq!(ffi3::get_fmu_state::<T>(a, &mut s), ok);
+        let first = s;
+        // A non-null *state is reused: same pointer, still one live state.
+        assert_eq!(ffi3::get_fmu_state::<T>(a, &mut s), ok);
+        assert_eq!(s, first);
+        let mut s2 = null;
+        assert_eq!(ffi3::get_fmu_state::<T>(a, &mut s2), ok);
+        assert_ne!(s2, s);
+        // A state of another instance, or a freed one, is refused, never dereferenced.
+        assert_eq!(ffi3::set_fmu_state::<T>(b, s), err);
+        assert!(log.last().unwrap().contains("not a live FMU state of this instance"), "{log:?}");
+        assert_eq!(ffi3::reset::<T>(b), ok);
+        let mut stale = s;
+        assert_eq!(ffi3::free_fmu_state::<T>(a, &mut s), ok);
+        assert!(s.is_null());
+        assert_eq!(ffi3::set_fmu_state::<T>(a, stale), err);
+        assert_eq!(ffi3::free_fmu_state::<T>(a, &mut stale), err);
+        // Garbage into a reused output pointer is refused too.
+        assert_eq!(ffi3::reset::<T>(a), ok);
+        let mut garbage = std::ptr::from_mut(&mut log).cast::<c_void>();
+        assert_eq!(ffi3::get_fmu_state::<T>(a, &mut garbage), err);
+        // s2 is left to freeInstance, which frees it (the leak check counts it).
+        ffi3::free_instance::<T>(a);
+        ffi3::free_instance::<T>(b);
     }
 }

@@ -335,8 +335,8 @@ impl FmuModel for Multirotor {
         log_categories: STANDARD_LOG_CATEGORIES,
     };
 
-    fn variables() -> &'static [Variable] {
-        VARIABLES
+    fn variables() -> std::borrow::Cow<'static, [Variable]> {
+        std::borrow::Cow::Borrowed(VARIABLES)
     }
 
     fn new(_ctx: &InstantiateContext) -> Result<Self, String> {

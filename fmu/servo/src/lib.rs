@@ -45,7 +45,7 @@
 //! and the inputs of every controller run; deserializing replays them, which by
 //! determinism restores the selection continuity bit for bit.
 
-use std::sync::LazyLock;
+use std::borrow::Cow;
 
 use nalgebra::{SVD, Vector3};
 use uavtrack_fmu_export::{
@@ -149,10 +149,6 @@ const I32_OUT: &[(&str, &str)] = &[
     ("desired_valid_solutions", "Desired decompositions passing the positive-depth test"),
 ];
 
-fn leak(s: String) -> &'static str {
-    Box::leak(s.into_boxed_str())
-}
-
 fn default_params() -> Vec<f64> {
     let s = ServoSettings::default();
     let k = |a: Intrinsics| [a.fx_px, a.fy_px, a.skew_px, a.cx_px, a.cy_px];
@@ -165,7 +161,8 @@ fn default_params() -> Vec<f64> {
     f
 }
 
-static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
+/// The variable table, built for each instance (see `FmuModel::variables`).
+fn table() -> Vec<Variable> {
     let d = default_params();
     let mut v = vec![Variable::time(0)];
     for (i, (name, unit, lo, hi, desc)) in F64_PARAMS.iter().enumerate() {
@@ -195,7 +192,8 @@ static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
         let r = vr::FEATURE0 + 4 * i as u32;
         for (k, n) in ["u_px", "v_px"].iter().enumerate() {
             v.push(
-                Variable::float64(r + k as u32, leak(format!("feature[{i}].{n}")))
+                Variable::float64(r + k as u32, n)
+                    .in_array("feature", i)
                     .input()
                     .start_f64(0.0)
                     .range(-1e7, 1e7)
@@ -204,13 +202,15 @@ static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
             );
         }
         v.push(
-            Variable::boolean(r + 2, leak(format!("feature[{i}].in_front")))
+            Variable::boolean(r + 2, "in_front")
+                .in_array("feature", i)
                 .input()
                 .start_bool(true)
                 .description("The live point is in front of the camera"),
         );
         v.push(
-            Variable::boolean(r + 3, leak(format!("feature[{i}].in_image")))
+            Variable::boolean(r + 3, "in_image")
+                .in_array("feature", i)
                 .input()
                 .start_bool(true)
                 .description("The live point is inside the image"),
@@ -226,7 +226,8 @@ static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
         .enumerate()
         {
             v.push(
-                Variable::float64(r + k as u32, leak(format!("desired[{i}].{n}")))
+                Variable::float64(r + k as u32, n)
+                    .in_array("desired", i)
                     .input()
                     .start_f64(0.0)
                     .range(-1e7, 1e7)
@@ -236,15 +237,13 @@ static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
         }
         for (k, n) in ["u_px", "v_px"].iter().enumerate() {
             v.push(
-                Variable::float64(
-                    vr::REFERENCE0 + 2 * i as u32 + k as u32,
-                    leak(format!("reference[{i}].{n}")),
-                )
-                .input()
-                .start_f64(0.0)
-                .range(-1e7, 1e7)
-                .unit("px")
-                .description("Reference image p* (last taught frame)"),
+                Variable::float64(vr::REFERENCE0 + 2 * i as u32 + k as u32, n)
+                    .in_array("reference", i)
+                    .input()
+                    .start_f64(0.0)
+                    .range(-1e7, 1e7)
+                    .unit("px")
+                    .description("Reference image p* (last taught frame)"),
             );
         }
     }
@@ -266,7 +265,7 @@ static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
             .description("The live decomposition was treated as a pure rotation"),
     );
     v
-});
+}
 
 /// The inputs at one controller run.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -594,8 +593,8 @@ impl FmuModel for ServoFmu {
         log_categories: STANDARD_LOG_CATEGORIES,
     };
 
-    fn variables() -> &'static [Variable] {
-        &VARIABLES
+    fn variables() -> Cow<'static, [Variable]> {
+        Cow::Owned(table())
     }
 
     fn new(_ctx: &InstantiateContext) -> Result<Self, String> {

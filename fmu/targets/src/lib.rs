@@ -17,8 +17,8 @@
 //! times; deserializing rebuilds the source and replays the journal, which by
 //! determinism restores the state bit for bit.
 
+use std::borrow::Cow;
 use std::path::{Path, PathBuf};
-use std::sync::LazyLock;
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -102,11 +102,8 @@ const VR_SLOT0: ValueRef = 100;
 const SLOT: u32 = 11;
 const VR_VALID_COUNT: ValueRef = 90;
 
-fn leak(s: String) -> &'static str {
-    Box::leak(s.into_boxed_str())
-}
-
-static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
+/// The variable table, built for each instance (see `FmuModel::variables`).
+fn table() -> Vec<Variable> {
     let mut v = vec![Variable::time(0)];
     for (i, (name, unit, lo, hi, start, desc)) in F64_PARAMS.iter().enumerate() {
         v.push(
@@ -139,13 +136,17 @@ static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
     );
     for s in 0..N_SLOTS as u32 {
         let r = VR_SLOT0 + s * SLOT;
-        let n = |x: &str| leak(format!("target[{s}].{x}"));
+        let slot = |x: Variable| x.in_array("target", s as usize);
         v.push(
-            Variable::int32(r, n("id")).output().description("Target id in this slot (-1: empty)"),
+            slot(Variable::int32(r, "id"))
+                .output()
+                .description("Target id in this slot (-1: empty)"),
         );
-        v.push(Variable::boolean(r + 1, n("valid")).output().description("The target exists now"));
         v.push(
-            Variable::int32(r + 2, n("kind"))
+            slot(Variable::boolean(r + 1, "valid")).output().description("The target exists now"),
+        );
+        v.push(
+            slot(Variable::int32(r + 2, "kind"))
                 .output()
                 .description("0 walk, 1 bike, 2 car, 3 other"),
         );
@@ -159,11 +160,14 @@ static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
         .enumerate()
         {
             v.push(
-                Variable::float64(r + 3 + k as u32, n(name)).output().unit(unit).description(desc),
+                slot(Variable::float64(r + 3 + k as u32, name))
+                    .output()
+                    .unit(unit)
+                    .description(desc),
             );
         }
         v.push(
-            Variable::boolean(r + 7, n("measured"))
+            slot(Variable::boolean(r + 7, "measured"))
                 .output()
                 .description("A measurement of this target is available"),
         );
@@ -176,7 +180,7 @@ static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
         .enumerate()
         {
             v.push(
-                Variable::float64(r + 8 + k as u32, n(name))
+                slot(Variable::float64(r + 8 + k as u32, name))
                     .output()
                     .discrete()
                     .unit(unit)
@@ -185,7 +189,7 @@ static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
         }
     }
     v
-});
+}
 
 #[derive(Debug, Clone)]
 enum Source {
@@ -416,8 +420,8 @@ impl FmuModel for TargetsFmu {
         log_categories: STANDARD_LOG_CATEGORIES,
     };
 
-    fn variables() -> &'static [Variable] {
-        &VARIABLES
+    fn variables() -> Cow<'static, [Variable]> {
+        Cow::Owned(table())
     }
 
     fn new(ctx: &InstantiateContext) -> Result<Self, String> {

@@ -19,7 +19,7 @@
 //! rebuilds the controller and replays the journal, which by determinism restores the
 //! state bit for bit.
 
-use std::sync::LazyLock;
+use std::borrow::Cow;
 
 use uavtrack_fmu_export::{
     ByteReader, DefaultExperiment, FmuModel, InstantiateContext, Logger, ModelInfo,
@@ -139,11 +139,8 @@ const I32_OUT: [(&str, &str); 6] = [
     ("rejection_events", "Rejections and re-admissions so far"),
 ];
 
-fn leak(s: String) -> &'static str {
-    Box::leak(s.into_boxed_str())
-}
-
-static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
+/// The variable table, built for each instance (see `FmuModel::variables`).
+fn table() -> Vec<Variable> {
     let d = Defaults::new();
     let mut v = vec![Variable::time(0)];
     for (i, (name, unit, lo, hi, desc)) in F64_PARAMS.iter().enumerate() {
@@ -192,14 +189,16 @@ static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
     for s in 0..N_SLOTS as u32 {
         let r = VR_SLOT0 + s * SLOT_IN;
         v.push(
-            Variable::int32(r, leak(format!("target[{s}].id")))
+            Variable::int32(r, "id")
+                .in_array("target", s as usize)
                 .input()
                 .start_i32(-1)
                 .range(-1.0, f64::from(i32::MAX))
                 .description("Id of the target in this slot (-1: empty)"),
         );
         v.push(
-            Variable::boolean(r + 1, leak(format!("target[{s}].measured")))
+            Variable::boolean(r + 1, "measured")
+                .in_array("target", s as usize)
                 .input()
                 .start_bool(false)
                 .description("A measurement of this slot's target is available"),
@@ -213,7 +212,8 @@ static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
         .enumerate()
         {
             v.push(
-                Variable::float64(r + 2 + k as u32, leak(format!("target[{s}].{n}")))
+                Variable::float64(r + 2 + k as u32, n)
+                    .in_array("target", s as usize)
                     .input()
                     .start_f64(0.0)
                     .range(if *u == "s" { -1e9 } else { -1e7 }, if *u == "s" { 1e9 } else { 1e7 })
@@ -245,14 +245,15 @@ static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
         .enumerate()
         {
             v.push(
-                Variable::boolean(r + k as u32, leak(format!("target[{s}].{n}")))
+                Variable::boolean(r + k as u32, n)
+                    .in_array("target", s as usize)
                     .output()
                     .description(desc),
             );
         }
     }
     v
-});
+}
 
 /// The parameter values, in the order of the parameter tables.
 #[derive(Debug, Clone, PartialEq)]
@@ -531,8 +532,8 @@ impl FmuModel for TrackerFmu {
         log_categories: STANDARD_LOG_CATEGORIES,
     };
 
-    fn variables() -> &'static [Variable] {
-        &VARIABLES
+    fn variables() -> Cow<'static, [Variable]> {
+        Cow::Owned(table())
     }
 
     fn new(_ctx: &InstantiateContext) -> Result<Self, String> {
