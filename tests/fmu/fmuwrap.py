@@ -10,6 +10,7 @@ import atexit
 import shutil
 import struct
 import tempfile
+import weakref
 from ctypes import byref
 from pathlib import Path
 
@@ -31,8 +32,10 @@ class Slave:
     FMI 3.0 (`version` 3) or FMI 2.0 (`version` 2), recording its log messages."""
 
     _unzipped = {}
-    _by_env = {}  # FMI 2.0 environment pointer -> instance
+    _by_env = weakref.WeakValueDictionary()  # FMI 2.0 environment pointer -> live instance
     _next_env = 0
+    _logger2 = None  # the one FMI 2.0 Python logger of the process (see __init__)
+    stray = []  # FMI 2.0 messages with an environment pointer of no live instance
 
     def __init__(self, name, version, instance="a", logging=True):
         from fmpy import extract, read_model_description
@@ -71,16 +74,19 @@ class Slave:
             )
             from fmpy.logging import addLoggerProxy
 
+            if Slave._logger2 is None:
+                Slave._logger2 = fmi2CallbackLoggerTYPE(Slave._log2)
             cb = fmi2CallbackFunctions()
-            cb.logger = fmi2CallbackLoggerTYPE(self._log2)
+            cb.logger = Slave._logger2
             cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
             cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
             # fmpy's native proxy (it formats the variadic message) keeps the Python
             # logger in one process-wide slot: the last instance's logger receives every
-            # instance's messages. The FMU passes back each instance's environment
-            # pointer, so the logger dispatches on it to the instance it belongs to.
-            # `_by_env` also keeps every instance's callbacks alive for the process's
-            # life: the proxy's slot may still point at an older instance's logger.
+            # instance's messages. So all instances share one logger, created once and
+            # kept for the process's life (the slot never points at a dead one), which
+            # dispatches on the environment pointer the FMU passes back. `_by_env` does
+            # not keep the instance alive: a freed instance is collected with all it
+            # holds (memory tests run thousands of instances in one process).
             Slave._next_env += 1
             self._env = Slave._next_env
             Slave._by_env[self._env] = self
@@ -100,10 +106,11 @@ class Slave:
     def _log3(self, env, status, category, message):
         self.log.append((status, message.decode()))
 
-    def _log2(self, env, name, status, category, message):
+    @staticmethod
+    def _log2(env, name, status, category, message):
         owner = Slave._by_env.get(env)
         if owner is None:  # a wrong environment pointer: keep the message, marked
-            self.log.append((status, f"[unknown environment {env}] {message.decode()}"))
+            Slave.stray.append((status, f"[unknown environment {env}] {message.decode()}"))
         else:
             owner.log.append((status, message.decode()))
 

@@ -626,7 +626,7 @@ def probe_forced_panic(v):
     # Each message reached its own instance's logger (FMI 2.0: through the environment
     # pointer the FMU passes back, see fmuwrap.Slave).
     assert other.log == [], other.log
-    assert not any("unknown environment" in m for _, m in t.log), t.log
+    assert not Slave.stray, Slave.stray
     t.free()
     other.free()
 
