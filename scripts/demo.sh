@@ -11,12 +11,4 @@ if ! command -v cargo >/dev/null 2>&1; then
   exit 1
 fi
 export CARGO_TERM_COLOR="${CARGO_TERM_COLOR:-never}"
-# While a non-test dependency still runs bindgen, the build needs libclang: say so up front
-# rather than deep in a build script's output (nothing is installed here).
-if cargo tree --workspace --locked -e normal,build -i bindgen --prefix none 2>/dev/null | grep -q . &&
-  ! missing=$(scripts/find-libclang.sh 2>&1 >/dev/null); then
-  echo "error: this build still runs bindgen, which needs libclang ($missing):" \
-    "install Debian's libclang-dev (scripts/setup-tests.sh does)" >&2
-  exit 1
-fi
 exec cargo xtask demo "$@"

@@ -1,6 +1,7 @@
 //! `cargo xtask demo [--out DIR]`: the README's main job.
 //!
-//! 1. builds every FMU (`cargo xtask fmu`) and the `uavtrack` command line,
+//! 1. builds every FMU (`cargo xtask fmu`) and the `uavtrack` command line (`--timings`:
+//!    with cargo's build-time reports in `target/cargo-timings/`),
 //! 2. runs the built-in scenarios `tracking-gimbaled`, `tracking-fixed` and
 //!    `servo-uncalibrated` through the FMUs with `uavtrack simulate` (FMI 3.0), one MCAP
 //!    flight log each,
@@ -9,9 +10,8 @@
 //! Everything goes to `target/demo/` unless `--out` says otherwise; the folder is named at
 //! the start and at the end.
 //!
-//! Profile: the dev profile of this workspace (its dependencies fully optimized, our own
-//! code at opt-level 1), the same artifacts the test suite builds, so a newcomer who runs
-//! both commands compiles once. A 120 s tracking run takes a few seconds in that profile.
+//! Profile: the dev profile of this workspace (see `docs/build.md`), the same artifacts the
+//! test suite builds, so a newcomer who runs both commands compiles once. A 120 s tracking run takes a few seconds in that profile.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -34,7 +34,7 @@ fn run(cmd: &mut Command, what: &str) -> Result<()> {
 ///
 /// # Errors
 /// A build or a run that fails.
-pub fn demo(root: &Path, target_dir: &Path, out: Option<PathBuf>) -> Result<()> {
+pub fn demo(root: &Path, target_dir: &Path, out: Option<PathBuf>, timings: bool) -> Result<()> {
     let started = Instant::now();
     let out = out.unwrap_or_else(|| target_dir.join("demo"));
     std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
@@ -42,19 +42,15 @@ pub fn demo(root: &Path, target_dir: &Path, out: Option<PathBuf>) -> Result<()> 
     let out = std::fs::canonicalize(&out).unwrap_or(out);
     println!("uavtrack demo: logs, reports and plots go to {}", out.display());
 
-    crate::build_fmus(false)?;
+    crate::build_fmus(false, timings)?;
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     run(
         // Exactly the build of tests/conftest.py (no `-p`: the features are unified over the
         // workspace), so the demo after the tests, or the tests after the demo, rebuild nothing.
-        Command::new(&cargo).current_dir(root).args([
-            "build",
-            "--locked",
-            "--bin",
-            "uavtrack",
-            "--bin",
-            "fmu-master",
-        ]),
+        Command::new(&cargo)
+            .current_dir(root)
+            .args(["build", "--locked", "--bin", "uavtrack", "--bin", "fmu-master"])
+            .args(timings.then_some("--timings")),
         "cargo build of uavtrack",
     )?;
     let uavtrack = target_dir.join("debug").join("uavtrack");

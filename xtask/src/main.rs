@@ -9,7 +9,7 @@
 //!   modelDescriptions, and the README's scenario key table from `uavtrack-master`;
 //!   `--check` only reports whether they are stale (module [`docs`]).
 //!
-//! - `cargo xtask demo [--out DIR]`: the README's main job (module [`demo`]): builds the FMUs
+//! - `cargo xtask demo [--out DIR] [--timings]`: the README's main job (module [`demo`]): builds the FMUs
 //!   and `uavtrack`, simulates three built-in scenarios through the FMUs, scores the logs.
 //!
 //! The drift check lives in each FMU crate (`committed_model_descriptions_are_current`).
@@ -59,12 +59,16 @@ fn description_path(id: &str, version: &str) -> PathBuf {
     root().join("modelDescription").join(format!("{id}.{version}.xml"))
 }
 
-fn build_fmus(release: bool) -> Result<()> {
+/// `timings`: cargo's `--timings` report (`target/cargo-timings/`), for `docs/build.md`.
+fn build_fmus(release: bool, timings: bool) -> Result<()> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut cmd = Command::new(&cargo);
     cmd.current_dir(root()).args(["build", "--locked", "--lib", "--bins"]);
     if release {
         cmd.arg("--release");
+    }
+    if timings {
+        cmd.arg("--timings");
     }
     for f in FMUS {
         cmd.args(["-p", f.package]);
@@ -116,15 +120,15 @@ fn main() -> Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let flag = |f: &str| args.iter().any(|a| a == f);
     match args.first().map(String::as_str) {
-        Some("fmu") => build_fmus(flag("--release")),
+        Some("fmu") => build_fmus(flag("--release"), flag("--timings")),
         Some("docs") => docs::run(&root(), flag("--check")),
         Some("demo") => {
             let out = args.iter().position(|a| a == "--out").and_then(|i| args.get(i + 1));
-            demo::demo(&root(), &target_dir(), out.map(PathBuf::from))
+            demo::demo(&root(), &target_dir(), out.map(PathBuf::from), flag("--timings"))
         }
         _ => {
             eprintln!(
-                "usage: cargo xtask fmu [--release] | cargo xtask docs [--check] | cargo xtask demo [--out DIR]"
+                "usage: cargo xtask fmu [--release] [--timings] | cargo xtask docs [--check] | cargo xtask demo [--out DIR] [--timings]"
             );
             std::process::exit(2)
         }

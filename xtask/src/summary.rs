@@ -124,6 +124,9 @@ fn servo(s: &mut String, r: &Value) {
         let (i, f) = (num(v, &[key, "initial_norm"]), num(v, &[key, "final_norm"]));
         if let (Some(rate), Some(gain)) = (rate, gain) {
             let left = match (i, f) {
+                (Some(i), Some(f)) if i > 0.0 && f / i < 1e-3 => {
+                    format!(", down to {:.1e} of its start", f / i)
+                }
                 (Some(i), Some(f)) if i > 0.0 => format!(", down to {} of its start", pct(f / i)),
                 _ => String::new(),
             };
@@ -168,7 +171,11 @@ fn servo(s: &mut String, r: &Value) {
              logged poses){}.",
             1000.0 * d,
             a.to_degrees(),
-            if applied { "" } else { ": the residual an uncalibrated camera-independent servo leaves" }
+            if applied {
+                ""
+            } else {
+                ": the residual an uncalibrated camera-independent servo leaves"
+            }
         );
     }
     let converged = v.get("converged").and_then(Value::as_bool).unwrap_or(false);
@@ -213,11 +220,19 @@ mod tests {
                 "altitude_ratio_of_means": 1.6,
                 "controller": {"steps": 550, "fallbacks": 0}}})
         };
-        let s = explain("tracking", &serde_json::json!([one("a/tracking-fixed.mcap", 0.9),
-                                                          one("a/tracking-gimbaled.mcap", 0.9)]));
+        let s = explain(
+            "tracking",
+            &serde_json::json!([
+                one("a/tracking-fixed.mcap", 0.9),
+                one("a/tracking-gimbaled.mcap", 0.9)
+            ]),
+        );
         let fixed = s.find("tracking-fixed").unwrap();
         let gimbaled = s.find("tracking-gimbaled").unwrap();
-        assert!(s[fixed..gimbaled].contains("90.0 % of the scored time (from t = 10 s): good"), "{s}");
+        assert!(
+            s[fixed..gimbaled].contains("90.0 % of the scored time (from t = 10 s): good"),
+            "{s}"
+        );
         assert!(s[gimbaled..].contains("below the project's bar of 95.0 %"), "{s}");
         assert!(s.contains("each of the 2 targets"), "{s}");
         assert!(s.contains("550 times with 0 fallbacks"), "{s}");
