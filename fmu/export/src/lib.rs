@@ -43,8 +43,12 @@
 //!   an FMU-side running sum); variable step sizes are accepted.
 //! - FMU state: get/set clone the model and the layer state; serialization is a
 //!   versioned, checksummed byte format ([`Instance::serialize_snapshot`]); garbage
-//!   is refused with an Error, never a panic.
-//! - No global state: many instances per process, on different threads.
+//!   is refused with an Error, never a panic. A state belongs to the instance that
+//!   made it (a foreign or freed pointer is an Error, never dereferenced), and
+//!   `freeInstance` frees those the master did not.
+//! - No global state: many instances per process, on different threads. Nothing
+//!   outlives `freeInstance` — not even a table cached in a static — since a master
+//!   may unload the library after every instance (feature `leak-check` tests it).
 //! - Logging: Error messages are always delivered to the callback; others only
 //!   with debug logging on and their category enabled (see [`log`]).
 //!
