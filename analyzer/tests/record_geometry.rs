@@ -1,8 +1,9 @@
 //! The log's geometry is right: "in view" recomputed from the recorded `/tf` and
 //! `/camera/calibration` alone (compose the transforms, project through K, inside
-//! [0, width] × [0, height] with z > 0) equals `uavtrack_models::tracking::camera::CameraModel::in_view`
-//! for random vehicle attitudes, camera mounts, fields of view and ground points; the
-//! `/scene` colors and metadata say the same.
+//! [0, width] × [0, height] with z > 0) equals
+//! `uavtrack_models::tracking::camera::CameraModel::in_view` for random vehicle attitudes,
+//! camera mounts, fields of view and ground points; the `/scene` colors and metadata say
+//! the same.
 
 mod record_support;
 

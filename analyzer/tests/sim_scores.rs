@@ -35,6 +35,9 @@ fn fly(mount: CameraMount) -> ClosedLoopResult {
         ..ClosedLoopSettings::default()
     };
     settings.tracker.camera.mount = mount;
+    // The paper's zero buffer: targets ride the image edges, so in view is decided
+    // near the edge often (some samples out).
+    settings.tracker.reference.buffer_m = 0.0;
     let walkers = SyntheticSettings {
         count: 5,
         spread_m: 40.0,
@@ -146,8 +149,9 @@ fn compare(mount: CameraMount, name: &str) {
     rel(ours.max_altitude_m, theirs.altitude_m.max.unwrap(), "max altitude");
     rel(ours.mean_min_altitude_m, theirs.geometric_min_altitude_m.mean.unwrap(), "geometric min");
     rel(ours.altitude_ratio, theirs.altitude_ratio_of_means.unwrap(), "altitude ratio");
-    // The run is a real test of the in-view rule: not every sample has every target in.
-    assert!(ours.samples == 201 && ours.all_in_view_frac > 0.5);
+    // The run is a real test of the in-view rule: targets leave the view at times.
+    assert_eq!(ours.samples, 201);
+    assert!(ours.all_in_view_frac < 0.99 && ours.all_in_view_frac > 0.3, "{ours:?}");
 }
 
 #[test]

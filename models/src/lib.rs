@@ -20,9 +20,9 @@
 //! no I/O and holds no global state; randomness comes only from a seeded generator
 //! handed in by the caller.
 //!
-//! Frames: the inertial frame I is flat-Earth, **z up**, x east, y north. The body
-//! frame B is reached from I by pitch θ about J_I, then roll φ about I_B; yaw is zero.
-//! Units are SI; angles are radians.
+//! Frames ([`frames`]): the inertial frame I is flat-Earth, **z up**, x east, y north.
+//! The body frame B is reached from I by pitch θ about J_I, then roll φ about I_B; yaw
+//! is zero. Units are SI; angles are radians.
 //!
 //! # Example: a closed loop
 //!

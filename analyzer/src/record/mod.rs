@@ -1,5 +1,5 @@
 //! The MCAP flight-log recorder: a [`Sink`] of the co-simulation master that writes the
-//! log of `../shared/spec/flightlog.md` in the format of [`crate::format`].
+//! log of `docs/flight-log.md` in the format of [`crate::format`].
 //!
 //! The file: chunked, zstd-compressed (single-threaded, so the bytes do not depend on the
 //! machine), with message indexes, chunk indexes, statistics and a summary section. One
@@ -138,7 +138,7 @@ pub struct RecorderOptions {
     /// `/servo/state`, `/camera/pose/*`.
     pub state_period_s: f64,
     /// Tracking: period of `/targets/truth`, `/targets/measured` and `/tracker/status`, s
-    /// (default 0.1; 0 = every sample). The vehicle topics are written at every sample.
+    /// (default 0.1; 0 = every sample). The vehicle topics follow `state_period_s`.
     pub targets_period_s: f64,
     /// Tracking: period of `/scene`, s (default 0.1; 0 = every sample).
     pub scene_period_s: f64,

@@ -7,7 +7,9 @@
 //! generate the matching `modelDescription.xml` from the same table.
 //!
 //! This crate must not depend on the models (`uavtrack-models`) or on anything but
-//! the official C types (`fmi-sys`) and std; the FMU crates depend on it.
+//! the project's FMI C declarations (`uavtrack-fmi-abi`, checked against the official
+//! headers by a drift test) and std; the FMU crates depend on it. Building it needs only
+//! the Rust toolchain.
 //!
 //! # The state machine
 //!
@@ -43,8 +45,12 @@
 //!   an FMU-side running sum); variable step sizes are accepted.
 //! - FMU state: get/set clone the model and the layer state; serialization is a
 //!   versioned, checksummed byte format ([`Instance::serialize_snapshot`]); garbage
-//!   is refused with an Error, never a panic.
-//! - No global state: many instances per process, on different threads.
+//!   is refused with an Error, never a panic. A state belongs to the instance that
+//!   made it (a foreign or freed pointer is an Error, never dereferenced), and
+//!   `freeInstance` frees those the master did not.
+//! - No global state: many instances per process, on different threads. Nothing
+//!   outlives `freeInstance` — not even a table cached in a static — since a master
+//!   may unload the library after every instance (feature `leak-check` tests it).
 //! - Logging: Error messages are always delivered to the callback; others only
 //!   with debug logging on and their category enabled (see [`log`]).
 //!
@@ -63,6 +69,8 @@ pub mod ffi;
 pub mod ffi2;
 pub mod ffi3;
 mod instance;
+#[cfg(feature = "leak-check")]
+pub mod leakcheck;
 pub mod log;
 mod model;
 mod table;
@@ -83,7 +91,7 @@ pub use model::{
 pub use table::{KNOWN_UNITS, UnitDef, find_unit, validate_table};
 
 #[doc(hidden)]
-pub use fmi_sys as __sys;
+pub use uavtrack_fmi_abi as __sys;
 
 #[cfg(test)]
 mod tests;

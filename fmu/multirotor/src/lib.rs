@@ -1,4 +1,4 @@
-//! The `multirotor` FMU: the nonlinear 5-DOF multirotor of tracking.md §1
+//! The `multirotor` FMU: the nonlinear 5-DOF multirotor of `docs/tracking.md` §2
 //! (`uavtrack_models::tracking::plant`) — induced drag with wind, attitude and thrust lags,
 //! command saturation, RK4 with a maximum internal step — and its camera footprint.
 //!
@@ -335,8 +335,8 @@ impl FmuModel for Multirotor {
         log_categories: STANDARD_LOG_CATEGORIES,
     };
 
-    fn variables() -> &'static [Variable] {
-        VARIABLES
+    fn variables() -> std::borrow::Cow<'static, [Variable]> {
+        std::borrow::Cow::Borrowed(VARIABLES)
     }
 
     fn new(_ctx: &InstantiateContext) -> Result<Self, String> {

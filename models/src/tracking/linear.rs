@@ -1,4 +1,4 @@
-//! The linear model the MPC plans with (tracking.md §2, paper Eqs. 9–22).
+//! The linear model the MPC plans with (`docs/tracking.md` §3, paper Eqs. 9–22).
 //!
 //! Linearized about hover (T̃₀ = 1, φ₀ = θ₀ = 0, no relative wind), with
 //! c̃_dx = g c_dx and c̃_dy = g c_dy:
@@ -357,11 +357,9 @@ mod tests {
 
     #[test]
     fn zoh_of_the_tracking_model_matches_the_reference_case() {
-        // The discrete matrices of ../shared/data/mpc/qp_case_gimbaled.json were
-        // computed independently (scipy) for the default parameters; 1e-12 absolute.
-        let path =
-            concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data/mpc/qp_case_gimbaled.json");
-        let text = std::fs::read_to_string(path).expect("shared data present");
+        // The discrete matrices of fixtures/mpc/qp_case_gimbaled.json were computed
+        // independently (scipy) for the default parameters; 1e-12 absolute.
+        let text = uavtrack_fixtures::read("mpc/qp_case_gimbaled.json");
         let case: serde_json::Value = serde_json::from_str(&text).unwrap();
         let p = LinearParams::default();
         let a = DMatrix::from_row_slice(NX, NX, p.a().transpose().as_slice());

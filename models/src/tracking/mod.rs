@@ -25,7 +25,8 @@
 //! crate::frames, crate::error      leaves: rotations, ground geometry, SettingsError
 //! plant        → frames
 //! camera       → frames, plant            (a PlantState is a camera pose)
-//! linear       → plant, camera            (LinearParams from PlantParams; the mount picks the outputs)
+//! linear       → plant, camera            (LinearParams from PlantParams; the mount
+//!                                          picks the outputs)
 //! target_motion, targets                  (no crate module)
 //! accumulator  → target_motion
 //! particles    → accumulator, target_motion
