@@ -149,9 +149,11 @@ fn compare(mount: CameraMount, name: &str) {
     rel(ours.max_altitude_m, theirs.altitude_m.max.unwrap(), "max altitude");
     rel(ours.mean_min_altitude_m, theirs.geometric_min_altitude_m.mean.unwrap(), "geometric min");
     rel(ours.altitude_ratio, theirs.altitude_ratio_of_means.unwrap(), "altitude ratio");
-    // The run is a real test of the in-view rule: targets leave the view at times.
+    // The run is a real test of the in-view rule: with the zero buffer targets ride the
+    // image edges, so each is in view for part of the run only (both branches taken).
     assert_eq!(ours.samples, 201);
-    assert!(ours.all_in_view_frac < 0.99 && ours.all_in_view_frac > 0.3, "{ours:?}");
+    assert!(ours.all_in_view_frac < 0.99, "{ours:?}");
+    assert!(ours.min_retention < 0.99 && ours.mean_retention > 0.3, "{ours:?}");
 }
 
 #[test]
