@@ -1,15 +1,14 @@
-//! Known-answer test of the condensed MPC against `shared/data/mpc/qp_case_gimbaled.json`
-//! (an independently built and solved QP of tracking.md §5, KKT-verified to ~1e-12).
+//! Known-answer test of the condensed MPC against `fixtures/mpc/qp_case_gimbaled.json`
+//! (an independently built and solved QP of `docs/tracking.md` §9, KKT-verified to ~1e-12).
 
 use nalgebra::{DMatrix, DVector};
 use serde_json::Value;
-use uavtrack_models::linear::Discrete;
-use uavtrack_models::mpc::{
+use uavtrack_models::tracking::linear::Discrete;
+use uavtrack_models::tracking::mpc::{
     CondensedMpc, MpcLimits, MpcSettings, MpcStatus, MpcWeights, QpMethod, shift_plan,
 };
 
-const CASE: &str =
-    concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data/mpc/qp_case_gimbaled.json");
+const CASE: &str = "mpc/qp_case_gimbaled.json"; // in fixtures/
 
 struct Case {
     json: Value,
@@ -38,7 +37,7 @@ fn matrix(v: &Value) -> DMatrix<f64> {
 }
 
 fn load() -> Case {
-    let json: Value = serde_json::from_str(&std::fs::read_to_string(CASE).unwrap()).unwrap();
+    let json: Value = serde_json::from_str(&uavtrack_fixtures::read(CASE)).unwrap();
     let discrete = Discrete {
         a: matrix(&json["Ad"]),
         b: matrix(&json["Bd"]),
@@ -122,7 +121,8 @@ fn check_solution(case: &Case, mpc: &mut CondensedMpc, previous: Option<&DVector
     // Objective = objective_qp + objective_const, 1e-9 relative.
     let j = case.json["objective_qp"].as_f64().unwrap()
         + case.json["objective_const"].as_f64().unwrap();
-    assert!((sol.objective - j).abs() <= 1e-9 * j.abs(), "{} vs {j}", sol.objective);
+    let objective = sol.objective.expect("a solution has a cost");
+    assert!((objective - j).abs() <= 1e-9 * j.abs(), "{objective} vs {j}");
 }
 
 #[test]

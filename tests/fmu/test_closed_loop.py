@@ -20,7 +20,7 @@ outputs are those at t (from the previous doStep, or initialization at t = 0), t
 vehicle state is the multirotor's outputs at t; they go to the tracker's inputs, the
 tracker steps (running the controller when t is a sample time), its commands go to the
 multirotor's inputs, then the multirotor and the targets step to t + H. This is the
-order of `uavtrack_models::sim::run`.
+order of `uavtrack_models::tracking::sim::run`.
 
 The score is computed here from FMU outputs only, with an independent camera check:
 a target at (x_t, y_t) is in view of the gimbaled nadir camera at (x, y, z) when

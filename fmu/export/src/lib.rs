@@ -7,7 +7,9 @@
 //! generate the matching `modelDescription.xml` from the same table.
 //!
 //! This crate must not depend on the models (`uavtrack-models`) or on anything but
-//! the official C types (`fmi-sys`) and std; the FMU crates depend on it.
+//! the project's FMI C declarations (`uavtrack-fmi-abi`, checked against the official
+//! headers by a drift test) and std; the FMU crates depend on it. Building it needs only
+//! the Rust toolchain.
 //!
 //! # The state machine
 //!
@@ -44,8 +46,12 @@
 //! - FMU state: get/set clone the model and the layer state; serialization is a
 //!   versioned, checksummed byte format ([`Instance::serialize_snapshot`]); garbage
 //!   is refused with an Error, never a panic, and so is a state larger than
-//!   [`MAX_SERIALIZED_STATE_BYTES`] (1 GiB), before any of its bytes is read.
-//! - No global state: many instances per process, on different threads.
+//!   [`MAX_SERIALIZED_STATE_BYTES`] (1 GiB), before any of its bytes is read. A state belongs to the instance that
+//!   made it (a foreign or freed pointer is an Error, never dereferenced), and
+//!   `freeInstance` frees those the master did not.
+//! - No global state: many instances per process, on different threads. Nothing
+//!   outlives `freeInstance` — not even a table cached in a static — since a master
+//!   may unload the library after every instance (feature `leak-check` tests it).
 //! - Logging: Error messages are always delivered to the callback; others only
 //!   with debug logging on and their category enabled (see [`log`]).
 //!
@@ -64,6 +70,8 @@ pub mod ffi;
 pub mod ffi2;
 pub mod ffi3;
 mod instance;
+#[cfg(feature = "leak-check")]
+pub mod leakcheck;
 pub mod log;
 mod model;
 mod table;
@@ -86,7 +94,7 @@ pub use model::{
 pub use table::{KNOWN_UNITS, UnitDef, find_unit, validate_table};
 
 #[doc(hidden)]
-pub use fmi_sys as __sys;
+pub use uavtrack_fmi_abi as __sys;
 
 #[cfg(test)]
 mod tests;

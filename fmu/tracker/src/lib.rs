@@ -1,4 +1,4 @@
-//! The `tracker` FMU: the multi-target tracking controller of `uavtrack_models::tracker`
+//! The `tracker` FMU: the multi-target tracking controller of `uavtrack_models::tracking::tracker`
 //! (accumulator, particle prediction, rejection, minimum-altitude reference, MPC) as a
 //! sampled Co-Simulation FMU.
 //!
@@ -8,7 +8,7 @@
 //! 0.2 s period with a 0.2 s or shorter communication step runs it exactly at t_k).
 //! The outputs read after that `doStep` are the command for [t_k, t_k + period).
 //! A master that steps the tracker first in each macro step and then hands its
-//! outputs to the plant reproduces `uavtrack_models::sim::run` exactly.
+//! outputs to the plant reproduces `uavtrack_models::tracking::sim::run` exactly.
 //!
 //! Targets come in through `N_SLOTS` fixed slots: `target[i].id`, `.measured`
 //! (a measurement is available), `.x_meas_m`, `.y_meas_m`, `.t_meas_s`. A slot's
@@ -19,17 +19,17 @@
 //! rebuilds the controller and replays the journal, which by determinism restores the
 //! state bit for bit.
 
-use std::sync::LazyLock;
+use std::borrow::Cow;
 
 use uavtrack_fmu_export::{
     ByteReader, DefaultExperiment, FmuModel, InstantiateContext, Logger, ModelInfo,
     STANDARD_LOG_CATEGORIES, StepOutcome, ValueRef, Variable, export_fmu,
 };
-use uavtrack_models::camera::CameraMount;
-use uavtrack_models::mpc::MpcStatus;
-use uavtrack_models::plant::{PlantCommand, PlantState};
-use uavtrack_models::targets::Measurement;
-use uavtrack_models::tracker::{Tracker, TrackerOutput, TrackerSettings};
+use uavtrack_models::tracking::camera::CameraMount;
+use uavtrack_models::tracking::mpc::MpcStatus;
+use uavtrack_models::tracking::plant::{PlantCommand, PlantState};
+use uavtrack_models::tracking::targets::Measurement;
+use uavtrack_models::tracking::tracker::{Tracker, TrackerOutput, TrackerSettings};
 
 /// Number of target slots.
 pub const N_SLOTS: usize = 16;
@@ -139,11 +139,8 @@ const I32_OUT: [(&str, &str); 6] = [
     ("rejection_events", "Rejections and re-admissions so far"),
 ];
 
-fn leak(s: String) -> &'static str {
-    Box::leak(s.into_boxed_str())
-}
-
-static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
+/// The variable table, built for each instance (see `FmuModel::variables`).
+fn table() -> Vec<Variable> {
     let d = Defaults::new();
     let mut v = vec![Variable::time(0)];
     for (i, (name, unit, lo, hi, desc)) in F64_PARAMS.iter().enumerate() {
@@ -192,14 +189,16 @@ static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
     for s in 0..N_SLOTS as u32 {
         let r = VR_SLOT0 + s * SLOT_IN;
         v.push(
-            Variable::int32(r, leak(format!("target[{s}].id")))
+            Variable::int32(r, "id")
+                .in_array("target", s as usize)
                 .input()
                 .start_i32(-1)
                 .range(-1.0, f64::from(i32::MAX))
                 .description("Id of the target in this slot (-1: empty)"),
         );
         v.push(
-            Variable::boolean(r + 1, leak(format!("target[{s}].measured")))
+            Variable::boolean(r + 1, "measured")
+                .in_array("target", s as usize)
                 .input()
                 .start_bool(false)
                 .description("A measurement of this slot's target is available"),
@@ -213,7 +212,8 @@ static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
         .enumerate()
         {
             v.push(
-                Variable::float64(r + 2 + k as u32, leak(format!("target[{s}].{n}")))
+                Variable::float64(r + 2 + k as u32, n)
+                    .in_array("target", s as usize)
                     .input()
                     .start_f64(0.0)
                     .range(if *u == "s" { -1e9 } else { -1e7 }, if *u == "s" { 1e9 } else { 1e7 })
@@ -245,14 +245,15 @@ static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
         .enumerate()
         {
             v.push(
-                Variable::boolean(r + k as u32, leak(format!("target[{s}].{n}")))
+                Variable::boolean(r + k as u32, n)
+                    .in_array("target", s as usize)
                     .output()
                     .description(desc),
             );
         }
     }
     v
-});
+}
 
 /// The parameter values, in the order of the parameter tables.
 #[derive(Debug, Clone, PartialEq)]
@@ -366,13 +367,8 @@ impl Defaults {
         s.seed = self.i32[3] as u64;
         s.rejection.enabled = self.bool[0];
         s.attitude_feedforward = self.bool[1];
-        // The pair first, as in the multirotor FMU: name both bounds.
-        if s.plant.thrust_min >= s.plant.thrust_max {
-            return Err(format!(
-                "thrust_min = {} must be below thrust_max = {}",
-                s.plant.thrust_min, s.plant.thrust_max
-            ));
-        }
+        // `PlantParams::validate` (inside) checks thrust_min < thrust_max first and
+        // names both bounds.
         s.validate().map_err(|e| e.to_string())?;
         Ok(s)
     }
@@ -531,8 +527,8 @@ impl FmuModel for TrackerFmu {
         log_categories: STANDARD_LOG_CATEGORIES,
     };
 
-    fn variables() -> &'static [Variable] {
-        &VARIABLES
+    fn variables() -> Cow<'static, [Variable]> {
+        Cow::Owned(table())
     }
 
     fn new(_ctx: &InstantiateContext) -> Result<Self, String> {
