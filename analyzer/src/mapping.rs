@@ -2,6 +2,7 @@
 //! topics, frames or conventions differ can be analyzed. The defaults are the project's own
 //! log format ([`crate::format::topics`]).
 
+use std::collections::BTreeMap;
 use std::path::PathBuf;
 
 use crate::analyze::geometry::FrameConvention;
@@ -52,6 +53,9 @@ pub struct Mapping {
     /// Ground-truth targets from a CSV file `t_s,target_id,x_m,y_m,kind` instead of the truth
     /// topic (t_s in seconds since the log start; x east, y north, m).
     pub targets_csv: Option<PathBuf>,
+    /// Most lines read from `targets_csv` (header and blank lines count), default
+    /// [`uavtrack_io::limits::CSV_LINES`]; a longer file is refused.
+    pub targets_csv_max_rows: u64,
     /// Camera fields of view (horizontal, vertical), rad, used when no calibration is logged
     /// (or always, when `force_camera` is set).
     pub camera_fov_rad: Option<(f64, f64)>,
@@ -79,6 +83,7 @@ impl Default for Mapping {
             camera_frame: FRAME_CAMERA.into(),
             frame_convention: FrameConvention::Enu,
             targets_csv: None,
+            targets_csv_max_rows: uavtrack_io::limits::CSV_LINES,
             camera_fov_rad: None,
             camera_mount: None,
             force_camera: false,
@@ -128,6 +133,11 @@ impl Mapping {
     }
 }
 
+/// Longest `kind` value of a targets CSV, bytes.
+pub const CSV_KIND_BYTES: usize = 64;
+/// Most distinct `kind` values of a targets CSV.
+pub const CSV_MAX_KINDS: usize = 1024;
+
 /// One row of a targets CSV.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CsvTargetRow {
@@ -139,19 +149,44 @@ pub struct CsvTargetRow {
     pub x_m: f64,
     /// North, m.
     pub y_m: f64,
-    /// Kind.
-    pub kind: String,
+    /// Kind: an index into [`TargetsCsv::kinds`].
+    pub kind: u16,
+}
+
+/// A targets CSV: its rows sorted by time (then id), and the distinct kinds they name.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct TargetsCsv {
+    /// The rows.
+    pub rows: Vec<CsvTargetRow>,
+    /// Kind names, in order of first appearance.
+    pub kinds: Vec<String>,
 }
 
 /// Reads a targets CSV in the common format `t_s,target_id,x_m,y_m,kind` (header line
-/// required, extra columns ignored, rows sorted by time on return).
+/// required, extra columns ignored, `kind` optional: `other`; rows sorted by time on
+/// return). The file is streamed line by line through `uavtrack_io`: a regular file of at
+/// most `max_rows` lines (header and blank lines count) of at most
+/// [`uavtrack_io::limits::LINE_BYTES`] each, kinds of at most [`CSV_KIND_BYTES`] bytes and
+/// at most [`CSV_MAX_KINDS`] of them; memory is about 40 bytes per row.
 ///
 /// # Errors
-/// Unreadable file, a missing column, or a value that is not a number (with the line).
-pub fn read_targets_csv(path: &std::path::Path) -> Result<Vec<CsvTargetRow>, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty());
-    let (_, header) = lines.next().ok_or_else(|| format!("{}: empty file", path.display()))?;
+/// A file that is refused or unreadable, a limit exceeded, a missing column, or a value that
+/// is not a number (with the line).
+pub fn read_targets_csv(path: &std::path::Path, max_rows: u64) -> Result<TargetsCsv, String> {
+    let limits = uavtrack_io::LineLimits {
+        max_lines: max_rows,
+        lines_hint: Some("raise it with --targets-csv-max-rows N".into()),
+        ..uavtrack_io::LineLimits::default()
+    };
+    let io = |e: uavtrack_io::InputError| format!("{}: {}", path.display(), e.detail());
+    let mut lines = uavtrack_io::Lines::open(path, "targets CSV", limits).map_err(io)?;
+    let header = loop {
+        match lines.next_line().map_err(io)? {
+            None => return Err(format!("{}: empty file", path.display())),
+            Some(l) if l.trim().is_empty() => {}
+            Some(l) => break l.to_owned(),
+        }
+    };
     let cols: Vec<&str> = header.split(',').map(str::trim).collect();
     let col = |name: &str| {
         cols.iter().position(|c| *c == name).ok_or_else(|| {
@@ -160,26 +195,63 @@ pub fn read_targets_csv(path: &std::path::Path) -> Result<Vec<CsvTargetRow>, Str
     };
     let (it, iid, ix, iy) = (col("t_s")?, col("target_id")?, col("x_m")?, col("y_m")?);
     let ikind = cols.iter().position(|c| *c == "kind");
-    let mut rows = Vec::new();
-    for (n, line) in lines {
+    let mut out = TargetsCsv::default();
+    let mut kind_index: BTreeMap<String, u16> = BTreeMap::new();
+    let mut sorted = true;
+    // The line number, counted here: `lines` stays borrowed while `line` lives.
+    let mut n = lines.line_number();
+    while let Some(line) = lines.next_line().map_err(io)? {
+        n += 1;
+        if line.trim().is_empty() {
+            continue;
+        }
         let f: Vec<&str> = line.split(',').map(str::trim).collect();
         let get = |i: usize| f.get(i).copied().unwrap_or("");
         let num = |i: usize, what: &str| {
             get(i).parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| {
-                format!("{}:{}: `{}` is not a number ({what})", path.display(), n + 1, get(i))
+                format!("{}:{n}: `{}` is not a number ({what})", path.display(), get(i))
             })
         };
         let id = get(iid).parse::<i64>().map_err(|_| {
-            format!("{}:{}: `{}` is not an integer (target_id)", path.display(), n + 1, get(iid))
+            format!("{}:{n}: `{}` is not an integer (target_id)", path.display(), get(iid))
         })?;
-        rows.push(CsvTargetRow {
+        let kind_text = ikind.map_or("other", get);
+        let kind = match kind_index.get(kind_text) {
+            Some(&k) => k,
+            None => {
+                if kind_text.len() > CSV_KIND_BYTES {
+                    return Err(format!(
+                        "{}:{n}: a kind longer than the limit of {CSV_KIND_BYTES} bytes",
+                        path.display()
+                    ));
+                }
+                if out.kinds.len() >= CSV_MAX_KINDS {
+                    return Err(format!(
+                        "{}:{n}: kind `{kind_text}` is one more than the limit of \
+                         {CSV_MAX_KINDS} distinct kinds",
+                        path.display()
+                    ));
+                }
+                let k = out.kinds.len() as u16;
+                out.kinds.push(kind_text.to_owned());
+                kind_index.insert(kind_text.to_owned(), k);
+                k
+            }
+        };
+        let row = CsvTargetRow {
             t_s: num(it, "t_s")?,
             id,
             x_m: num(ix, "x_m")?,
             y_m: num(iy, "y_m")?,
-            kind: ikind.map_or_else(|| "other".to_string(), |k| get(k).to_string()),
-        });
+            kind,
+        };
+        if let Some(last) = out.rows.last() {
+            sorted &= last.t_s.total_cmp(&row.t_s).then(last.id.cmp(&row.id)).is_le();
+        }
+        out.rows.push(row);
     }
-    rows.sort_by(|a, b| a.t_s.total_cmp(&b.t_s).then(a.id.cmp(&b.id)));
-    Ok(rows)
+    if !sorted {
+        out.rows.sort_by(|a, b| a.t_s.total_cmp(&b.t_s).then(a.id.cmp(&b.id)));
+    }
+    Ok(out)
 }

@@ -59,6 +59,10 @@ pub enum ReadError {
         /// Messages read before the damage.
         messages_read: u64,
     },
+    /// Not a regular file (a FIFO, a device, a directory): refused without being read, so
+    /// nothing blocks (see `uavtrack_io`).
+    #[error(transparent)]
+    NotRegular(uavtrack_io::InputError),
     /// A bug in a dependency was caught (reported, never a crash).
     #[error("{path}: internal error of the MCAP reader while reading damaged data ({what})")]
     Internal {
@@ -167,6 +171,20 @@ pub struct LogFile {
     summary_problem: Option<String>,
 }
 
+/// Opens a log if it is a regular file (never blocks on a FIFO or device), with its size.
+fn open_log(path: &Path) -> Result<(File, u64), ReadError> {
+    uavtrack_io::open(path, "log").map_err(|e| {
+        if let uavtrack_io::Problem::NotRegular(_) = e.problem() {
+            return ReadError::NotRegular(e);
+        }
+        let source = match e.into_problem() {
+            uavtrack_io::Problem::Open(source) | uavtrack_io::Problem::Read(source) => source,
+            other => std::io::Error::other(other.to_string()),
+        };
+        ReadError::Io { path: path.to_owned(), source }
+    })
+}
+
 impl LogFile {
     /// Opens a file: checks the magic, reads the header record and the summary section.
     /// A missing or damaged summary is not an error (see [`LogFile::summary_problem`]): the
@@ -176,9 +194,7 @@ impl LogFile {
     /// The file cannot be opened or is not MCAP.
     pub fn open(path: impl AsRef<Path>) -> Result<Self, ReadError> {
         let path = path.as_ref().to_path_buf();
-        let io = |source| ReadError::Io { path: path.clone(), source };
-        let mut file = File::open(&path).map_err(io)?;
-        let size_bytes = file.metadata().map_err(io)?.len();
+        let (mut file, size_bytes) = open_log(&path)?;
         let mut head = [0u8; 8];
         if size_bytes < 8 || file.read_exact(&mut head).is_err() || head != *mcap::MAGIC {
             return Err(ReadError::NotMcap { path });
@@ -246,7 +262,7 @@ impl LogFile {
     pub fn indexed_metadata(&self) -> (Vec<MetadataRecord>, Vec<String>) {
         let (mut out, mut problems) = (Vec::new(), Vec::new());
         let Some(s) = &self.summary else { return (out, problems) };
-        let Ok(mut file) = File::open(&self.path) else { return (out, problems) };
+        let Ok((mut file, _)) = open_log(&self.path) else { return (out, problems) };
         for idx in &s.metadata_indexes {
             match read_record_at(&mut file, idx.offset, idx.length, self.size_bytes) {
                 Ok(Record::Metadata(m)) => {
@@ -283,8 +299,7 @@ impl LogFile {
     /// # Errors
     /// The file cannot be reopened, or the index is unusable.
     pub fn messages(&self, topics: Option<&[String]>) -> Result<MessageStream, ReadError> {
-        let io = |source| ReadError::Io { path: self.path.clone(), source };
-        let file = File::open(&self.path).map_err(io)?;
+        let (file, _) = open_log(&self.path)?;
         let filter = topics.map(|t| t.to_vec());
         if let Some(s) = &self.summary
             && !s.chunk_indexes.is_empty()
@@ -319,8 +334,7 @@ impl LogFile {
     /// # Errors
     /// The file cannot be reopened.
     pub fn scan(&self) -> Result<MessageStream, ReadError> {
-        let file = File::open(&self.path)
-            .map_err(|source| ReadError::Io { path: self.path.clone(), source })?;
+        let (file, _) = open_log(&self.path)?;
         self.linear(file, None)
     }
 

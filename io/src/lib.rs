@@ -32,14 +32,15 @@
 //! | input | read | limit | raised by |
 //! |---|---|---|---|
 //! | scenario TOML (`uavtrack simulate FILE`, `fmu-master`) | whole file | [`limits::SCENARIO_BYTES`] = 1 MiB | — (a scenario is a few kB) |
-//! | targets CSV of the `targets` FMU (`csv_path`) | line by line | [`limits::CSV_LINES`] = 1,000,000 lines (header and blank lines count), [`limits::LINE_BYTES`] = 64 KiB per line; 100,000 distinct target ids (`uavtrack_models::targets::CsvParser`) | the FMU parameter `csv_max_rows` (scenario key `targets.csv_max_rows`) |
+//! | targets CSV of the `targets` FMU (`csv_path`) | line by line | [`limits::CSV_LINES`] = 1,000,000 lines (header and blank lines count), [`limits::LINE_BYTES`] = 64 KiB per line; 100,000 distinct target ids (`uavtrack_models::tracking::targets::CsvParser`) | the FMU parameter `csv_max_rows` (scenario key `targets.csv_max_rows`) |
 //! | targets CSV of the analyzer (`uavtrack analyze --targets-csv`) | line by line | the same lines and line length; `kind` at most 64 bytes, 1,024 distinct kinds | `--targets-csv-max-rows N` |
 //! | sweep shard tables (`uavtrack merge`) | whole file | [`limits::SWEEP_TABLE_BYTES`] = 256 MiB each | — |
 //! | serialized FMU state (`fmi3DeserializeFMUState`, `fmi2DeSerializeFMUstate`) | bytes in the master's memory | `uavtrack_fmu_export::MAX_SERIALIZED_STATE_BYTES` = 1 GiB, checked before a byte is read; every count inside checked against the bytes left | — |
 //! | MCAP logs (`uavtrack analyze`, `info`) | streamed chunk by chunk (the analyzer's reader) | regular files only; record lengths checked by the reader | — |
 //!
-//! The `.fmu` archives and their `modelDescription.xml`, opened by the master's import
-//! side, are not yet read through this crate (a follow-up).
+//! The `.fmu` archives opened by the master's import side are opened through [`open`]
+//! (regular files only); their extraction is bounded there (`uavtrack_master::fmu`:
+//! 1 GiB extracted, 100,000 entries, a 64 MiB `modelDescription.xml`).
 //!
 //! ```
 //! use std::io::Write as _;

@@ -107,3 +107,58 @@ def test_fmu_master_scenario_file(binaries, bad, tmp_path):
     for kind in ("dev_zero", "fifo", "sparse_5g"):
         refused([binaries["fmu-master"], "run", bad[kind], "--csv", "out.csv"],
                 SCENARIO_SAYS[kind], bad[kind], tmp_path)
+
+
+def zip_bomb(fmus_dir, out, lie):
+    """The real targets FMU plus `resources/zeros.bin`: 1.5 GiB of zeros (about 1.5 MB
+    deflated) when `lie` is false; with `lie`, 64 MiB of zeros whose central-directory
+    entry claims 1 kB (an archive that lies about its sizes)."""
+    import zipfile
+    with zipfile.ZipFile(fmus_dir / "fmi3" / "targets.fmu") as src, \
+            zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as dst:
+        for info in src.infolist():
+            dst.writestr(info, src.read(info))
+        mib = bytes(1 << 20)
+        with dst.open("resources/zeros.bin", "w", force_zip64=not lie) as f:
+            for _ in range(64 if lie else 1536):
+                f.write(mib)
+    if lie:
+        data = bytearray(out.read_bytes())
+        name = b"resources/zeros.bin"
+        central = data.rfind(b"PK\x01\x02")
+        assert data[central + 46:central + 46 + len(name)] == name
+        data[central + 24:central + 28] = (1000).to_bytes(4, "little")
+        local = data.rfind(b"PK\x03\x04", 0, central)
+        assert data[local + 30:local + 30 + len(name)] == name
+        data[local + 22:local + 26] = (1000).to_bytes(4, "little")
+        out.write_bytes(bytes(data))
+
+
+def bomb_scenario(fmus_built, tmp_path_factory, lie):
+    """The gimbaled scenario with the targets FMU replaced by a bomb, both outside the run
+    directory (nothing may be written there)."""
+    d = tmp_path_factory.mktemp("zip-bomb")
+    bomb = d / "bomb.fmu"
+    zip_bomb(Path(fmus_built), bomb, lie)
+    scenario = (ROOT / "fmu/master/scenarios/tracking-gimbaled.toml").read_text()
+    assert scenario.count('fmu = "targets"') == 1
+    (d / "bomb.toml").write_text(scenario.replace('fmu = "targets"', f'fmu = "{bomb}"'))
+    return bomb, d / "bomb.toml"
+
+
+def test_simulate_zip_bomb_fmu(uavtrack, fmus_built, tmp_path_factory, tmp_path):
+    bomb, scenario = bomb_scenario(fmus_built, tmp_path_factory, lie=False)
+    err = refused([uavtrack, "simulate", scenario, "--out", "x.mcap"], "the entries declare",
+                  bomb, tmp_path)
+    assert "more than the limit of 1073741824 bytes extracted" in err, err
+
+
+def test_simulate_lying_zip_bomb_fmu(uavtrack, fmus_built, tmp_path_factory, tmp_path):
+    # An entry whose declared size (1 kB) hides 64 MiB: the zip reader inflates at most the
+    # declared size, so the archive is harmless — it loads, in bounded time and memory.
+    _, scenario = bomb_scenario(fmus_built, tmp_path_factory, lie=True)
+    code, _, err, seconds, rss = run([uavtrack, "simulate", scenario, "--out", "x.mcap",
+                                      "--set", "duration_s=1"], timeout=60, cwd=tmp_path)
+    print(f"lying bomb: exit {code}, {seconds:.2f} s, {rss:.0f} MB")
+    assert code == 0, err
+    assert seconds < TIME_BOUND_S and rss < RSS_BOUND_MB, (seconds, rss)

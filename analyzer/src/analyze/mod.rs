@@ -367,7 +367,10 @@ pub fn analyze_file(path: &Path, opts: &AnalyzeOptions) -> Result<Analysis, Anal
     opts.validate()?;
     let m = &opts.mapping;
     let csv = match &m.targets_csv {
-        Some(p) => Some(crate::mapping::read_targets_csv(p).map_err(AnalyzeError::TargetsCsv)?),
+        Some(p) => Some(
+            crate::mapping::read_targets_csv(p, m.targets_csv_max_rows)
+                .map_err(AnalyzeError::TargetsCsv)?,
+        ),
         None => None,
     };
     let log = LogFile::open(path)?;
@@ -375,14 +378,14 @@ pub fn analyze_file(path: &Path, opts: &AnalyzeOptions) -> Result<Analysis, Anal
     let mut stream = log.messages(Some(&topics))?;
     let start_ns = log.summary().and_then(|s| s.stats.as_ref()).map(|s| s.message_start_time);
     let conv = m.frame_convention;
+    let use_csv = csv.is_some();
     let csv_samples: VecDeque<(f64, Vec<TruthTarget>)> = csv
-        .as_deref()
-        .map(|rows| {
+        .map(|csv| {
             let mut out: VecDeque<(f64, Vec<TruthTarget>)> = VecDeque::new();
-            for r in rows {
+            for r in csv.rows {
                 let t = TruthTarget {
                     id: r.id,
-                    kind: r.kind.clone(),
+                    kind: csv.kinds[usize::from(r.kind)].clone(),
                     valid: true,
                     pos_m: [r.x_m, r.y_m, 0.0],
                 };
@@ -423,7 +426,6 @@ pub fn analyze_file(path: &Path, opts: &AnalyzeOptions) -> Result<Analysis, Anal
     };
     let mut decoders: HashMap<u16, Decoder> = HashMap::new();
     let mut read_error = None;
-    let use_csv = csv.is_some();
     while let Some(msg) = stream.next_message() {
         let msg = match msg {
             Ok(m) => m,

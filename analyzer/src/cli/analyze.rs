@@ -104,6 +104,11 @@ pub struct MappingArgs {
     /// x east, y north) instead of the truth topic.
     #[arg(long, value_name = "FILE")]
     pub targets_csv: Option<PathBuf>,
+    /// Most lines read from --targets-csv (header and blank lines count); a longer file is
+    /// refused. Lines are at most 64 KiB.
+    #[arg(long, value_name = "N", default_value_t = uavtrack_io::limits::CSV_LINES,
+          value_parser = clap::value_parser!(u64).range(1..))]
+    pub targets_csv_max_rows: u64,
     /// Camera fields of view "H,V" in degrees, when no calibration is logged.
     #[arg(long, value_name = "H,V")]
     pub camera_fov_deg: Option<String>,
@@ -147,6 +152,7 @@ impl MappingArgs {
             camera_frame: self.camera_frame.clone(),
             frame_convention: self.frame_convention,
             targets_csv: self.targets_csv.clone(),
+            targets_csv_max_rows: self.targets_csv_max_rows,
             camera_fov_rad: fov,
             camera_mount: self.camera_mount,
             force_camera: self.force_camera,

@@ -234,7 +234,7 @@ pub fn merge_csv(paths: &[PathBuf]) -> anyhow::Result<(String, Vec<u64>)> {
     let mut grid_runs: Option<u64> = None;
     for p in paths {
         let text =
-            std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
+            uavtrack_io::read_to_string(p, "sweep table", uavtrack_io::limits::SWEEP_TABLE_BYTES)?;
         let mut lines = text.lines();
         let h = lines.next().with_context(|| format!("{} is empty", p.display()))?;
         match &header {

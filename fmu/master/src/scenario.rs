@@ -145,6 +145,10 @@ pub enum ScenarioError {
         /// The file error.
         reason: String,
     },
+    /// A scenario file that exists but is refused or cannot be read: not a regular file,
+    /// larger than [`uavtrack_io::limits::SCENARIO_BYTES`], not UTF-8, no permission.
+    #[error("{0}")]
+    Unreadable(String),
     /// Not TOML.
     #[error("{origin}: not valid TOML: {message}")]
     Parse {
@@ -501,20 +505,27 @@ impl Scenario {
     }
 
     /// A built-in by name, else a TOML file (relative `.fmu` paths in it are relative to its
-    /// directory).
+    /// directory). The file must be a regular file of at most
+    /// [`uavtrack_io::limits::SCENARIO_BYTES`] (1 MiB), checked before it is read.
     ///
     /// # Errors
-    /// Unknown name and unreadable file; parse and validation errors.
+    /// Unknown name and missing file ([`ScenarioError::NotFound`]); a file that is refused
+    /// or unreadable ([`ScenarioError::Unreadable`]); parse and validation errors.
     pub fn load(name_or_path: &str) -> Result<Self, ScenarioError> {
         if BUILTINS.iter().any(|b| b.name == name_or_path) {
             return Self::builtin(name_or_path);
         }
         let path = Path::new(name_or_path);
-        let text = std::fs::read_to_string(path).map_err(|e| ScenarioError::NotFound {
-            name: name_or_path.to_owned(),
-            builtins: builtin_names(),
-            reason: e.to_string(),
-        })?;
+        let text =
+            uavtrack_io::read_to_string(path, "scenario file", uavtrack_io::limits::SCENARIO_BYTES)
+                .map_err(|e| match e.problem() {
+                    uavtrack_io::Problem::Open(io) if e.is_not_found() => ScenarioError::NotFound {
+                        name: name_or_path.to_owned(),
+                        builtins: builtin_names(),
+                        reason: io.to_string(),
+                    },
+                    _ => ScenarioError::Unreadable(e.to_string()),
+                })?;
         let base = path
             .parent()
             .map(|p| if p.as_os_str().is_empty() { PathBuf::from(".") } else { p.to_owned() });

@@ -113,6 +113,9 @@ const STR_PARAMS: &[(&str, &str, &str)] = &[
     ("target_ids", "", "CSV: comma-separated ids to replay (empty: the `count` longest present)"),
 ];
 
+/// Value reference of the first Int32 parameter (the String ones start at 40).
+const VR_I32: ValueRef = 30;
+const _: () = assert!(I32_PARAMS.len() <= 10);
 const VR_SLOT0: ValueRef = 100;
 /// Per slot: id, valid, kind, x, y, vx, vy, measured, x_meas, y_meas, t_meas.
 const SLOT: u32 = 11;
@@ -133,7 +136,7 @@ fn table() -> Vec<Variable> {
     }
     for (i, (name, lo, hi, start, desc)) in I32_PARAMS.iter().enumerate() {
         v.push(
-            Variable::int32(30 + i as u32, name)
+            Variable::int32(VR_I32 + i as u32, name)
                 .parameter()
                 .start_i32(*start)
                 .range(f64::from(*lo), f64::from(*hi))
@@ -491,7 +494,9 @@ impl FmuModel for TargetsFmu {
 
     fn get_i32(&self, r: ValueRef) -> Option<i32> {
         match r {
-            30..=33 => Some(self.i32p[r as usize - 30]),
+            r if (VR_I32..VR_I32 + I32_PARAMS.len() as u32).contains(&r) => {
+                Some(self.i32p[(r - VR_I32) as usize])
+            }
             VR_VALID_COUNT => {
                 Some(self.slots.iter().filter(|s| s.truth.is_some_and(|t| t.valid)).count() as i32)
             }
@@ -509,8 +514,8 @@ impl FmuModel for TargetsFmu {
 
     fn set_i32(&mut self, r: ValueRef, v: i32) -> Result<(), String> {
         match r {
-            30..=33 => {
-                self.i32p[r as usize - 30] = v;
+            r if (VR_I32..VR_I32 + I32_PARAMS.len() as u32).contains(&r) => {
+                self.i32p[(r - VR_I32) as usize] = v;
                 Ok(())
             }
             _ => Err(format!("no settable Int32 variable with value reference {r}")),

@@ -27,7 +27,7 @@ mod synthetic;
 
 pub use group::{GroupSettings, GroupTargets};
 pub use measurement::{Measurement, MeasurementModel, MeasurementSettings};
-pub use recorded::{CsvParser, RecordedTargets, TargetsError, TrackSamples};
+pub use recorded::{CsvParser, OwnedTrack, RecordedTargets, TargetsError, TrackSamples};
 pub use synthetic::{
     KindDynamics, RogueSettings, SyntheticKind, SyntheticSettings, SyntheticTargets,
 };

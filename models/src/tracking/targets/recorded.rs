@@ -386,6 +386,10 @@ fn header_positions(header: &str, line: usize) -> Result<[usize; 5], TargetsErro
     Ok(pos)
 }
 
+/// One target's recording by value for [`RecordedTargets::from_tracks`]: id, kind, sample
+/// times (s) and positions (m, world x east / y north).
+pub type OwnedTrack = (u32, TargetKind, Vec<f64>, Vec<[f64; 2]>);
+
 /// The samples of one recorded target, as [`RecordedTargets::tracks`] gives them.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TrackSamples<'a> {
@@ -447,7 +451,7 @@ impl RecordedTargets {
     /// samples, times and positions of different lengths, times not finite or not strictly
     /// increasing, positions not finite ([`TargetsError::InvalidTrack`]).
     pub fn from_tracks(
-        tracks: Vec<(u32, TargetKind, Vec<f64>, Vec<[f64; 2]>)>,
+        tracks: Vec<OwnedTrack>,
     ) -> Result<Self, TargetsError> {
         if tracks.is_empty() {
             return Err(TargetsError::Empty);
@@ -844,7 +848,7 @@ mod tests {
 
     #[test]
     fn pushing_lines_is_parsing_the_text() {
-        let text = data("dut_roundabout_07_peds_cars.csv");
+        let text = fixture("gps_car_bus304_limerick.csv");
         let whole = RecordedTargets::parse_csv(&text).unwrap();
         let mut p = CsvParser::new();
         for line in text.lines() {
@@ -890,14 +894,14 @@ mod tests {
 
     #[test]
     fn tracks_rebuild_the_recording() {
-        let rec = RecordedTargets::parse_csv(&data("dut_roundabout_07_peds_cars.csv")).unwrap();
+        let rec = RecordedTargets::parse_csv(&fixture("gps_car_bus304_limerick.csv")).unwrap();
         let tracks: Vec<_> =
             rec.tracks().map(|t| (t.id, t.kind, t.t_s.to_vec(), t.pos_m.to_vec())).collect();
         assert_eq!(tracks.len(), 51);
         let again = RecordedTargets::from_tracks(tracks.clone()).unwrap();
         assert_eq!(again, rec);
         assert_eq!(again.max_gap_s().to_bits(), rec.max_gap_s().to_bits());
-        let bad = |f: &dyn Fn(&mut Vec<(u32, TargetKind, Vec<f64>, Vec<[f64; 2]>)>)| {
+        let bad = |f: &dyn Fn(&mut Vec<OwnedTrack>)| {
             let mut t = tracks.clone();
             f(&mut t);
             RecordedTargets::from_tracks(t).unwrap_err().to_string()
