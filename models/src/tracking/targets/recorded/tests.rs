@@ -300,10 +300,20 @@ fn distinct_ids_are_limited() {
 
 #[test]
 fn tracks_rebuild_the_recording() {
-    let rec = RecordedTargets::parse_csv(&fixture("gps_car_bus304_limerick.csv")).unwrap();
+    // Six targets of mixed kinds, sampled at different times, rows interleaved by time.
+    let mut text = String::from("t_s,target_id,x_m,y_m,kind\n");
+    for k in 0..8 {
+        for id in [3_u32, 7, 8, 12, 20, 41] {
+            let kind = ["walk", "bike", "car"][id as usize % 3];
+            let t = f64::from(k) * 0.5 + f64::from(id) * 0.01;
+            text += &format!("{t},{id},{},{},{kind}\n", 1.5 * t + f64::from(id), -0.25 * t);
+        }
+    }
+    let rec = RecordedTargets::parse_csv(&text).unwrap();
     let tracks: Vec<_> =
         rec.tracks().map(|t| (t.id, t.kind, t.t_s.to_vec(), t.pos_m.to_vec())).collect();
-    assert_eq!(tracks.len(), 51);
+    assert_eq!(tracks.len(), 6);
+    assert!(tracks.iter().all(|t| t.2.len() == 8));
     let again = RecordedTargets::from_tracks(tracks.clone()).unwrap();
     assert_eq!(again, rec);
     assert_eq!(again.max_gap_s().to_bits(), rec.max_gap_s().to_bits());
