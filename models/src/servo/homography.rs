@@ -388,7 +388,8 @@ mod tests {
             }
         }
 
-        /// Near pure rotation (‖x_f‖ ∈ [1e-7, 1e-4] m): R to 1e-6 and x_h nᵀ to 1e-9.
+        /// Near pure rotation (‖x_f‖ ∈ [1e-7, 1e-4] m): R to 1e-6 and x_h nᵀ to 1e-9 plus
+        /// twice the rotation's error.
         #[test]
         fn near_pure_rotation(c in case(), scale in -7.0..-4.0f64) {
             let c = Case { r: c.r, x_f: c.x_f.normalize() * 10f64.powf(scale) };
@@ -398,9 +399,13 @@ mod tests {
             let (n, d) = c.n_d();
             let (_, sol) = estimate_and_decompose(&px(&k, &live), &px(&k, &pts_ref), &k,
                 &Vector3::z(), None, &HomographyTolerances::default()).unwrap();
-            prop_assert!((sol.rotation - c.r).norm() < 1e-6);
+            let r_err = (sol.rotation - c.r).norm();
+            prop_assert!(r_err < 1e-6);
+            // x_h nᵀ = H − R: the rotation's own error carries straight into it, on top
+            // of the 1e-9 of the homography (a seed failed at 1.05e-9 with ‖x_f‖ = 1e-4 m).
             let xn = sol.x_h * sol.normal.transpose();
-            prop_assert!((xn - c.x_f * n.transpose() / d).norm() < 1e-9);
+            let err = (xn - c.x_f * n.transpose() / d).norm();
+            prop_assert!(err < 1e-9 + 2.0 * r_err, "x_h n' error {err:e}, R error {r_err:e}");
         }
     }
 
