@@ -85,7 +85,6 @@
     <Int32 name="seed" valueReference="103" description="Seed of the particle generator" causality="parameter" variability="fixed" min="0" max="2147483647" start="1"/>
     <Boolean name="rejection" valueReference="120" description="Target rejection on" causality="parameter" variability="fixed" start="true"/>
     <Boolean name="attitude_feedforward" valueReference="121" description="Steady-attitude reference (false: the paper&apos;s zero attitude)" causality="parameter" variability="fixed" start="true"/>
-    <Boolean name="test_panic_in_do_step" valueReference="122" description="Test only: panic inside doStep (the FMU must report Error)" causality="parameter" variability="fixed" start="false"/>
     <String name="camera" valueReference="130" description="Camera mount: gimbaled (nadir-stabilized) or fixed (body-mounted)" causality="parameter" variability="fixed">
       <Start value="gimbaled"/>
     </String>

@@ -50,3 +50,43 @@
 
 pub mod fmi2;
 pub mod fmi3;
+
+/// An FMI version: of an archive (the master) or of the interface a master uses for
+/// an instance (the export layer).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum FmiVersion {
+    /// FMI 2.0.
+    V2,
+    /// FMI 3.0.
+    V3,
+}
+
+impl FmiVersion {
+    /// 2 or 3.
+    #[must_use]
+    pub fn major(self) -> u32 {
+        match self {
+            Self::V2 => 2,
+            Self::V3 => 3,
+        }
+    }
+
+    /// `"2.0"` or `"3.0"`.
+    #[must_use]
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::V2 => "2.0",
+            Self::V3 => "3.0",
+        }
+    }
+
+    /// From 2 or 3.
+    #[must_use]
+    pub fn from_major(v: i64) -> Option<Self> {
+        match v {
+            2 => Some(Self::V2),
+            3 => Some(Self::V3),
+            _ => None,
+        }
+    }
+}

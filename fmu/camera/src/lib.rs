@@ -812,7 +812,7 @@ mod tests {
             instance_name: "t".into(),
             resource_dir: None,
             interface: InterfaceType::CoSimulation,
-            fmi_version: uavtrack_fmu_export::FmiVersion::Fmi3,
+            fmi_version: uavtrack_fmu_export::FmiVersion::V3,
         }
     }
 

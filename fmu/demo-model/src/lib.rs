@@ -348,7 +348,7 @@ mod tests {
             instance_name: "t".into(),
             resource_dir: None,
             interface: uavtrack_fmu_export::InterfaceType::CoSimulation,
-            fmi_version: uavtrack_fmu_export::FmiVersion::Fmi3,
+            fmi_version: uavtrack_fmu_export::FmiVersion::V3,
         };
         let mut a = Demo::new(&ctx).unwrap();
         a.label = "x y".into();

@@ -98,7 +98,7 @@ pub unsafe fn instantiate<M: FmuModel>(
             instance_name: name,
             resource_dir,
             interface,
-            fmi_version: FmiVersion::Fmi2,
+            fmi_version: FmiVersion::V2,
         };
         match Instance::<M>::instantiate(ctx, &guid, log) {
             Ok(i) => ffi::into_raw(i),

@@ -81,7 +81,7 @@ unsafe fn instantiate<M: FmuModel>(
             instance_name: name,
             resource_dir,
             interface,
-            fmi_version: FmiVersion::Fmi3,
+            fmi_version: FmiVersion::V3,
         };
         match Instance::<M>::instantiate(ctx, &token, log) {
             Ok(i) => ffi::into_raw(i),

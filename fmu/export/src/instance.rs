@@ -292,8 +292,8 @@ impl<M: FmuModel> Instance<M> {
 
     fn version_prefix(&self) -> &'static str {
         match self.ctx.fmi_version {
-            FmiVersion::Fmi2 => "fmi2",
-            FmiVersion::Fmi3 => "fmi3",
+            FmiVersion::V2 => "fmi2",
+            FmiVersion::V3 => "fmi3",
         }
     }
 

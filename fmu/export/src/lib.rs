@@ -68,6 +68,7 @@ mod export;
 pub mod ffi;
 pub mod ffi2;
 pub mod ffi3;
+pub mod fields;
 mod instance;
 #[cfg(feature = "leak-check")]
 pub mod leakcheck;
@@ -81,6 +82,7 @@ pub use description::{
     model_description_fmi3, xml_escape,
 };
 pub use ffi::decode_file_uri;
+pub use fields::{Access, Array, Field};
 pub use instance::{Instance, Snapshot, State, StateSet, TIME_TOLERANCE, panic_message};
 pub use log::{LogRecord, Logger, Status};
 pub use model::{

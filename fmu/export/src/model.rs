@@ -4,6 +4,7 @@
 use std::borrow::Cow;
 use std::path::PathBuf;
 
+use crate::fields::Field;
 use crate::log::Logger;
 
 /// A value reference: the number by which the master names a variable.
@@ -467,14 +468,7 @@ pub enum InterfaceType {
     ModelExchange,
 }
 
-/// Which FMI version the master uses for an instance.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum FmiVersion {
-    /// FMI 2.0.
-    Fmi2,
-    /// FMI 3.0.
-    Fmi3,
-}
+pub use uavtrack_fmi_abi::FmiVersion;
 
 /// What the model gets at instantiation.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -510,18 +504,35 @@ pub trait FmuModel: Clone + Send + 'static {
     /// The model information.
     const INFO: ModelInfo;
 
+    /// The field-bound variable table (see [`crate::fields`]): every variable with its
+    /// explicit value reference, metadata and accessors. The default implementations
+    /// of [`Self::variables`] and of the getters and setters are driven by it; a model
+    /// that overrides all of them may leave it empty.
+    const FIELDS: &'static [Field<Self>] = &[];
+
+    /// The model whose field values are the start values of the [`Self::FIELDS`]
+    /// entries without an explicit start (normally built from the settings'
+    /// `Default`). `None`: every entry that needs a start value declares it.
+    #[must_use]
+    fn start_values() -> Option<Self> {
+        None
+    }
+
     /// The variable table. Each instance calls this once, at instantiation, and
     /// keeps the table until it is freed; the modelDescription generator calls it
-    /// too. Return `Cow::Borrowed` of a `static` table written with the `const`
-    /// builders, or `Cow::Owned` of a table built in this call (e.g. slots named
-    /// with [`Variable::in_array`]).
+    /// too. The default expands [`Self::FIELDS`] (arrays named with
+    /// [`Variable::in_array`], start values from [`Self::start_values`]) into a table
+    /// owned by the caller. An override returns `Cow::Borrowed` of a `static` table
+    /// written with the `const` builders, or `Cow::Owned` of a table built in this call.
     ///
     /// Never build the table once into a static (`LazyLock`, `OnceLock`,
     /// `Box::leak`ed names): statics are never freed, and a master may unload the
     /// library after every `freeInstance` and load it again (fmpy does), which then
     /// loses the whole table at every instance (issue 19). The `leak-check` feature's
     /// test requires every byte to be freed by `freeInstance`, from the first on.
-    fn variables() -> Cow<'static, [Variable]>;
+    fn variables() -> Cow<'static, [Variable]> {
+        Cow::Owned(crate::fields::default_variables::<Self>())
+    }
 
     /// A fresh model (start values are applied by the layer afterwards).
     ///
@@ -529,52 +540,57 @@ pub trait FmuModel: Clone + Send + 'static {
     /// A message when the model cannot be created (e.g. a missing resource).
     fn new(ctx: &InstantiateContext) -> Result<Self, String>;
 
-    /// The current value of a Float64 variable, `None` for an unknown reference.
-    fn get_f64(&self, vr: ValueRef) -> Option<f64>;
+    /// The current value of a Float64 variable, `None` for an unknown reference
+    /// (default: through [`Self::FIELDS`]).
+    fn get_f64(&self, vr: ValueRef) -> Option<f64> {
+        crate::fields::get_f64(Self::FIELDS, self, vr)
+    }
 
-    /// Stores a Float64 value.
+    /// Stores a Float64 value (default: through [`Self::FIELDS`]).
     ///
     /// # Errors
     /// A message when the model refuses the value.
-    fn set_f64(&mut self, vr: ValueRef, v: f64) -> Result<(), String>;
-
-    /// The current value of an Int32 variable.
-    fn get_i32(&self, _vr: ValueRef) -> Option<i32> {
-        None
+    fn set_f64(&mut self, vr: ValueRef, v: f64) -> Result<(), String> {
+        crate::fields::set_f64(Self::FIELDS, self, vr, v)
     }
 
-    /// Stores an Int32 value.
+    /// The current value of an Int32 variable (default: through [`Self::FIELDS`]).
+    fn get_i32(&self, vr: ValueRef) -> Option<i32> {
+        crate::fields::get_i32(Self::FIELDS, self, vr)
+    }
+
+    /// Stores an Int32 value (default: through [`Self::FIELDS`]).
     ///
     /// # Errors
     /// A message when the model refuses the value.
-    fn set_i32(&mut self, vr: ValueRef, _v: i32) -> Result<(), String> {
-        Err(format!("no Int32 variable with value reference {vr}"))
+    fn set_i32(&mut self, vr: ValueRef, v: i32) -> Result<(), String> {
+        crate::fields::set_i32(Self::FIELDS, self, vr, v)
     }
 
-    /// The current value of a Boolean variable.
-    fn get_bool(&self, _vr: ValueRef) -> Option<bool> {
-        None
+    /// The current value of a Boolean variable (default: through [`Self::FIELDS`]).
+    fn get_bool(&self, vr: ValueRef) -> Option<bool> {
+        crate::fields::get_bool(Self::FIELDS, self, vr)
     }
 
-    /// Stores a Boolean value.
+    /// Stores a Boolean value (default: through [`Self::FIELDS`]).
     ///
     /// # Errors
     /// A message when the model refuses the value.
-    fn set_bool(&mut self, vr: ValueRef, _v: bool) -> Result<(), String> {
-        Err(format!("no Boolean variable with value reference {vr}"))
+    fn set_bool(&mut self, vr: ValueRef, v: bool) -> Result<(), String> {
+        crate::fields::set_bool(Self::FIELDS, self, vr, v)
     }
 
-    /// The current value of a String variable.
-    fn get_str(&self, _vr: ValueRef) -> Option<&str> {
-        None
+    /// The current value of a String variable (default: through [`Self::FIELDS`]).
+    fn get_str(&self, vr: ValueRef) -> Option<&str> {
+        crate::fields::get_str(Self::FIELDS, self, vr)
     }
 
-    /// Stores a String value.
+    /// Stores a String value (default: through [`Self::FIELDS`]).
     ///
     /// # Errors
     /// A message when the model refuses the value.
-    fn set_str(&mut self, vr: ValueRef, _v: &str) -> Result<(), String> {
-        Err(format!("no String variable with value reference {vr}"))
+    fn set_str(&mut self, vr: ValueRef, v: &str) -> Result<(), String> {
+        crate::fields::set_str(Self::FIELDS, self, vr, v)
     }
 
     /// Called when the master enters initialization mode, with the start time.

@@ -95,6 +95,7 @@ pub fn validate_table<M: FmuModel>() -> Result<(), String> {
 /// [`validate_table`] of an already built table of `M`.
 pub(crate) fn validate_variables<M: FmuModel>(vars: &[Variable]) -> Result<(), String> {
     let info = M::INFO;
+    crate::fields::check_fields(M::FIELDS)?;
     if !is_c_identifier(info.model_identifier) {
         return Err(format!(
             "model identifier \"{}\" is not a C identifier",

@@ -139,7 +139,7 @@ fn ctx(interface: InterfaceType) -> InstantiateContext {
         instance_name: "i".into(),
         resource_dir: None,
         interface,
-        fmi_version: FmiVersion::Fmi3,
+        fmi_version: FmiVersion::V3,
     }
 }
 

@@ -709,7 +709,7 @@ impl FmuModel for ServoFmu {
             instance_name: String::new(),
             resource_dir: None,
             interface: uavtrack_fmu_export::InterfaceType::CoSimulation,
-            fmi_version: uavtrack_fmu_export::FmiVersion::Fmi3,
+            fmi_version: uavtrack_fmu_export::FmiVersion::V3,
         })?;
         for v in &mut next.f64 {
             *v = r.f64()?;

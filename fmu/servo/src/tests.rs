@@ -17,7 +17,7 @@ fn ctx() -> InstantiateContext {
         instance_name: "t".into(),
         resource_dir: None,
         interface: InterfaceType::CoSimulation,
-        fmi_version: FmiVersion::Fmi3,
+        fmi_version: FmiVersion::V3,
     }
 }
 

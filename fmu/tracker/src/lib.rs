@@ -19,11 +19,9 @@
 //! rebuilds the controller and replays the journal, which by determinism restores the
 //! state bit for bit.
 
-use std::borrow::Cow;
-
 use uavtrack_fmu_export::{
-    ByteReader, DefaultExperiment, FmuModel, InstantiateContext, Logger, ModelInfo,
-    STANDARD_LOG_CATEGORIES, StepOutcome, ValueRef, Variable, export_fmu,
+    ByteReader, DefaultExperiment, Field, FmuModel, InstantiateContext, Logger, ModelInfo,
+    STANDARD_LOG_CATEGORIES, StepOutcome, Variable, export_fmu, field, fields,
 };
 use uavtrack_models::tracking::camera::CameraMount;
 use uavtrack_models::tracking::mpc::MpcStatus;
@@ -33,375 +31,644 @@ use uavtrack_models::tracking::tracker::{Tracker, TrackerOutput, TrackerSettings
 
 /// Number of target slots.
 pub const N_SLOTS: usize = 16;
-
-/// Float64 parameters: (name, unit, min, max, description); value references 1.. in
-/// this order. Each maps one to one onto a `TrackerSettings` field.
-const F64_PARAMS: &[(&str, &str, f64, f64, &str)] = &[
-    ("control_period_s", "s", 0.01, 10.0, "Controller sample period = MPC step = particle step"),
-    ("fov_x_rad", "rad", 0.01, 3.1, "Full field-of-view angle across the image x axis"),
-    ("fov_y_rad", "rad", 0.01, 3.1, "Full field-of-view angle across the image y axis"),
-    (
-        "camera_tilt_pitch_rad",
-        "rad",
-        -1.5,
-        1.5,
-        "Fixed camera: mounting pitch relative to the body",
-    ),
-    ("camera_tilt_roll_rad", "rad", -1.5, 1.5, "Fixed camera: mounting roll relative to the body"),
-    ("buffer_m", "m", 0.0, 1000.0, "Buffer added around the target box"),
-    ("z_min_m", "m", 0.1, 10000.0, "Lowest reference altitude"),
-    ("z_ceiling_m", "m", 0.2, 10000.0, "Ceiling: highest reference altitude"),
-    ("w_distance", "1", 0.0, 100.0, "Rejection weight w1 of the distance to the others' centroid"),
-    ("w_altitude", "1", 0.0, 100.0, "Rejection weight w2 of the required-altitude drop"),
-    ("w_spread", "1", 0.0, 100.0, "Rejection weight w3 of the prediction spread"),
-    ("readmit_margin_frac", "1", 0.0, 0.9, "Re-admission margin as a fraction of the ceiling"),
-    ("readmit_hold_s", "s", 0.0, 1000.0, "Re-admission hold time"),
-    ("q_xy", "1/m2", 0.0, 1e6, "MPC weight on horizontal position error (1/m2)"),
-    ("q_z", "1/m2", 0.0, 1e6, "MPC weight on altitude error (1/m2)"),
-    ("q_attitude", "1/rad2", 0.0, 1e6, "MPC weight on roll and pitch (1/rad2)"),
-    ("q_footprint", "1/m2", 0.0, 1e6, "MPC weight on the footprint error, fixed camera (1/m2)"),
-    ("r_rate", "s2/rad2", 1e-9, 1e6, "MPC weight on the commanded roll/pitch rates (s2/rad2)"),
-    ("r_thrust", "1", 1e-9, 1e6, "MPC weight on the thrust command deviation from hover"),
-    ("rate_max_rad_s", "rad/s", 1e-3, 100.0, "Limit of the commanded roll and pitch rates"),
-    ("target_timeout_s", "s", 1e-3, 1000.0, "A target not measured for this long is dropped"),
-    ("wind_observer_gain", "1", 0.0, 1.0, "Gain of the wind observer per step (0 = off)"),
-    ("window_s", "s", 0.05, 100.0, "Accumulator window of measured positions"),
-    ("model_g_m_s2", "m/s2", 0.1, 100.0, "Planning model: gravitational acceleration"),
-    ("model_c_dx_s_m", "s/m", 0.0, 10.0, "Planning model: drag coefficient along body x"),
-    ("model_c_dy_s_m", "s/m", 0.0, 10.0, "Planning model: drag coefficient along body y"),
-    ("model_tau_roll_s", "s", 1e-4, 100.0, "Planning model: roll lag time constant"),
-    ("model_tau_pitch_s", "s", 1e-4, 100.0, "Planning model: pitch lag time constant"),
-    ("model_tau_thrust_s", "s", 1e-4, 100.0, "Planning model: thrust lag time constant"),
-    ("tilt_max_rad", "rad", 1e-3, 1.5, "Limit of the commanded roll and pitch"),
-    ("thrust_min", "1", 0.0, 1.0, "Lower limit of the normalized thrust command"),
-    ("thrust_max", "1", 1.0, 10.0, "Upper limit of the normalized thrust command"),
-];
-
-/// Int32 parameters: (name, min, max, description); value references 100.. in order.
-const I32_PARAMS: &[(&str, i32, i32, &str)] = &[
-    ("horizon_steps", 1, 200, "MPC and prediction horizon in steps"),
-    ("n_particles", 1, 100_000, "Particles per target"),
-    ("altitude_bands", 1, 100, "Log-spaced altitude bands of precomputed MPC matrices"),
-    ("seed", 0, i32::MAX, "Seed of the particle generator"),
-];
-
-/// Boolean parameters: value references 120.. in order.
-const BOOL_PARAMS: &[(&str, &str)] = &[
-    ("rejection", "Target rejection on"),
-    ("attitude_feedforward", "Steady-attitude reference (false: the paper's zero attitude)"),
-    ("test_panic_in_do_step", "Test only: panic inside doStep (the FMU must report Error)"),
-];
-
-const VR_CAMERA: ValueRef = 130;
-const VR_VEHICLE0: ValueRef = 200; // 9 inputs
-const VR_SLOT0: ValueRef = 300; // 5 inputs per slot: id, measured, x, y, t
+/// Value-reference stride of the per-slot inputs `target[i].*` (base 300).
 const SLOT_IN: u32 = 5;
-const VR_OUT0: ValueRef = 600;
-const VR_SLOT_OUT0: ValueRef = 700; // 3 outputs per slot: tracked, rejected, in view
+/// Value-reference stride of the per-slot outputs `target[i].*` (base 700).
 const SLOT_OUT: u32 = 3;
 
-const VEHICLE: [(&str, &str, f64, &str); 9] = [
-    ("x_m", "m", 0.0, "Vehicle position east"),
-    ("y_m", "m", 0.0, "Vehicle position north"),
-    ("z_m", "m", 20.0, "Vehicle altitude (z up)"),
-    ("vx_m_s", "m/s", 0.0, "Vehicle velocity east"),
-    ("vy_m_s", "m/s", 0.0, "Vehicle velocity north"),
-    ("vz_m_s", "m/s", 0.0, "Vehicle velocity up"),
-    ("roll_rad", "rad", 0.0, "Vehicle roll"),
-    ("pitch_rad", "rad", 0.0, "Vehicle pitch"),
-    ("thrust", "1", 1.0, "Vehicle normalized thrust T/(m g)"),
-];
-
-/// Float64 outputs, value references 600.. in order.
-const F64_OUT: [(&str, &str, &str); 9] = [
-    ("roll_cmd_rad", "rad", "Commanded roll"),
-    ("pitch_cmd_rad", "rad", "Commanded pitch"),
-    ("thrust_cmd", "1", "Commanded normalized thrust"),
-    ("ref_x_m", "m", "Reference position east (first horizon step)"),
-    ("ref_y_m", "m", "Reference position north (first horizon step)"),
-    ("ref_z_m", "m", "Reference altitude (first horizon step)"),
-    (
-        "z_required_m",
-        "m",
-        "Largest unclamped required altitude of the tracked set over the horizon",
+/// The variable table: every variable with its explicit, stable value reference and
+/// the field it reads and writes (see `uavtrack_fmu_export::fields`). Start values
+/// are those of `TrackerFmu::fresh()`, i.e. of `TrackerSettings::default()`. Value
+/// references: parameters 1.. (Float64), 100.. (Int32), 120.. (Boolean), 130
+/// (String); vehicle inputs 200..; slot inputs 300 + 5 i; outputs 600.. (Float64),
+/// 620.. (Int32); slot outputs 700 + 3 i. Never renumber: the committed
+/// modelDescriptions are the golden list (`committed_model_descriptions_are_current`).
+const FIELDS: &[Field<TrackerFmu>] = &[
+    Field::time(0),
+    field!(
+        f64,
+        Variable::float64(1, "control_period_s")
+            .parameter()
+            .range(0.01, 10.0)
+            .unit("s")
+            .description("Controller sample period = MPC step = particle step"),
+        |m, _| m.settings.control_period_s
     ),
-    ("wind_est_x_m_s", "m/s", "Estimated wind east"),
-    ("wind_est_y_m_s", "m/s", "Estimated wind north"),
-];
-
-/// Int32 outputs, value references 620.. in order.
-const I32_OUT: [(&str, &str); 6] = [
-    ("mpc_status", "0 unconstrained optimum, 1 constrained QP, 2 fallback"),
-    ("fallback_count", "Number of MPC fallbacks so far"),
-    ("active_constraints", "Active inequality constraints at the solution"),
-    ("band", "Altitude band of the MPC matrices"),
-    ("tracked_count", "Targets in the tracked set"),
-    ("rejection_events", "Rejections and re-admissions so far"),
-];
-
-/// The variable table, built for each instance (see `FmuModel::variables`).
-fn table() -> Vec<Variable> {
-    let d = Defaults::new();
-    let mut v = vec![Variable::time(0)];
-    for (i, (name, unit, lo, hi, desc)) in F64_PARAMS.iter().enumerate() {
-        v.push(
-            Variable::float64(1 + i as u32, name)
-                .parameter()
-                .start_f64(d.f64[i])
-                .range(*lo, *hi)
-                .unit(unit)
-                .description(desc),
-        );
-    }
-    for (i, (name, lo, hi, desc)) in I32_PARAMS.iter().enumerate() {
-        v.push(
-            Variable::int32(100 + i as u32, name)
-                .parameter()
-                .start_i32(d.i32[i])
-                .range(f64::from(*lo), f64::from(*hi))
-                .description(desc),
-        );
-    }
-    for (i, (name, desc)) in BOOL_PARAMS.iter().enumerate() {
-        v.push(
-            Variable::boolean(120 + i as u32, name)
-                .parameter()
-                .start_bool(d.bool[i])
-                .description(desc),
-        );
-    }
-    v.push(
-        Variable::string(VR_CAMERA, "camera")
+    field!(
+        f64,
+        Variable::float64(2, "fov_x_rad")
+            .parameter()
+            .range(0.01, 3.1)
+            .unit("rad")
+            .description("Full field-of-view angle across the image x axis"),
+        |m, _| m.settings.camera.fov_x_rad
+    ),
+    field!(
+        f64,
+        Variable::float64(3, "fov_y_rad")
+            .parameter()
+            .range(0.01, 3.1)
+            .unit("rad")
+            .description("Full field-of-view angle across the image y axis"),
+        |m, _| m.settings.camera.fov_y_rad
+    ),
+    field!(
+        f64,
+        Variable::float64(4, "camera_tilt_pitch_rad")
+            .parameter()
+            .range(-1.5, 1.5)
+            .unit("rad")
+            .description("Fixed camera: mounting pitch relative to the body"),
+        |m, _| m.tilt_pitch_rad
+    ),
+    field!(
+        f64,
+        Variable::float64(5, "camera_tilt_roll_rad")
+            .parameter()
+            .range(-1.5, 1.5)
+            .unit("rad")
+            .description("Fixed camera: mounting roll relative to the body"),
+        |m, _| m.tilt_roll_rad
+    ),
+    field!(
+        f64,
+        Variable::float64(6, "buffer_m")
+            .parameter()
+            .range(0.0, 1000.0)
+            .unit("m")
+            .description("Buffer added around the target box"),
+        |m, _| m.settings.reference.buffer_m
+    ),
+    field!(
+        f64,
+        Variable::float64(7, "z_min_m")
+            .parameter()
+            .range(0.1, 10000.0)
+            .unit("m")
+            .description("Lowest reference altitude"),
+        |m, _| m.settings.reference.z_min_m
+    ),
+    field!(
+        f64,
+        Variable::float64(8, "z_ceiling_m")
+            .parameter()
+            .range(0.2, 10000.0)
+            .unit("m")
+            .description("Ceiling: highest reference altitude"),
+        |m, _| m.settings.reference.z_ceiling_m
+    ),
+    field!(
+        f64,
+        Variable::float64(9, "w_distance")
+            .parameter()
+            .range(0.0, 100.0)
+            .unit("1")
+            .description("Rejection weight w1 of the distance to the others' centroid"),
+        |m, _| m.settings.rejection.w_distance
+    ),
+    field!(
+        f64,
+        Variable::float64(10, "w_altitude")
+            .parameter()
+            .range(0.0, 100.0)
+            .unit("1")
+            .description("Rejection weight w2 of the required-altitude drop"),
+        |m, _| m.settings.rejection.w_altitude
+    ),
+    field!(
+        f64,
+        Variable::float64(11, "w_spread")
+            .parameter()
+            .range(0.0, 100.0)
+            .unit("1")
+            .description("Rejection weight w3 of the prediction spread"),
+        |m, _| m.settings.rejection.w_spread
+    ),
+    field!(
+        f64,
+        Variable::float64(12, "readmit_margin_frac")
+            .parameter()
+            .range(0.0, 0.9)
+            .unit("1")
+            .description("Re-admission margin as a fraction of the ceiling"),
+        |m, _| m.settings.rejection.readmit_margin_frac
+    ),
+    field!(
+        f64,
+        Variable::float64(13, "readmit_hold_s")
+            .parameter()
+            .range(0.0, 1000.0)
+            .unit("s")
+            .description("Re-admission hold time"),
+        |m, _| m.settings.rejection.readmit_hold_s
+    ),
+    field!(
+        f64,
+        Variable::float64(14, "q_xy")
+            .parameter()
+            .range(0.0, 1e6)
+            .unit("1/m2")
+            .description("MPC weight on horizontal position error (1/m2)"),
+        |m, _| m.settings.weights.q_xy
+    ),
+    field!(
+        f64,
+        Variable::float64(15, "q_z")
+            .parameter()
+            .range(0.0, 1e6)
+            .unit("1/m2")
+            .description("MPC weight on altitude error (1/m2)"),
+        |m, _| m.settings.weights.q_z
+    ),
+    field!(
+        f64,
+        Variable::float64(16, "q_attitude")
+            .parameter()
+            .range(0.0, 1e6)
+            .unit("1/rad2")
+            .description("MPC weight on roll and pitch (1/rad2)"),
+        |m, _| m.settings.weights.q_attitude
+    ),
+    field!(
+        f64,
+        Variable::float64(17, "q_footprint")
+            .parameter()
+            .range(0.0, 1e6)
+            .unit("1/m2")
+            .description("MPC weight on the footprint error, fixed camera (1/m2)"),
+        |m, _| m.settings.weights.q_footprint
+    ),
+    field!(
+        f64,
+        Variable::float64(18, "r_rate")
+            .parameter()
+            .range(1e-9, 1e6)
+            .unit("s2/rad2")
+            .description("MPC weight on the commanded roll/pitch rates (s2/rad2)"),
+        |m, _| m.settings.weights.r_rate
+    ),
+    field!(
+        f64,
+        Variable::float64(19, "r_thrust")
+            .parameter()
+            .range(1e-9, 1e6)
+            .unit("1")
+            .description("MPC weight on the thrust command deviation from hover"),
+        |m, _| m.settings.weights.r_thrust
+    ),
+    field!(
+        f64,
+        Variable::float64(20, "rate_max_rad_s")
+            .parameter()
+            .range(1e-3, 100.0)
+            .unit("rad/s")
+            .description("Limit of the commanded roll and pitch rates"),
+        |m, _| m.settings.rate_max_rad_s
+    ),
+    field!(
+        f64,
+        Variable::float64(21, "target_timeout_s")
+            .parameter()
+            .range(1e-3, 1000.0)
+            .unit("s")
+            .description("A target not measured for this long is dropped"),
+        |m, _| m.settings.target_timeout_s
+    ),
+    field!(
+        f64,
+        Variable::float64(22, "wind_observer_gain")
+            .parameter()
+            .range(0.0, 1.0)
+            .unit("1")
+            .description("Gain of the wind observer per step (0 = off)"),
+        |m, _| m.settings.wind_observer_gain
+    ),
+    field!(
+        f64,
+        Variable::float64(23, "window_s")
+            .parameter()
+            .range(0.05, 100.0)
+            .unit("s")
+            .description("Accumulator window of measured positions"),
+        |m, _| m.settings.accumulator.window_s
+    ),
+    field!(
+        f64,
+        Variable::float64(24, "model_g_m_s2")
+            .parameter()
+            .range(0.1, 100.0)
+            .unit("m/s2")
+            .description("Planning model: gravitational acceleration"),
+        |m, _| m.settings.plant.g_m_s2
+    ),
+    field!(
+        f64,
+        Variable::float64(25, "model_c_dx_s_m")
+            .parameter()
+            .range(0.0, 10.0)
+            .unit("s/m")
+            .description("Planning model: drag coefficient along body x"),
+        |m, _| m.settings.plant.c_dx_s_m
+    ),
+    field!(
+        f64,
+        Variable::float64(26, "model_c_dy_s_m")
+            .parameter()
+            .range(0.0, 10.0)
+            .unit("s/m")
+            .description("Planning model: drag coefficient along body y"),
+        |m, _| m.settings.plant.c_dy_s_m
+    ),
+    field!(
+        f64,
+        Variable::float64(27, "model_tau_roll_s")
+            .parameter()
+            .range(1e-4, 100.0)
+            .unit("s")
+            .description("Planning model: roll lag time constant"),
+        |m, _| m.settings.plant.tau_roll_s
+    ),
+    field!(
+        f64,
+        Variable::float64(28, "model_tau_pitch_s")
+            .parameter()
+            .range(1e-4, 100.0)
+            .unit("s")
+            .description("Planning model: pitch lag time constant"),
+        |m, _| m.settings.plant.tau_pitch_s
+    ),
+    field!(
+        f64,
+        Variable::float64(29, "model_tau_thrust_s")
+            .parameter()
+            .range(1e-4, 100.0)
+            .unit("s")
+            .description("Planning model: thrust lag time constant"),
+        |m, _| m.settings.plant.tau_thrust_s
+    ),
+    field!(
+        f64,
+        Variable::float64(30, "tilt_max_rad")
+            .parameter()
+            .range(1e-3, 1.5)
+            .unit("rad")
+            .description("Limit of the commanded roll and pitch"),
+        |m, _| m.settings.plant.tilt_max_rad
+    ),
+    field!(
+        f64,
+        Variable::float64(31, "thrust_min")
+            .parameter()
+            .range(0.0, 1.0)
+            .unit("1")
+            .description("Lower limit of the normalized thrust command"),
+        |m, _| m.settings.plant.thrust_min
+    ),
+    field!(
+        f64,
+        Variable::float64(32, "thrust_max")
+            .parameter()
+            .range(1.0, 10.0)
+            .unit("1")
+            .description("Upper limit of the normalized thrust command"),
+        |m, _| m.settings.plant.thrust_max
+    ),
+    Field::i32(
+        Variable::int32(100, "horizon_steps")
+            .parameter()
+            .range(1.0, 200.0)
+            .description("MPC and prediction horizon in steps"),
+        |m, _| m.settings.horizon_steps as i32,
+        Some(|m, _, v| m.settings.horizon_steps = v as usize),
+    ),
+    Field::i32(
+        Variable::int32(101, "n_particles")
+            .parameter()
+            .range(1.0, 100_000.0)
+            .description("Particles per target"),
+        |m, _| m.settings.n_particles as i32,
+        Some(|m, _, v| m.settings.n_particles = v as usize),
+    ),
+    Field::i32(
+        Variable::int32(102, "altitude_bands")
+            .parameter()
+            .range(1.0, 100.0)
+            .description("Log-spaced altitude bands of precomputed MPC matrices"),
+        |m, _| m.settings.altitude_bands as i32,
+        Some(|m, _, v| m.settings.altitude_bands = v as usize),
+    ),
+    Field::i32(
+        Variable::int32(103, "seed")
+            .parameter()
+            .range(0.0, i32::MAX as f64)
+            .description("Seed of the particle generator"),
+        |m, _| m.settings.seed as i32,
+        Some(|m, _, v| m.settings.seed = v as u64),
+    ),
+    field!(
+        bool,
+        Variable::boolean(120, "rejection").parameter().description("Target rejection on"),
+        |m, _| m.settings.rejection.enabled
+    ),
+    field!(
+        bool,
+        Variable::boolean(121, "attitude_feedforward")
+            .parameter()
+            .description("Steady-attitude reference (false: the paper's zero attitude)"),
+        |m, _| m.settings.attitude_feedforward
+    ),
+    #[cfg(feature = "test-hooks")]
+    field!(
+        bool,
+        Variable::boolean(122, "test_panic_in_do_step")
+            .parameter()
+            .description("Test only: panic inside doStep (the FMU must report Error)"),
+        |m, _| m.test_panic_in_do_step
+    ),
+    Field::str(
+        Variable::string(130, "camera")
             .parameter()
             .start_str("gimbaled")
             .description("Camera mount: gimbaled (nadir-stabilized) or fixed (body-mounted)"),
-    );
-    for (i, (name, unit, start, desc)) in VEHICLE.iter().enumerate() {
-        v.push(
-            Variable::float64(VR_VEHICLE0 + i as u32, name)
-                .input()
-                .start_f64(*start)
-                .range(-1e7, 1e7)
-                .unit(unit)
-                .description(desc),
-        );
-    }
-    for s in 0..N_SLOTS as u32 {
-        let r = VR_SLOT0 + s * SLOT_IN;
-        v.push(
-            Variable::int32(r, "id")
-                .in_array("target", s as usize)
-                .input()
-                .start_i32(-1)
-                .range(-1.0, f64::from(i32::MAX))
-                .description("Id of the target in this slot (-1: empty)"),
-        );
-        v.push(
-            Variable::boolean(r + 1, "measured")
-                .in_array("target", s as usize)
-                .input()
-                .start_bool(false)
-                .description("A measurement of this slot's target is available"),
-        );
-        for (k, (n, u, desc)) in [
-            ("x_meas_m", "m", "Measured position east"),
-            ("y_meas_m", "m", "Measured position north"),
-            ("t_meas_s", "s", "Time of the measurement"),
-        ]
-        .iter()
-        .enumerate()
-        {
-            v.push(
-                Variable::float64(r + 2 + k as u32, n)
-                    .in_array("target", s as usize)
-                    .input()
-                    .start_f64(0.0)
-                    .range(if *u == "s" { -1e9 } else { -1e7 }, if *u == "s" { 1e9 } else { 1e7 })
-                    .unit(u)
-                    .description(desc),
-            );
-        }
-    }
-    for (i, (name, unit, desc)) in F64_OUT.iter().enumerate() {
-        v.push(
-            Variable::float64(VR_OUT0 + i as u32, name)
-                .output()
-                .unit(unit)
-                .description(desc)
-                .discrete(),
-        );
-    }
-    for (i, (name, desc)) in I32_OUT.iter().enumerate() {
-        v.push(Variable::int32(VR_OUT0 + 20 + i as u32, name).output().description(desc));
-    }
-    for s in 0..N_SLOTS as u32 {
-        let r = VR_SLOT_OUT0 + s * SLOT_OUT;
-        for (k, (n, desc)) in [
-            ("tracked", "The slot's target is in the tracked set"),
-            ("rejected", "The slot's target is rejected"),
-            ("predicted_in_view", "The estimated position is in the field of view now"),
-        ]
-        .iter()
-        .enumerate()
-        {
-            v.push(
-                Variable::boolean(r + k as u32, n)
-                    .in_array("target", s as usize)
-                    .output()
-                    .description(desc),
-            );
-        }
-    }
-    v
+        |m, _| m.camera,
+        Some(|m, _, v| {
+            m.camera = match v {
+                "gimbaled" => "gimbaled",
+                "fixed" => "fixed",
+                _ => return Err(format!("camera = `{v}`: expected `gimbaled` or `fixed`")),
+            };
+            Ok(())
+        }),
+    ),
+    field!(f64, vehicle_var(200, "x_m", "m", "Vehicle position east"), |m, _| m
+        .inputs
+        .vehicle
+        .pos_m[0]),
+    field!(f64, vehicle_var(201, "y_m", "m", "Vehicle position north"), |m, _| m
+        .inputs
+        .vehicle
+        .pos_m[1]),
+    field!(f64, vehicle_var(202, "z_m", "m", "Vehicle altitude (z up)"), |m, _| m
+        .inputs
+        .vehicle
+        .pos_m[2]),
+    field!(f64, vehicle_var(203, "vx_m_s", "m/s", "Vehicle velocity east"), |m, _| m
+        .inputs
+        .vehicle
+        .vel_m_s[0]),
+    field!(f64, vehicle_var(204, "vy_m_s", "m/s", "Vehicle velocity north"), |m, _| m
+        .inputs
+        .vehicle
+        .vel_m_s[1]),
+    field!(f64, vehicle_var(205, "vz_m_s", "m/s", "Vehicle velocity up"), |m, _| m
+        .inputs
+        .vehicle
+        .vel_m_s[2]),
+    field!(f64, vehicle_var(206, "roll_rad", "rad", "Vehicle roll"), |m, _| m
+        .inputs
+        .vehicle
+        .roll_rad),
+    field!(f64, vehicle_var(207, "pitch_rad", "rad", "Vehicle pitch"), |m, _| m
+        .inputs
+        .vehicle
+        .pitch_rad),
+    field!(f64, vehicle_var(208, "thrust", "1", "Vehicle normalized thrust T/(m g)"), |m, _| m
+        .inputs
+        .vehicle
+        .thrust),
+    field!(
+        i32,
+        Variable::int32(300, "id")
+            .input()
+            .range(-1.0, i32::MAX as f64)
+            .description("Id of the target in this slot (-1: empty)"),
+        |m, i| m.inputs.slots[i].id,
+        array("target", N_SLOTS as u32, SLOT_IN)
+    ),
+    field!(
+        bool,
+        Variable::boolean(301, "measured")
+            .input()
+            .description("A measurement of this slot's target is available"),
+        |m, i| m.inputs.slots[i].measured,
+        array("target", N_SLOTS as u32, SLOT_IN)
+    ),
+    field!(
+        f64,
+        Variable::float64(302, "x_meas_m")
+            .input()
+            .range(-1e7, 1e7)
+            .unit("m")
+            .description("Measured position east"),
+        |m, i| m.inputs.slots[i].x_meas_m,
+        array("target", N_SLOTS as u32, SLOT_IN)
+    ),
+    field!(
+        f64,
+        Variable::float64(303, "y_meas_m")
+            .input()
+            .range(-1e7, 1e7)
+            .unit("m")
+            .description("Measured position north"),
+        |m, i| m.inputs.slots[i].y_meas_m,
+        array("target", N_SLOTS as u32, SLOT_IN)
+    ),
+    field!(
+        f64,
+        Variable::float64(304, "t_meas_s")
+            .input()
+            .range(-1e9, 1e9)
+            .unit("s")
+            .description("Time of the measurement"),
+        |m, i| m.inputs.slots[i].t_meas_s,
+        array("target", N_SLOTS as u32, SLOT_IN)
+    ),
+    field!(ro f64, output_var(600, "roll_cmd_rad", "rad", "Commanded roll"), |m, _| m.out.roll_cmd_rad),
+    field!(ro f64, output_var(601, "pitch_cmd_rad", "rad", "Commanded pitch"), |m, _| m.out.pitch_cmd_rad),
+    field!(ro f64, output_var(602, "thrust_cmd", "1", "Commanded normalized thrust"), |m, _| m.out.thrust_cmd),
+    field!(
+        ro f64,
+        output_var(603, "ref_x_m", "m", "Reference position east (first horizon step)"),
+        |m, _| m.out.ref_x_m
+    ),
+    field!(
+        ro f64,
+        output_var(604, "ref_y_m", "m", "Reference position north (first horizon step)"),
+        |m, _| m.out.ref_y_m
+    ),
+    field!(
+        ro f64,
+        output_var(605, "ref_z_m", "m", "Reference altitude (first horizon step)"),
+        |m, _| m.out.ref_z_m
+    ),
+    field!(
+        ro f64,
+        output_var(
+            606,
+            "z_required_m",
+            "m",
+            "Largest unclamped required altitude of the tracked set over the horizon"
+        ),
+        |m, _| m.out.z_required_m
+    ),
+    field!(ro f64, output_var(607, "wind_est_x_m_s", "m/s", "Estimated wind east"), |m, _| m.out.wind_est_x_m_s),
+    field!(ro f64, output_var(608, "wind_est_y_m_s", "m/s", "Estimated wind north"), |m, _| m.out.wind_est_y_m_s),
+    field!(
+        ro i32,
+        Variable::int32(620, "mpc_status")
+            .output()
+            .description("0 unconstrained optimum, 1 constrained QP, 2 fallback"),
+        |m, _| m.out.mpc_status
+    ),
+    field!(
+        ro i32,
+        Variable::int32(621, "fallback_count").output().description("Number of MPC fallbacks so far"),
+        |m, _| m.out.fallback_count
+    ),
+    field!(
+        ro i32,
+        Variable::int32(622, "active_constraints")
+            .output()
+            .description("Active inequality constraints at the solution"),
+        |m, _| m.out.active_constraints
+    ),
+    field!(
+        ro i32,
+        Variable::int32(623, "band").output().description("Altitude band of the MPC matrices"),
+        |m, _| m.out.band
+    ),
+    field!(
+        ro i32,
+        Variable::int32(624, "tracked_count").output().description("Targets in the tracked set"),
+        |m, _| m.out.tracked_count
+    ),
+    field!(
+        ro i32,
+        Variable::int32(625, "rejection_events")
+            .output()
+            .description("Rejections and re-admissions so far"),
+        |m, _| m.out.rejection_events
+    ),
+    field!(
+        ro bool,
+        Variable::boolean(700, "tracked")
+            .output()
+            .description("The slot's target is in the tracked set"),
+        |m, i| m.out.slots[i].tracked,
+        array("target", N_SLOTS as u32, SLOT_OUT)
+    ),
+    field!(
+        ro bool,
+        Variable::boolean(701, "rejected").output().description("The slot's target is rejected"),
+        |m, i| m.out.slots[i].rejected,
+        array("target", N_SLOTS as u32, SLOT_OUT)
+    ),
+    field!(
+        ro bool,
+        Variable::boolean(702, "predicted_in_view")
+            .output()
+            .description("The estimated position is in the field of view now"),
+        |m, i| m.out.slots[i].predicted_in_view,
+        array("target", N_SLOTS as u32, SLOT_OUT)
+    ),
+];
+
+/// A vehicle-state input (Float64, range ±1e7).
+const fn vehicle_var(
+    vr: u32,
+    name: &'static str,
+    unit: &'static str,
+    desc: &'static str,
+) -> Variable {
+    Variable::float64(vr, name).input().range(-1e7, 1e7).unit(unit).description(desc)
 }
 
-/// The parameter values, in the order of the parameter tables.
-#[derive(Debug, Clone, PartialEq)]
-struct Defaults {
-    f64: Vec<f64>,
-    i32: Vec<i32>,
-    bool: Vec<bool>,
-    camera: String,
+/// A Float64 controller output (discrete: it changes only at controller runs).
+const fn output_var(
+    vr: u32,
+    name: &'static str,
+    unit: &'static str,
+    desc: &'static str,
+) -> Variable {
+    Variable::float64(vr, name).output().unit(unit).description(desc).discrete()
 }
 
-impl Defaults {
-    fn new() -> Self {
-        Self::from_settings(&TrackerSettings::default())
-    }
+/// The inputs of one target slot.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct SlotInput {
+    id: i32,
+    measured: bool,
+    x_meas_m: f64,
+    y_meas_m: f64,
+    t_meas_s: f64,
+}
 
-    fn from_settings(s: &TrackerSettings) -> Self {
-        let (tp, tr) = match s.camera.mount {
-            CameraMount::Fixed { tilt_pitch_rad, tilt_roll_rad } => (tilt_pitch_rad, tilt_roll_rad),
-            CameraMount::Gimbaled => (0.0, 0.0),
-        };
-        let p = &s.plant;
-        Self {
-            f64: vec![
-                s.control_period_s,
-                s.camera.fov_x_rad,
-                s.camera.fov_y_rad,
-                tp,
-                tr,
-                s.reference.buffer_m,
-                s.reference.z_min_m,
-                s.reference.z_ceiling_m,
-                s.rejection.w_distance,
-                s.rejection.w_altitude,
-                s.rejection.w_spread,
-                s.rejection.readmit_margin_frac,
-                s.rejection.readmit_hold_s,
-                s.weights.q_xy,
-                s.weights.q_z,
-                s.weights.q_attitude,
-                s.weights.q_footprint,
-                s.weights.r_rate,
-                s.weights.r_thrust,
-                s.rate_max_rad_s,
-                s.target_timeout_s,
-                s.wind_observer_gain,
-                s.accumulator.window_s,
-                p.g_m_s2,
-                p.c_dx_s_m,
-                p.c_dy_s_m,
-                p.tau_roll_s,
-                p.tau_pitch_s,
-                p.tau_thrust_s,
-                p.tilt_max_rad,
-                p.thrust_min,
-                p.thrust_max,
-            ],
-            i32: vec![
-                s.horizon_steps as i32,
-                s.n_particles as i32,
-                s.altitude_bands as i32,
-                s.seed as i32,
-            ],
-            bool: vec![s.rejection.enabled, s.attitude_feedforward, false],
-            camera: if s.camera.mount.is_gimbaled() { "gimbaled" } else { "fixed" }.to_string(),
-        }
-    }
-
-    /// The settings these parameters describe (range checks were done by the setters;
-    /// `TrackerSettings::validate` checks them together at the end of initialization).
-    fn settings(&self) -> Result<TrackerSettings, String> {
-        let f = &self.f64;
-        let mut s = TrackerSettings { control_period_s: f[0], ..TrackerSettings::default() };
-        s.camera.fov_x_rad = f[1];
-        s.camera.fov_y_rad = f[2];
-        s.camera.mount = match self.camera.as_str() {
-            "gimbaled" => CameraMount::Gimbaled,
-            "fixed" => CameraMount::Fixed { tilt_pitch_rad: f[3], tilt_roll_rad: f[4] },
-            other => return Err(format!("camera = `{other}`: expected `gimbaled` or `fixed`")),
-        };
-        s.reference.buffer_m = f[5];
-        s.reference.z_min_m = f[6];
-        s.reference.z_ceiling_m = f[7];
-        s.rejection.w_distance = f[8];
-        s.rejection.w_altitude = f[9];
-        s.rejection.w_spread = f[10];
-        s.rejection.readmit_margin_frac = f[11];
-        s.rejection.readmit_hold_s = f[12];
-        s.weights.q_xy = f[13];
-        s.weights.q_z = f[14];
-        s.weights.q_attitude = f[15];
-        s.weights.q_footprint = f[16];
-        s.weights.r_rate = f[17];
-        s.weights.r_thrust = f[18];
-        s.rate_max_rad_s = f[19];
-        s.target_timeout_s = f[20];
-        s.wind_observer_gain = f[21];
-        s.accumulator.window_s = f[22];
-        let p = &mut s.plant;
-        p.g_m_s2 = f[23];
-        p.c_dx_s_m = f[24];
-        p.c_dy_s_m = f[25];
-        p.tau_roll_s = f[26];
-        p.tau_pitch_s = f[27];
-        p.tau_thrust_s = f[28];
-        p.tilt_max_rad = f[29];
-        p.thrust_min = f[30];
-        p.thrust_max = f[31];
-        s.horizon_steps = self.i32[0] as usize;
-        s.n_particles = self.i32[1] as usize;
-        s.altitude_bands = self.i32[2] as usize;
-        s.seed = self.i32[3] as u64;
-        s.rejection.enabled = self.bool[0];
-        s.attitude_feedforward = self.bool[1];
-        // `PlantParams::validate` (inside) checks thrust_min < thrust_max first and
-        // names both bounds.
-        s.validate().map_err(|e| e.to_string())?;
-        Ok(s)
+impl Default for SlotInput {
+    fn default() -> Self {
+        Self { id: -1, measured: false, x_meas_m: 0.0, y_meas_m: 0.0, t_meas_s: 0.0 }
     }
 }
 
-/// The inputs at one controller run.
+/// The inputs at one controller run (their defaults are the inputs' start values).
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Inputs {
-    vehicle: [f64; 9],
-    slot_id: [i32; N_SLOTS],
-    slot_measured: [bool; N_SLOTS],
-    slot_xyt: [[f64; 3]; N_SLOTS],
+    vehicle: PlantState,
+    slots: [SlotInput; N_SLOTS],
 }
 
 impl Default for Inputs {
     fn default() -> Self {
-        let mut vehicle = [0.0; 9];
-        for (v, (_, _, start, _)) in vehicle.iter_mut().zip(VEHICLE) {
-            *v = start;
-        }
         Self {
-            vehicle,
-            slot_id: [-1; N_SLOTS],
-            slot_measured: [false; N_SLOTS],
-            slot_xyt: [[0.0; 3]; N_SLOTS],
+            vehicle: PlantState { pos_m: [0.0, 0.0, 20.0], thrust: 1.0, ..PlantState::default() },
+            slots: [SlotInput::default(); N_SLOTS],
         }
     }
+}
+
+/// The outputs of one target slot.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+struct SlotOutput {
+    tracked: bool,
+    rejected: bool,
+    predicted_in_view: bool,
+}
+
+/// The outputs (the command for the current controller period).
+#[derive(Debug, Clone, Default, PartialEq)]
+struct Outputs {
+    roll_cmd_rad: f64,
+    pitch_cmd_rad: f64,
+    thrust_cmd: f64,
+    ref_x_m: f64,
+    ref_y_m: f64,
+    ref_z_m: f64,
+    z_required_m: f64,
+    wind_est_x_m_s: f64,
+    wind_est_y_m_s: f64,
+    mpc_status: i32,
+    fallback_count: i32,
+    active_constraints: i32,
+    band: i32,
+    tracked_count: i32,
+    rejection_events: i32,
+    slots: [SlotOutput; N_SLOTS],
 }
 
 /// The tracker model behind the FMU.
 #[derive(Debug, Clone)]
 pub struct TrackerFmu {
-    params: Defaults,
+    /// The parameters, bound field by field in `FIELDS` (the camera mount is set
+    /// from `camera` and the tilts at the end of initialization).
+    settings: TrackerSettings,
+    /// `"gimbaled"` or `"fixed"`.
+    camera: &'static str,
+    /// Fixed camera: mounting pitch relative to the body.
+    tilt_pitch_rad: f64,
+    /// Fixed camera: mounting roll relative to the body.
+    tilt_roll_rad: f64,
+    /// Test hook: panic inside `do_step` (feature `test-hooks` only).
+    #[cfg(feature = "test-hooks")]
+    test_panic_in_do_step: bool,
     inputs: Inputs,
     tracker: Option<Tracker>,
     /// Newest measurement time seen per id.
@@ -413,46 +680,74 @@ pub struct TrackerFmu {
     journal: Vec<(u64, Inputs)>,
 }
 
-#[derive(Debug, Clone, Default, PartialEq)]
-struct Outputs {
-    f64: [f64; 9],
-    i32: [i32; 6],
-    slots: [[bool; 3]; N_SLOTS],
-}
-
 impl TrackerFmu {
+    /// The model with every parameter and input at its default (`TrackerSettings::default()`).
+    fn fresh() -> Self {
+        let settings = TrackerSettings::default();
+        let (tilt_pitch_rad, tilt_roll_rad) = match settings.camera.mount {
+            CameraMount::Fixed { tilt_pitch_rad, tilt_roll_rad } => (tilt_pitch_rad, tilt_roll_rad),
+            CameraMount::Gimbaled => (0.0, 0.0),
+        };
+        let camera = if settings.camera.mount.is_gimbaled() { "gimbaled" } else { "fixed" };
+        Self {
+            settings,
+            camera,
+            tilt_pitch_rad,
+            tilt_roll_rad,
+            #[cfg(feature = "test-hooks")]
+            test_panic_in_do_step: false,
+            inputs: Inputs::default(),
+            tracker: None,
+            seen: Default::default(),
+            next_sample: 0,
+            out: Self::hover_outputs(),
+            journal: Vec::new(),
+        }
+    }
+
     fn hover_outputs() -> Outputs {
-        let mut o = Outputs::default();
-        o.f64[2] = 1.0;
-        o
+        Outputs { thrust_cmd: 1.0, ..Outputs::default() }
+    }
+
+    /// The settings the parameters describe (range checks were done by the setters;
+    /// `TrackerSettings::validate` checks them together).
+    fn settings(&self) -> Result<TrackerSettings, String> {
+        let mut s = self.settings.clone();
+        s.camera.mount = match self.camera {
+            "fixed" => CameraMount::Fixed {
+                tilt_pitch_rad: self.tilt_pitch_rad,
+                tilt_roll_rad: self.tilt_roll_rad,
+            },
+            _ => CameraMount::Gimbaled,
+        };
+        // `PlantParams::validate` (inside) checks thrust_min < thrust_max first and
+        // names both bounds.
+        s.validate().map_err(|e| e.to_string())?;
+        Ok(s)
     }
 
     fn run_controller(&mut self, k: u64) {
         let tracker = self.tracker.as_mut().expect("initialized before stepping");
         let t = k as f64 * tracker.settings().control_period_s;
         let inp = &self.inputs;
-        let v = inp.vehicle;
-        let vehicle = PlantState {
-            pos_m: [v[0], v[1], v[2]],
-            vel_m_s: [v[3], v[4], v[5]],
-            roll_rad: v[6],
-            pitch_rad: v[7],
-            thrust: v[8],
-        };
         let mut meas = Vec::with_capacity(N_SLOTS);
-        for s in 0..N_SLOTS {
-            let id = inp.slot_id[s];
-            if id < 0 || !inp.slot_measured[s] {
+        for slot in &inp.slots {
+            let id = slot.id;
+            if id < 0 || !slot.measured {
                 continue;
             }
-            let [x, y, tm] = inp.slot_xyt[s];
+            let tm = slot.t_meas_s;
             let newer = self.seen.get(&id).is_none_or(|&last| tm > last);
             if newer {
                 self.seen.insert(id, tm);
-                meas.push(Measurement { id: id as u32, t_s: tm, pos_m: [x, y] });
+                meas.push(Measurement {
+                    id: id as u32,
+                    t_s: tm,
+                    pos_m: [slot.x_meas_m, slot.y_meas_m],
+                });
             }
         }
-        let out = tracker.step(t, &vehicle, &meas);
+        let out = tracker.step(t, &inp.vehicle, &meas);
         self.write_outputs(&out);
         self.journal.push((k, self.inputs));
     }
@@ -460,53 +755,36 @@ impl TrackerFmu {
     fn write_outputs(&mut self, out: &TrackerOutput) {
         let o = &mut self.out;
         let PlantCommand { roll_rad, pitch_rad, thrust } = out.command;
-        let r = out.reference;
-        o.f64 = [
-            roll_rad,
-            pitch_rad,
-            thrust,
-            r.map_or(f64::NAN, |r| r.center_m[0]),
-            r.map_or(f64::NAN, |r| r.center_m[1]),
-            r.map_or(f64::NAN, |r| r.z_m),
-            out.z_required_m,
-            out.wind_estimate_m_s[0],
-            out.wind_estimate_m_s[1],
-        ];
+        o.roll_cmd_rad = roll_rad;
+        o.pitch_cmd_rad = pitch_rad;
+        o.thrust_cmd = thrust;
         // No tracked target: the reference outputs hold the vehicle's position.
-        if r.is_none() {
-            o.f64[3] = self.inputs.vehicle[0];
-            o.f64[4] = self.inputs.vehicle[1];
-            o.f64[5] = self.inputs.vehicle[2];
-        }
+        let [x, y, z] = out
+            .reference
+            .map_or(self.inputs.vehicle.pos_m, |r| [r.center_m[0], r.center_m[1], r.z_m]);
+        (o.ref_x_m, o.ref_y_m, o.ref_z_m) = (x, y, z);
+        o.z_required_m = out.z_required_m;
+        [o.wind_est_x_m_s, o.wind_est_y_m_s] = out.wind_estimate_m_s;
         let status = match out.status {
             MpcStatus::Unconstrained => 0,
             MpcStatus::Constrained => 1,
             MpcStatus::Fallback { .. } => 2,
         };
-        o.i32[0] = status;
-        o.i32[1] += i32::from(status == 2);
-        o.i32[2] = out.active_constraints as i32;
-        o.i32[3] = out.band as i32;
-        o.i32[4] = out.targets.iter().filter(|t| t.tracked).count() as i32;
-        o.i32[5] += out.events.len() as i32;
-        for s in 0..N_SLOTS {
-            let id = self.inputs.slot_id[s];
-            let st = out.targets.iter().find(|t| i64::from(t.id) == i64::from(id));
-            o.slots[s] = st.map_or([false; 3], |t| [t.tracked, t.rejected, t.predicted_in_view]);
+        o.mpc_status = status;
+        o.fallback_count += i32::from(status == 2);
+        o.active_constraints = out.active_constraints as i32;
+        o.band = out.band as i32;
+        o.tracked_count = out.targets.iter().filter(|t| t.tracked).count() as i32;
+        o.rejection_events += out.events.len() as i32;
+        for (slot, inp) in o.slots.iter_mut().zip(&self.inputs.slots) {
+            let st = out.targets.iter().find(|t| i64::from(t.id) == i64::from(inp.id));
+            *slot = st.map_or(SlotOutput::default(), |t| SlotOutput {
+                tracked: t.tracked,
+                rejected: t.rejected,
+                predicted_in_view: t.predicted_in_view,
+            });
         }
     }
-}
-
-/// (slot, field) of a per-slot input value reference; fields in the order id,
-/// measured, x_meas, y_meas, t_meas.
-fn slot_input(r: ValueRef) -> Option<(usize, usize)> {
-    let i = r.checked_sub(VR_SLOT0)?;
-    (i < SLOT_IN * N_SLOTS as u32).then_some(((i / SLOT_IN) as usize, (i % SLOT_IN) as usize))
-}
-
-fn f64_param_index(r: ValueRef) -> Option<usize> {
-    let i = r.checked_sub(1)? as usize;
-    (i < F64_PARAMS.len()).then_some(i)
 }
 
 impl FmuModel for TrackerFmu {
@@ -527,125 +805,18 @@ impl FmuModel for TrackerFmu {
         log_categories: STANDARD_LOG_CATEGORIES,
     };
 
-    fn variables() -> Cow<'static, [Variable]> {
-        Cow::Owned(table())
+    const FIELDS: &'static [Field<Self>] = FIELDS;
+
+    fn start_values() -> Option<Self> {
+        Some(Self::fresh())
     }
 
     fn new(_ctx: &InstantiateContext) -> Result<Self, String> {
-        Ok(Self {
-            params: Defaults::new(),
-            inputs: Inputs::default(),
-            tracker: None,
-            seen: Default::default(),
-            next_sample: 0,
-            out: Self::hover_outputs(),
-            journal: Vec::new(),
-        })
-    }
-
-    fn get_f64(&self, r: ValueRef) -> Option<f64> {
-        if let Some(i) = f64_param_index(r) {
-            return Some(self.params.f64[i]);
-        }
-        match r {
-            r if (VR_VEHICLE0..VR_VEHICLE0 + 9).contains(&r) => {
-                Some(self.inputs.vehicle[(r - VR_VEHICLE0) as usize])
-            }
-            r if slot_input(r).is_some() => {
-                let (s, k) = slot_input(r)?;
-                (k >= 2).then(|| self.inputs.slot_xyt[s][k - 2])
-            }
-            r if (VR_OUT0..VR_OUT0 + F64_OUT.len() as u32).contains(&r) => {
-                Some(self.out.f64[(r - VR_OUT0) as usize])
-            }
-            _ => None,
-        }
-    }
-
-    fn set_f64(&mut self, r: ValueRef, v: f64) -> Result<(), String> {
-        if let Some(i) = f64_param_index(r) {
-            self.params.f64[i] = v;
-            return Ok(());
-        }
-        match r {
-            r if (VR_VEHICLE0..VR_VEHICLE0 + 9).contains(&r) => {
-                self.inputs.vehicle[(r - VR_VEHICLE0) as usize] = v
-            }
-            r if slot_input(r).is_some_and(|(_, k)| k >= 2) => {
-                let (s, k) = slot_input(r).expect("checked by the guard");
-                self.inputs.slot_xyt[s][k - 2] = v;
-            }
-            _ => return Err(format!("no settable Float64 variable with value reference {r}")),
-        }
-        Ok(())
-    }
-
-    fn get_i32(&self, r: ValueRef) -> Option<i32> {
-        match r {
-            100..=103 => Some(self.params.i32[(r - 100) as usize]),
-            r if slot_input(r).is_some_and(|(_, k)| k == 0) => {
-                slot_input(r).map(|(s, _)| self.inputs.slot_id[s])
-            }
-            r if (VR_OUT0 + 20..VR_OUT0 + 26).contains(&r) => {
-                Some(self.out.i32[(r - VR_OUT0 - 20) as usize])
-            }
-            _ => None,
-        }
-    }
-
-    fn set_i32(&mut self, r: ValueRef, v: i32) -> Result<(), String> {
-        match r {
-            100..=103 => self.params.i32[(r - 100) as usize] = v,
-            r if slot_input(r).is_some_and(|(_, k)| k == 0) => {
-                self.inputs.slot_id[slot_input(r).expect("checked by the guard").0] = v;
-            }
-            _ => return Err(format!("no settable Int32 variable with value reference {r}")),
-        }
-        Ok(())
-    }
-
-    fn get_bool(&self, r: ValueRef) -> Option<bool> {
-        match r {
-            120..=122 => Some(self.params.bool[(r - 120) as usize]),
-            r if slot_input(r).is_some_and(|(_, k)| k == 1) => {
-                slot_input(r).map(|(s, _)| self.inputs.slot_measured[s])
-            }
-            r if (VR_SLOT_OUT0..VR_SLOT_OUT0 + SLOT_OUT * N_SLOTS as u32).contains(&r) => {
-                let (s, k) = ((r - VR_SLOT_OUT0) / SLOT_OUT, (r - VR_SLOT_OUT0) % SLOT_OUT);
-                Some(self.out.slots[s as usize][k as usize])
-            }
-            _ => None,
-        }
-    }
-
-    fn set_bool(&mut self, r: ValueRef, v: bool) -> Result<(), String> {
-        match r {
-            120..=122 => self.params.bool[(r - 120) as usize] = v,
-            r if slot_input(r).is_some_and(|(_, k)| k == 1) => {
-                self.inputs.slot_measured[slot_input(r).expect("checked by the guard").0] = v;
-            }
-            _ => return Err(format!("no settable Boolean variable with value reference {r}")),
-        }
-        Ok(())
-    }
-
-    fn get_str(&self, r: ValueRef) -> Option<&str> {
-        (r == VR_CAMERA).then_some(self.params.camera.as_str())
-    }
-
-    fn set_str(&mut self, r: ValueRef, v: &str) -> Result<(), String> {
-        if r != VR_CAMERA {
-            return Err(format!("no String variable with value reference {r}"));
-        }
-        if v != "gimbaled" && v != "fixed" {
-            return Err(format!("camera = `{v}`: expected `gimbaled` or `fixed`"));
-        }
-        self.params.camera = v.to_string();
-        Ok(())
+        Ok(Self::fresh())
     }
 
     fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), String> {
-        let settings = self.params.settings()?;
+        let settings = self.settings()?;
         self.tracker = Some(Tracker::new(settings).map_err(|e| e.to_string())?);
         self.next_sample = 0;
         self.out = Self::hover_outputs();
@@ -653,10 +824,11 @@ impl FmuModel for TrackerFmu {
     }
 
     fn do_step(&mut self, t_s: f64, h_s: f64, _log: &mut Logger) -> Result<StepOutcome, String> {
-        if self.params.bool[2] {
+        #[cfg(feature = "test-hooks")]
+        if self.test_panic_in_do_step {
             panic!("test_panic_in_do_step is set: deliberate panic inside doStep");
         }
-        let period = self.params.f64[0];
+        let period = self.settings.control_period_s;
         // Sample times k·period in [t, t + h) (a relative slack absorbs rounding of
         // the master's time grid); run once, at the latest of them.
         let eps = 1e-9 * period;
@@ -672,15 +844,7 @@ impl FmuModel for TrackerFmu {
 
     fn serialize(&self) -> Vec<u8> {
         let mut b = Vec::new();
-        let p = &self.params;
-        put_u32(&mut b, p.f64.len() as u32);
-        p.f64.iter().for_each(|v| b.extend(v.to_le_bytes()));
-        put_u32(&mut b, p.i32.len() as u32);
-        p.i32.iter().for_each(|v| b.extend(v.to_le_bytes()));
-        put_u32(&mut b, p.bool.len() as u32);
-        b.extend(p.bool.iter().map(|&v| u8::from(v)));
-        put_u32(&mut b, p.camera.len() as u32);
-        b.extend(p.camera.as_bytes());
+        fields::write_parameters(FIELDS, self, &mut b);
         b.push(u8::from(self.tracker.is_some()));
         put_u32(&mut b, self.journal.len() as u32);
         for (k, inp) in &self.journal {
@@ -694,44 +858,10 @@ impl FmuModel for TrackerFmu {
 
     fn deserialize(&mut self, bytes: &[u8]) -> Result<(), String> {
         let mut r = ByteReader::new(bytes, "tracker state");
-        let mut params = Defaults::new();
-        let n = r.u32()? as usize;
-        if n != params.f64.len() {
-            return Err(format!(
-                "tracker state: {n} Float64 parameters, expected {}",
-                params.f64.len()
-            ));
-        }
-        for v in &mut params.f64 {
-            *v = r.f64()?;
-        }
-        let n = r.u32()? as usize;
-        if n != params.i32.len() {
-            return Err("tracker state: wrong number of Int32 parameters".into());
-        }
-        for v in &mut params.i32 {
-            *v = r.i32()?;
-        }
-        let n = r.u32()? as usize;
-        if n != params.bool.len() {
-            return Err("tracker state: wrong number of Boolean parameters".into());
-        }
-        for v in &mut params.bool {
-            *v = r.u8()? != 0;
-        }
-        let n = r.u32()? as usize;
-        params.camera = String::from_utf8(r.take(n)?.to_vec())
-            .map_err(|_| "tracker state: camera is not UTF-8")?;
+        let mut next = Self::fresh();
+        fields::read_parameters(FIELDS, &mut next, &mut r)
+            .map_err(|e| format!("tracker state: {e}"))?;
         let initialized = r.u8()? != 0;
-        let mut next = Self {
-            params,
-            inputs: Inputs::default(),
-            tracker: None,
-            seen: Default::default(),
-            next_sample: 0,
-            out: Self::hover_outputs(),
-            journal: Vec::new(),
-        };
         let n = r.u32()? as usize;
         let mut journal = Vec::with_capacity(n.min(1 << 20));
         for _ in 0..n {
@@ -759,26 +889,37 @@ fn put_u32(b: &mut Vec<u8>, v: u32) {
     b.extend(v.to_le_bytes());
 }
 
+/// The vehicle state in the order x, y, z, vx, vy, vz, roll, pitch, thrust, then per
+/// slot id, measured, x, y, t.
 fn write_inputs(b: &mut Vec<u8>, inp: &Inputs) {
-    inp.vehicle.iter().for_each(|v| b.extend(v.to_le_bytes()));
-    for s in 0..N_SLOTS {
-        b.extend(inp.slot_id[s].to_le_bytes());
-        b.push(u8::from(inp.slot_measured[s]));
-        inp.slot_xyt[s].iter().for_each(|v| b.extend(v.to_le_bytes()));
+    let v = &inp.vehicle;
+    for x in v.pos_m.iter().chain(&v.vel_m_s).chain(&[v.roll_rad, v.pitch_rad, v.thrust]) {
+        b.extend(x.to_le_bytes());
+    }
+    for s in &inp.slots {
+        b.extend(s.id.to_le_bytes());
+        b.push(u8::from(s.measured));
+        for x in [s.x_meas_m, s.y_meas_m, s.t_meas_s] {
+            b.extend(x.to_le_bytes());
+        }
     }
 }
 
 fn read_inputs(r: &mut ByteReader<'_>) -> Result<Inputs, String> {
     let mut inp = Inputs::default();
-    for v in &mut inp.vehicle {
-        *v = r.f64()?;
+    let v = &mut inp.vehicle;
+    for x in v.pos_m.iter_mut().chain(&mut v.vel_m_s) {
+        *x = r.f64()?;
     }
-    for s in 0..N_SLOTS {
-        inp.slot_id[s] = r.i32()?;
-        inp.slot_measured[s] = r.u8()? != 0;
-        for v in &mut inp.slot_xyt[s] {
-            *v = r.f64()?;
-        }
+    v.roll_rad = r.f64()?;
+    v.pitch_rad = r.f64()?;
+    v.thrust = r.f64()?;
+    for s in &mut inp.slots {
+        s.id = r.i32()?;
+        s.measured = r.u8()? != 0;
+        s.x_meas_m = r.f64()?;
+        s.y_meas_m = r.f64()?;
+        s.t_meas_s = r.f64()?;
     }
     Ok(inp)
 }

@@ -43,44 +43,8 @@ use crate::sink::Value;
 /// Most log messages kept per instance (the oldest are dropped first).
 pub const MAX_MESSAGES: usize = 200;
 
-/// FMI version of an archive.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub enum FmiVersion {
-    /// FMI 2.0.
-    V2,
-    /// FMI 3.0.
-    V3,
-}
-
-impl FmiVersion {
-    /// 2 or 3.
-    #[must_use]
-    pub fn major(self) -> u32 {
-        match self {
-            Self::V2 => 2,
-            Self::V3 => 3,
-        }
-    }
-
-    /// `"2.0"` or `"3.0"`.
-    #[must_use]
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Self::V2 => "2.0",
-            Self::V3 => "3.0",
-        }
-    }
-
-    /// From 2 or 3.
-    #[must_use]
-    pub fn from_major(v: i64) -> Option<Self> {
-        match v {
-            2 => Some(Self::V2),
-            3 => Some(Self::V3),
-            _ => None,
-        }
-    }
-}
+/// FMI version of an archive (the one definition is in `uavtrack-fmi-abi`).
+pub use uavtrack_fmi_abi::FmiVersion;
 
 /// Type of a variable (FMI 3.0 names; FMI 2.0 Real/Integer/Enumeration/Boolean/String map
 /// onto Float64/Int32/Int32/Boolean/String).
