@@ -9,8 +9,8 @@
 //! It depends only on the export layer; it is not a uavtrack model.
 
 use uavtrack_fmu_export::{
-    DefaultExperiment, FmuModel, InstantiateContext, Logger, ModelInfo, STANDARD_LOG_CATEGORIES,
-    StepOutcome, ValueRef, Variable,
+    ByteReader, DefaultExperiment, Field, FmuModel, InstantiateContext, Logger, ModelInfo,
+    STANDARD_LOG_CATEGORIES, StepOutcome, Variable, field, fields,
 };
 
 /// Value references.
@@ -45,81 +45,141 @@ pub mod vr {
     pub const LABEL_LEN: u32 = 13;
 }
 
-static VARIABLES: &[Variable] = &[
-    Variable::time(vr::TIME),
-    Variable::float64(vr::TAU, "tau")
-        .parameter()
-        .fixed()
-        .start_f64(0.5)
-        .range(1e-3, 100.0)
-        .unit("s")
-        .description("Time constant"),
-    Variable::float64(vr::GAIN, "gain")
-        .parameter()
-        .tunable()
-        .start_f64(1.0)
-        .range(-10.0, 10.0)
-        .unit("1")
-        .description("Static gain"),
-    Variable::float64(vr::U, "u")
-        .input()
-        .continuous()
-        .start_f64(0.0)
-        .range(-1000.0, 1000.0)
-        .unit("m")
-        .description("Input"),
-    Variable::float64(vr::Y, "y")
-        .output()
-        .continuous()
-        .start_f64(0.0)
-        .unit("m")
-        .description("Output, the lag's state"),
-    Variable::float64(vr::DER_Y, "der(y)")
-        .local()
-        .continuous()
-        .unit("m/s")
-        .derivative_of(vr::Y)
-        .description("Derivative of y"),
-    Variable::int32(vr::N_SUBSTEPS, "n_substeps")
-        .parameter()
-        .fixed()
-        .start_i32(4)
-        .range(1.0, 1000.0)
-        .description("RK4 sub-steps per communication step (Co-Simulation)"),
-    Variable::float64(vr::Y_MIN, "y_min")
-        .parameter()
-        .fixed()
-        .start_f64(-100.0)
-        .unit("m")
-        .description("Lower clamp of y (Co-Simulation); must be below y_max"),
-    Variable::float64(vr::Y_MAX, "y_max")
-        .parameter()
-        .fixed()
-        .start_f64(100.0)
-        .unit("m")
-        .description("Upper clamp of y (Co-Simulation); must be above y_min"),
-    Variable::string(vr::LABEL, "label")
-        .parameter()
-        .fixed()
-        .start_str("demo")
-        .description("A label, to test String parameters (non-empty)"),
-    Variable::boolean(vr::TEST_PANIC, "test_panic_in_do_step")
-        .parameter()
-        .tunable()
-        .start_bool(false)
-        .description("Test only: do_step panics when true"),
-    Variable::int32(vr::STEPS, "steps")
-        .output()
-        .discrete()
-        .description("Number of communication steps taken"),
-    Variable::boolean(vr::SATURATED, "saturated")
-        .output()
-        .discrete()
-        .description("Whether the last step clamped y"),
-    Variable::int32(vr::LABEL_LEN, "label_length")
-        .output()
-        .discrete()
-        .description("Length of label in bytes"),
+/// The variable table: each variable bound to the field it reads and writes (start
+/// values explicit here: the demo shows both ways, see `uavtrack_fmu_export::fields`).
+const FIELDS: &[Field<Demo>] = &[
+    Field::time(vr::TIME),
+    field!(
+        f64,
+        Variable::float64(vr::TAU, "tau")
+            .parameter()
+            .fixed()
+            .start_f64(0.5)
+            .range(1e-3, 100.0)
+            .unit("s")
+            .description("Time constant"),
+        |m, _| m.tau_s
+    ),
+    field!(
+        f64,
+        Variable::float64(vr::GAIN, "gain")
+            .parameter()
+            .tunable()
+            .start_f64(1.0)
+            .range(-10.0, 10.0)
+            .unit("1")
+            .description("Static gain"),
+        |m, _| m.gain
+    ),
+    field!(
+        f64,
+        Variable::float64(vr::U, "u")
+            .input()
+            .continuous()
+            .start_f64(0.0)
+            .range(-1000.0, 1000.0)
+            .unit("m")
+            .description("Input"),
+        |m, _| m.u
+    ),
+    field!(
+        f64,
+        Variable::float64(vr::Y, "y")
+            .output()
+            .continuous()
+            .start_f64(0.0)
+            .unit("m")
+            .description("Output, the lag's state"),
+        |m, _| m.y
+    ),
+    field!(
+        ro f64,
+        Variable::float64(vr::DER_Y, "der(y)")
+            .local()
+            .continuous()
+            .unit("m/s")
+            .derivative_of(vr::Y)
+            .description("Derivative of y"),
+        |m, _| m.f(m.y)
+    ),
+    field!(
+        i32,
+        Variable::int32(vr::N_SUBSTEPS, "n_substeps")
+            .parameter()
+            .fixed()
+            .start_i32(4)
+            .range(1.0, 1000.0)
+            .description("RK4 sub-steps per communication step (Co-Simulation)"),
+        |m, _| m.n_substeps
+    ),
+    field!(
+        f64,
+        Variable::float64(vr::Y_MIN, "y_min")
+            .parameter()
+            .fixed()
+            .start_f64(-100.0)
+            .unit("m")
+            .description("Lower clamp of y (Co-Simulation); must be below y_max"),
+        |m, _| m.y_min
+    ),
+    field!(
+        f64,
+        Variable::float64(vr::Y_MAX, "y_max")
+            .parameter()
+            .fixed()
+            .start_f64(100.0)
+            .unit("m")
+            .description("Upper clamp of y (Co-Simulation); must be above y_min"),
+        |m, _| m.y_max
+    ),
+    Field::str(
+        Variable::string(vr::LABEL, "label")
+            .parameter()
+            .fixed()
+            .start_str("demo")
+            .description("A label, to test String parameters (non-empty)"),
+        |m, _| &m.label,
+        Some(|m, _, v| {
+            if v.is_empty() {
+                return Err("label must not be empty".to_owned());
+            }
+            v.clone_into(&mut m.label);
+            Ok(())
+        }),
+    ),
+    field!(
+        bool,
+        Variable::boolean(vr::TEST_PANIC, "test_panic_in_do_step")
+            .parameter()
+            .tunable()
+            .start_bool(false)
+            .description("Test only: do_step panics when true"),
+        |m, _| m.test_panic
+    ),
+    field!(
+        ro i32,
+        Variable::int32(vr::STEPS, "steps")
+            .output()
+            .discrete()
+            .description("Number of communication steps taken"),
+        |m, _| m.steps
+    ),
+    field!(
+        ro bool,
+        Variable::boolean(vr::SATURATED, "saturated")
+            .output()
+            .discrete()
+            .description("Whether the last step clamped y"),
+        |m, _| m.saturated
+    ),
+    field!(
+        ro i32,
+        Variable::int32(vr::LABEL_LEN, "label_length")
+            .output()
+            .discrete()
+            .description("Length of label in bytes"),
+        |m, _| i32::try_from(m.label.len()).unwrap_or(i32::MAX)
+    ),
 ];
 
 /// The demo model.
@@ -144,8 +204,6 @@ impl Demo {
     }
 }
 
-const SERIAL_LEN: usize = 8 * 6 + 4 + 4 + 1 + 1 + 4;
-
 impl FmuModel for Demo {
     const INFO: ModelInfo = ModelInfo {
         model_name: "demo",
@@ -163,9 +221,7 @@ impl FmuModel for Demo {
         log_categories: STANDARD_LOG_CATEGORIES,
     };
 
-    fn variables() -> std::borrow::Cow<'static, [Variable]> {
-        std::borrow::Cow::Borrowed(VARIABLES)
-    }
+    const FIELDS: &'static [Field<Self>] = FIELDS;
 
     fn new(_ctx: &InstantiateContext) -> Result<Self, String> {
         Ok(Self {
@@ -181,80 +237,6 @@ impl FmuModel for Demo {
             steps: 0,
             saturated: false,
         })
-    }
-
-    fn get_f64(&self, vr: ValueRef) -> Option<f64> {
-        Some(match vr {
-            vr::TAU => self.tau_s,
-            vr::GAIN => self.gain,
-            vr::U => self.u,
-            vr::Y => self.y,
-            vr::DER_Y => self.f(self.y),
-            vr::Y_MIN => self.y_min,
-            vr::Y_MAX => self.y_max,
-            _ => return None,
-        })
-    }
-
-    fn set_f64(&mut self, vr: ValueRef, v: f64) -> Result<(), String> {
-        match vr {
-            vr::TAU => self.tau_s = v,
-            vr::GAIN => self.gain = v,
-            vr::U => self.u = v,
-            vr::Y => self.y = v,
-            vr::Y_MIN => self.y_min = v,
-            vr::Y_MAX => self.y_max = v,
-            _ => return Err(format!("no settable Float64 with value reference {vr}")),
-        }
-        Ok(())
-    }
-
-    fn get_i32(&self, vr: ValueRef) -> Option<i32> {
-        match vr {
-            vr::N_SUBSTEPS => Some(self.n_substeps),
-            vr::STEPS => Some(self.steps),
-            vr::LABEL_LEN => i32::try_from(self.label.len()).ok(),
-            _ => None,
-        }
-    }
-
-    fn set_i32(&mut self, vr: ValueRef, v: i32) -> Result<(), String> {
-        match vr {
-            vr::N_SUBSTEPS => self.n_substeps = v,
-            _ => return Err(format!("no settable Int32 with value reference {vr}")),
-        }
-        Ok(())
-    }
-
-    fn get_bool(&self, vr: ValueRef) -> Option<bool> {
-        match vr {
-            vr::TEST_PANIC => Some(self.test_panic),
-            vr::SATURATED => Some(self.saturated),
-            _ => None,
-        }
-    }
-
-    fn set_bool(&mut self, vr: ValueRef, v: bool) -> Result<(), String> {
-        match vr {
-            vr::TEST_PANIC => self.test_panic = v,
-            _ => return Err(format!("no settable Boolean with value reference {vr}")),
-        }
-        Ok(())
-    }
-
-    fn get_str(&self, vr: ValueRef) -> Option<&str> {
-        (vr == vr::LABEL).then_some(self.label.as_str())
-    }
-
-    fn set_str(&mut self, vr: ValueRef, v: &str) -> Result<(), String> {
-        if vr != vr::LABEL {
-            return Err(format!("no settable String with value reference {vr}"));
-        }
-        if v.is_empty() {
-            return Err("label must not be empty".to_owned());
-        }
-        v.clone_into(&mut self.label);
-        Ok(())
     }
 
     fn exit_initialization(&mut self, log: &mut Logger) -> Result<(), String> {
@@ -285,46 +267,26 @@ impl FmuModel for Demo {
     }
 
     fn serialize(&self) -> Vec<u8> {
-        let mut b = Vec::with_capacity(SERIAL_LEN + self.label.len());
-        for x in [self.tau_s, self.gain, self.u, self.y, self.y_min, self.y_max] {
+        let mut b = Vec::new();
+        fields::write_parameters(FIELDS, self, &mut b);
+        for x in [self.u, self.y] {
             b.extend_from_slice(&x.to_le_bytes());
         }
-        b.extend_from_slice(&self.n_substeps.to_le_bytes());
         b.extend_from_slice(&self.steps.to_le_bytes());
-        b.push(u8::from(self.test_panic));
         b.push(u8::from(self.saturated));
-        b.extend_from_slice(&(self.label.len() as u32).to_le_bytes());
-        b.extend_from_slice(self.label.as_bytes());
         b
     }
 
     fn deserialize(&mut self, bytes: &[u8]) -> Result<(), String> {
-        if bytes.len() < SERIAL_LEN {
-            return Err(format!("{} bytes, expected at least {SERIAL_LEN}", bytes.len()));
-        }
-        let f =
-            |i: usize| f64::from_le_bytes(bytes[8 * i..8 * i + 8].try_into().unwrap_or_default());
-        let i32_at = |o: usize| i32::from_le_bytes(bytes[o..o + 4].try_into().unwrap_or_default());
-        let len =
-            u32::from_le_bytes(bytes[SERIAL_LEN - 4..SERIAL_LEN].try_into().unwrap_or_default());
-        let label = bytes
-            .get(SERIAL_LEN..)
-            .filter(|rest| rest.len() == len as usize)
-            .ok_or("label length does not match")?;
-        let label = std::str::from_utf8(label).map_err(|_| "label is not UTF-8")?;
-        *self = Self {
-            tau_s: f(0),
-            gain: f(1),
-            u: f(2),
-            y: f(3),
-            y_min: f(4),
-            y_max: f(5),
-            n_substeps: i32_at(48),
-            steps: i32_at(52),
-            test_panic: bytes[56] != 0,
-            saturated: bytes[57] != 0,
-            label: label.to_owned(),
-        };
+        let mut r = ByteReader::new(bytes, "demo state");
+        let mut next = self.clone();
+        fields::read_parameters(FIELDS, &mut next, &mut r)?;
+        next.u = r.f64()?;
+        next.y = r.f64()?;
+        next.steps = r.i32()?;
+        next.saturated = r.u8()? != 0;
+        r.finish()?;
+        *self = next;
         Ok(())
     }
 

@@ -391,7 +391,7 @@ pub fn write_parameters<M>(fields: &[Field<M>], m: &M, b: &mut Vec<u8>) {
 }
 
 /// Reads the parameters written by [`write_parameters`] into `m` through the setters;
-/// numbers outside the variable's `[min, max]` or not finite are refused.
+/// NaN and numbers outside the variable's `[min, max]` are refused.
 ///
 /// # Errors
 /// Truncated or malformed bytes, a wrong parameter count, a refused value.
@@ -407,7 +407,7 @@ pub fn read_parameters<M>(
     }
     let check = |f: &Field<M>, x: f64| {
         let v = &f.var;
-        if !x.is_finite() || v.min.is_some_and(|lo| x < lo) || v.max.is_some_and(|hi| x > hi) {
+        if x.is_nan() || v.min.is_some_and(|lo| x < lo) || v.max.is_some_and(|hi| x > hi) {
             Err(format!("parameter \"{}\": value {x} out of range", v.name))
         } else {
             Ok(())
