@@ -212,35 +212,51 @@ fn needs_start(v: &Variable) -> bool {
 }
 
 /// The variables of `fields`, arrays expanded, start values read from `start`
-/// (see the module documentation).
+/// (see the module documentation). Order: the entries' order, except that a run of
+/// consecutive array entries of the same length is listed element by element (all
+/// of element 0, then all of element 1, …: `target[0].id`, `target[0].x`,
+/// `target[1].id`, …), as a structured array of records reads.
 #[must_use]
 pub fn expand<M>(fields: &[Field<M>], start: Option<&M>) -> Vec<Variable> {
     let mut out = Vec::with_capacity(fields.iter().map(|f| f.len() as usize).sum());
-    for f in fields {
-        for i in 0..f.len() {
-            let mut v = f.var.clone();
-            v.vr = f.vr_of(i);
-            if let Some(a) = f.array {
-                v = v.in_array(a.name, i as usize);
+    let mut j = 0;
+    while j < fields.len() {
+        let Some(a) = fields[j].array else {
+            out.push(element(&fields[j], 0, start));
+            j += 1;
+            continue;
+        };
+        let run =
+            fields[j..].iter().take_while(|f| f.array.is_some_and(|b| b.len == a.len)).count();
+        for i in 0..a.len {
+            for f in &fields[j..j + run] {
+                out.push(element(f, i, start));
             }
-            if v.start.is_none() && needs_start(&v) {
-                if let Some(m) = start {
-                    let k = i as usize;
-                    v.start = match &f.access {
-                        Access::F64 { get, .. } => Some(Start::Float64(get(m, k))),
-                        Access::I32 { get, .. } => Some(Start::Int32(get(m, k))),
-                        Access::Bool { get, .. } => Some(Start::Boolean(get(m, k))),
-                        Access::Time | Access::Str { .. } => None,
-                    };
-                }
-            }
-            out.push(v);
+        }
+        j += run;
+    }
+    out
+}
+
+/// The variable of element `i` of `f`.
+fn element<M>(f: &Field<M>, i: u32, start: Option<&M>) -> Variable {
+    let mut v = f.var.clone();
+    v.vr = f.vr_of(i);
+    if let Some(a) = f.array {
+        v = v.in_array(a.name, i as usize);
+    }
+    if v.start.is_none() && needs_start(&v) {
+        if let Some(m) = start {
+            let k = i as usize;
+            v.start = match &f.access {
+                Access::F64 { get, .. } => Some(Start::Float64(get(m, k))),
+                Access::I32 { get, .. } => Some(Start::Int32(get(m, k))),
+                Access::Bool { get, .. } => Some(Start::Boolean(get(m, k))),
+                Access::Time | Access::Str { .. } => None,
+            };
         }
     }
-    // The modelDescription lists the variables in value-reference order (FMI 2.0's
-    // ModelStructure refers to them by position), whatever the order of the entries.
-    out.sort_by_key(|v| v.vr);
-    out
+    v
 }
 
 /// Checks that each entry's accessor type matches its variable's type.

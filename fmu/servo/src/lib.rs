@@ -45,12 +45,10 @@
 //! and the inputs of every controller run; deserializing replays them, which by
 //! determinism restores the selection continuity bit for bit.
 
-use std::borrow::Cow;
-
 use nalgebra::{SVD, Vector3};
 use uavtrack_fmu_export::{
-    ByteReader, DefaultExperiment, FmuModel, InstantiateContext, Logger, ModelInfo,
-    STANDARD_LOG_CATEGORIES, StepOutcome, ValueRef, Variable, export_fmu,
+    ByteReader, DefaultExperiment, Field, FmuModel, InstantiateContext, Logger, ModelInfo,
+    STANDARD_LOG_CATEGORIES, StepOutcome, Variable, export_fmu, field, fields,
 };
 use uavtrack_models::servo::camera::{Feature, Intrinsics};
 use uavtrack_models::servo::control::{
@@ -61,211 +59,545 @@ use uavtrack_models::servo::homography::{HomographyStatus, decompose, euclidean_
 /// Number of feature slots.
 pub const N_SLOTS: usize = 8;
 
-/// Value references.
-pub mod vr {
-    #![allow(missing_docs)]
-    use super::ValueRef;
-    /// Float64 parameters 1.. in the order of `F64_PARAMS`.
-    pub const F64_PARAM0: ValueRef = 1;
-    pub const N_POINTS: ValueRef = 30;
-    pub const REQUIRE_IN_IMAGE: ValueRef = 31;
-    /// Live features: u, v (Float64), in_front, in_image (Boolean) at 100 + 4 i.
-    pub const FEATURE0: ValueRef = 100;
-    /// Desired: u, v, du, dv at 140 + 4 i.
-    pub const DESIRED0: ValueRef = 140;
-    /// Reference p*: u, v at 180 + 2 i.
-    pub const REFERENCE0: ValueRef = 180;
-    /// Float64 outputs 300.. in the order of `F64_OUT`.
-    pub const OUT0: ValueRef = 300;
-    /// Int32 outputs 330.. in the order of `I32_OUT`.
-    pub const STATUS: ValueRef = 330;
-    pub const LIVE_PURE_ROTATION: ValueRef = 340;
-}
-
-/// Float64 parameters: (name, unit, min, max, description); value references 1.. in order.
-const F64_PARAMS: &[(&str, &str, f64, f64, &str)] = &[
-    ("k_v", "1/s", 1e-6, 1e3, "Translation gain k_v"),
-    ("k_w", "1/s", 1e-6, 1e3, "Rotation gain k_w"),
-    ("z1_star_hat_m", "m", 1e-6, 1e6, "Constant estimate of the reference depth of point 0"),
-    ("a_hat_fx_px", "px", 1e-3, 1e7, "Live camera guess A^: focal length x"),
-    ("a_hat_fy_px", "px", 1e-3, 1e7, "Live camera guess A^: focal length y"),
-    ("a_hat_skew_px", "px", -1e6, 1e6, "Live camera guess A^: skew"),
-    ("a_hat_cx_px", "px", -1e6, 1e6, "Live camera guess A^: principal point x"),
-    ("a_hat_cy_px", "px", -1e6, 1e6, "Live camera guess A^: principal point y"),
-    ("a_d_hat_fx_px", "px", 1e-3, 1e7, "Teaching camera guess A^_d: focal length x"),
-    ("a_d_hat_fy_px", "px", 1e-3, 1e7, "Teaching camera guess A^_d: focal length y"),
-    ("a_d_hat_skew_px", "px", -1e6, 1e6, "Teaching camera guess A^_d: skew"),
-    ("a_d_hat_cx_px", "px", -1e6, 1e6, "Teaching camera guess A^_d: principal point x"),
-    ("a_d_hat_cy_px", "px", -1e6, 1e6, "Teaching camera guess A^_d: principal point y"),
-    ("normal_x", "1", -1.0, 1.0, "Approximate plane normal in F* (estimated coordinates) x"),
-    ("normal_y", "1", -1.0, 1.0, "Approximate plane normal in F* (estimated coordinates) y"),
-    ("normal_z", "1", -1.0, 1.0, "Approximate plane normal in F* (estimated coordinates) z"),
-    ("rate_step_s", "s", 1e-6, 1.0, "Time step tau of the directional difference of the rates"),
-];
-
-/// Float64 outputs (name, unit, description), value references 300.. in order.
-const F64_OUT: &[(&str, &str, &str)] = &[
-    ("v_c_x_m_s", "m/s", "Linear velocity command, camera frame x"),
-    ("v_c_y_m_s", "m/s", "Linear velocity command, camera frame y"),
-    ("v_c_z_m_s", "m/s", "Linear velocity command, camera frame z (optical axis)"),
-    ("w_c_x_rad_s", "rad/s", "Angular velocity command, camera frame x"),
-    ("w_c_y_rad_s", "rad/s", "Angular velocity command, camera frame y"),
-    ("w_c_z_rad_s", "rad/s", "Angular velocity command, camera frame z"),
-    ("e_v_x", "1", "Translation error e_v = m_e - m_ed, x (normalized coordinate)"),
-    ("e_v_y", "1", "Translation error e_v, y (normalized coordinate)"),
-    ("e_v_z", "1", "Translation error e_v, z (log depth ratio)"),
-    ("e_wn_x_rad", "rad", "Rotation tracking error e_wn = e_w - e_wd, x"),
-    ("e_wn_y_rad", "rad", "Rotation tracking error e_wn, y"),
-    ("e_wn_z_rad", "rad", "Rotation tracking error e_wn, z"),
-    ("e_v_norm", "1", "Norm of e_v"),
-    ("e_wn_norm_rad", "rad", "Norm of e_wn"),
-    ("z1_hat_m", "m", "Depth estimate of point 0: alpha_1 * z1_star_hat_m"),
-    ("de_wd_x_rad_s", "rad/s", "Desired rotation-error rate used, x"),
-    ("de_wd_y_rad_s", "rad/s", "Desired rotation-error rate used, y"),
-    ("de_wd_z_rad_s", "rad/s", "Desired rotation-error rate used, z"),
-    ("dm_ed_x_1_s", "1/s", "Desired extended-coordinate rate used, x"),
-    ("dm_ed_y_1_s", "1/s", "Desired extended-coordinate rate used, y"),
-    ("dm_ed_z_1_s", "1/s", "Desired extended-coordinate rate used, z"),
-    ("live_h_condition", "1", "sigma_1 / sigma_3 of the live homography (0: not estimated)"),
-    ("desired_h_condition", "1", "sigma_1 / sigma_3 of the desired homography (0: not estimated)"),
-];
-
-/// Int32 outputs (name, description), value references 330.. in order.
-const I32_OUT: &[(&str, &str)] = &[
-    (
-        "status",
-        "-1 not run; 0 ok; 1 behind camera; 2 out of image; 3 live H; 4 desired H; \
-         5 L_w singular; 6 L_v singular; 7 non-finite; 8 count mismatch; 9 rate difference",
-    ),
-    ("status_index", "Feature index for status 1 and 2, else -1"),
-    (
-        "homography_status",
-        "For status 3, 4, 9: 1 too few points, 2 count mismatch, 3 degenerate, 4 non-finite, \
-         5 inconsistent depth, 6 no positive-depth solution; else 0",
-    ),
-    ("live_solutions", "Decompositions of the live homography (4 general, 1 pure rotation)"),
-    ("live_valid_solutions", "Live decompositions passing the positive-depth test"),
-    ("desired_solutions", "Decompositions of the desired homography"),
-    ("desired_valid_solutions", "Desired decompositions passing the positive-depth test"),
-];
-
-fn default_params() -> Vec<f64> {
-    let s = ServoSettings::default();
-    let k = |a: Intrinsics| [a.fx_px, a.fy_px, a.skew_px, a.cx_px, a.cy_px];
-    let mut f = vec![s.k_v_per_s, s.k_w_per_s, s.z1_star_hat_m];
-    f.extend(k(s.a_hat));
-    f.extend(k(s.a_d_hat));
-    f.extend(s.normal_ref);
-    f.push(1e-3);
-    debug_assert_eq!(f.len(), F64_PARAMS.len());
-    f
-}
-
-/// The variable table, built for each instance (see `FmuModel::variables`).
-fn table() -> Vec<Variable> {
-    let d = default_params();
-    let mut v = vec![Variable::time(0)];
-    for (i, (name, unit, lo, hi, desc)) in F64_PARAMS.iter().enumerate() {
-        v.push(
-            Variable::float64(vr::F64_PARAM0 + i as u32, name)
-                .parameter()
-                .start_f64(d[i])
-                .range(*lo, *hi)
-                .unit(unit)
-                .description(desc),
-        );
-    }
-    v.push(
-        Variable::int32(vr::N_POINTS, "n_points")
+/// The variable table: each variable with its explicit, stable value reference and
+/// the field it reads or writes (see `uavtrack_fmu_export::fields`); start values
+/// from `ServoFmu::fresh()` (`ServoSettings::default()`). Value references:
+/// parameters 1.. and 30, 31; per slot i the live feature at 100 + 4 i (u, v,
+/// in_front, in_image), the desired image at 140 + 4 i (u, v, du, dv), the reference
+/// at 180 + 2 i (u, v); outputs 300.. (Float64), 330.. (Int32), 340. Never renumber:
+/// the committed modelDescriptions are the golden list.
+const FIELDS: &[Field<ServoFmu>] = &[
+    Field::time(0),
+    field!(
+        f64,
+        Variable::float64(1, "k_v")
             .parameter()
-            .start_i32(4)
+            .range(1e-6, 1e3)
+            .unit("1/s")
+            .description("Translation gain k_v"),
+        |m, _| m.p.k_v_per_s
+    ),
+    field!(
+        f64,
+        Variable::float64(2, "k_w")
+            .parameter()
+            .range(1e-6, 1e3)
+            .unit("1/s")
+            .description("Rotation gain k_w"),
+        |m, _| m.p.k_w_per_s
+    ),
+    field!(
+        f64,
+        Variable::float64(3, "z1_star_hat_m")
+            .parameter()
+            .range(1e-6, 1e6)
+            .unit("m")
+            .description("Constant estimate of the reference depth of point 0"),
+        |m, _| m.p.z1_star_hat_m
+    ),
+    field!(
+        f64,
+        Variable::float64(4, "a_hat_fx_px")
+            .parameter()
+            .range(1e-3, 1e7)
+            .unit("px")
+            .description("Live camera guess A^: focal length x"),
+        |m, _| m.p.a_hat.fx_px
+    ),
+    field!(
+        f64,
+        Variable::float64(5, "a_hat_fy_px")
+            .parameter()
+            .range(1e-3, 1e7)
+            .unit("px")
+            .description("Live camera guess A^: focal length y"),
+        |m, _| m.p.a_hat.fy_px
+    ),
+    field!(
+        f64,
+        Variable::float64(6, "a_hat_skew_px")
+            .parameter()
+            .range(-1e6, 1e6)
+            .unit("px")
+            .description("Live camera guess A^: skew"),
+        |m, _| m.p.a_hat.skew_px
+    ),
+    field!(
+        f64,
+        Variable::float64(7, "a_hat_cx_px")
+            .parameter()
+            .range(-1e6, 1e6)
+            .unit("px")
+            .description("Live camera guess A^: principal point x"),
+        |m, _| m.p.a_hat.cx_px
+    ),
+    field!(
+        f64,
+        Variable::float64(8, "a_hat_cy_px")
+            .parameter()
+            .range(-1e6, 1e6)
+            .unit("px")
+            .description("Live camera guess A^: principal point y"),
+        |m, _| m.p.a_hat.cy_px
+    ),
+    field!(
+        f64,
+        Variable::float64(9, "a_d_hat_fx_px")
+            .parameter()
+            .range(1e-3, 1e7)
+            .unit("px")
+            .description("Teaching camera guess A^_d: focal length x"),
+        |m, _| m.p.a_d_hat.fx_px
+    ),
+    field!(
+        f64,
+        Variable::float64(10, "a_d_hat_fy_px")
+            .parameter()
+            .range(1e-3, 1e7)
+            .unit("px")
+            .description("Teaching camera guess A^_d: focal length y"),
+        |m, _| m.p.a_d_hat.fy_px
+    ),
+    field!(
+        f64,
+        Variable::float64(11, "a_d_hat_skew_px")
+            .parameter()
+            .range(-1e6, 1e6)
+            .unit("px")
+            .description("Teaching camera guess A^_d: skew"),
+        |m, _| m.p.a_d_hat.skew_px
+    ),
+    field!(
+        f64,
+        Variable::float64(12, "a_d_hat_cx_px")
+            .parameter()
+            .range(-1e6, 1e6)
+            .unit("px")
+            .description("Teaching camera guess A^_d: principal point x"),
+        |m, _| m.p.a_d_hat.cx_px
+    ),
+    field!(
+        f64,
+        Variable::float64(13, "a_d_hat_cy_px")
+            .parameter()
+            .range(-1e6, 1e6)
+            .unit("px")
+            .description("Teaching camera guess A^_d: principal point y"),
+        |m, _| m.p.a_d_hat.cy_px
+    ),
+    field!(
+        f64,
+        Variable::float64(14, "normal_x")
+            .parameter()
+            .range(-1.0, 1.0)
+            .unit("1")
+            .description("Approximate plane normal in F* (estimated coordinates) x"),
+        |m, _| m.p.normal_ref[0]
+    ),
+    field!(
+        f64,
+        Variable::float64(15, "normal_y")
+            .parameter()
+            .range(-1.0, 1.0)
+            .unit("1")
+            .description("Approximate plane normal in F* (estimated coordinates) y"),
+        |m, _| m.p.normal_ref[1]
+    ),
+    field!(
+        f64,
+        Variable::float64(16, "normal_z")
+            .parameter()
+            .range(-1.0, 1.0)
+            .unit("1")
+            .description("Approximate plane normal in F* (estimated coordinates) z"),
+        |m, _| m.p.normal_ref[2]
+    ),
+    field!(
+        f64,
+        Variable::float64(17, "rate_step_s")
+            .parameter()
+            .range(1e-6, 1.0)
+            .unit("s")
+            .description("Time step tau of the directional difference of the rates"),
+        |m, _| m.rate_step_s
+    ),
+    field!(
+        i32,
+        Variable::int32(30, "n_points")
+            .parameter()
             .range(4.0, N_SLOTS as f64)
             .description("Number of feature points used (slots 0 .. n_points-1)"),
-    );
-    v.push(
-        Variable::boolean(vr::REQUIRE_IN_IMAGE, "require_in_image")
+        |m, _| m.n_points
+    ),
+    field!(
+        bool,
+        Variable::boolean(31, "require_in_image")
             .parameter()
-            .start_bool(true)
             .description("Refuse live features flagged outside the image (status 2)"),
-    );
-    for i in 0..N_SLOTS {
-        let r = vr::FEATURE0 + 4 * i as u32;
-        for (k, n) in ["u_px", "v_px"].iter().enumerate() {
-            v.push(
-                Variable::float64(r + k as u32, n)
-                    .in_array("feature", i)
-                    .input()
-                    .start_f64(0.0)
-                    .range(-1e7, 1e7)
-                    .unit("px")
-                    .description("Live image p(t): pixel of the point"),
-            );
-        }
-        v.push(
-            Variable::boolean(r + 2, "in_front")
-                .in_array("feature", i)
-                .input()
-                .start_bool(true)
-                .description("The live point is in front of the camera"),
-        );
-        v.push(
-            Variable::boolean(r + 3, "in_image")
-                .in_array("feature", i)
-                .input()
-                .start_bool(true)
-                .description("The live point is inside the image"),
-        );
-        let r = vr::DESIRED0 + 4 * i as u32;
-        for (k, (n, unit, desc)) in [
-            ("u_px", "px", "Desired image p_d(t): pixel u"),
-            ("v_px", "px", "Desired image p_d(t): pixel v"),
-            ("du_px_s", "px/s", "Desired pixel rate dp_d/dt: u"),
-            ("dv_px_s", "px/s", "Desired pixel rate dp_d/dt: v"),
-        ]
-        .iter()
-        .enumerate()
-        {
-            v.push(
-                Variable::float64(r + k as u32, n)
-                    .in_array("desired", i)
-                    .input()
-                    .start_f64(0.0)
-                    .range(-1e7, 1e7)
-                    .unit(unit)
-                    .description(desc),
-            );
-        }
-        for (k, n) in ["u_px", "v_px"].iter().enumerate() {
-            v.push(
-                Variable::float64(vr::REFERENCE0 + 2 * i as u32 + k as u32, n)
-                    .in_array("reference", i)
-                    .input()
-                    .start_f64(0.0)
-                    .range(-1e7, 1e7)
-                    .unit("px")
-                    .description("Reference image p* (last taught frame)"),
-            );
-        }
-    }
-    for (i, (name, unit, desc)) in F64_OUT.iter().enumerate() {
-        v.push(
-            Variable::float64(vr::OUT0 + i as u32, name)
-                .output()
-                .unit(unit)
-                .description(desc)
-                .discrete(),
-        );
-    }
-    for (i, (name, desc)) in I32_OUT.iter().enumerate() {
-        v.push(Variable::int32(vr::STATUS + i as u32, name).output().description(desc));
-    }
-    v.push(
-        Variable::boolean(vr::LIVE_PURE_ROTATION, "live_pure_rotation")
+        |m, _| m.p.require_in_image
+    ),
+    field!(
+        f64,
+        Variable::float64(100, "u_px")
+            .input()
+            .range(-1e7, 1e7)
+            .unit("px")
+            .description("Live image p(t): pixel of the point"),
+        |m, i| m.inputs.live[i][0],
+        array("feature", N_SLOTS as u32, 4)
+    ),
+    field!(
+        f64,
+        Variable::float64(101, "v_px")
+            .input()
+            .range(-1e7, 1e7)
+            .unit("px")
+            .description("Live image p(t): pixel of the point"),
+        |m, i| m.inputs.live[i][1],
+        array("feature", N_SLOTS as u32, 4)
+    ),
+    field!(
+        bool,
+        Variable::boolean(102, "in_front")
+            .input()
+            .description("The live point is in front of the camera"),
+        |m, i| m.inputs.in_front[i],
+        array("feature", N_SLOTS as u32, 4)
+    ),
+    field!(
+        bool,
+        Variable::boolean(103, "in_image")
+            .input()
+            .description("The live point is inside the image"),
+        |m, i| m.inputs.in_image[i],
+        array("feature", N_SLOTS as u32, 4)
+    ),
+    field!(
+        f64,
+        Variable::float64(140, "u_px")
+            .input()
+            .range(-1e7, 1e7)
+            .unit("px")
+            .description("Desired image p_d(t): pixel u"),
+        |m, i| m.inputs.desired[i][0],
+        array("desired", N_SLOTS as u32, 4)
+    ),
+    field!(
+        f64,
+        Variable::float64(141, "v_px")
+            .input()
+            .range(-1e7, 1e7)
+            .unit("px")
+            .description("Desired image p_d(t): pixel v"),
+        |m, i| m.inputs.desired[i][1],
+        array("desired", N_SLOTS as u32, 4)
+    ),
+    field!(
+        f64,
+        Variable::float64(142, "du_px_s")
+            .input()
+            .range(-1e7, 1e7)
+            .unit("px/s")
+            .description("Desired pixel rate dp_d/dt: u"),
+        |m, i| m.inputs.desired[i][2],
+        array("desired", N_SLOTS as u32, 4)
+    ),
+    field!(
+        f64,
+        Variable::float64(143, "dv_px_s")
+            .input()
+            .range(-1e7, 1e7)
+            .unit("px/s")
+            .description("Desired pixel rate dp_d/dt: v"),
+        |m, i| m.inputs.desired[i][3],
+        array("desired", N_SLOTS as u32, 4)
+    ),
+    field!(
+        f64,
+        Variable::float64(180, "u_px")
+            .input()
+            .range(-1e7, 1e7)
+            .unit("px")
+            .description("Reference image p* (last taught frame)"),
+        |m, i| m.inputs.reference[i][0],
+        array("reference", N_SLOTS as u32, 2)
+    ),
+    field!(
+        f64,
+        Variable::float64(181, "v_px")
+            .input()
+            .range(-1e7, 1e7)
+            .unit("px")
+            .description("Reference image p* (last taught frame)"),
+        |m, i| m.inputs.reference[i][1],
+        array("reference", N_SLOTS as u32, 2)
+    ),
+    field!(
+        ro f64,
+        Variable::float64(300, "v_c_x_m_s")
+            .output()
+            .unit("m/s")
+            .description("Linear velocity command, camera frame x")
+            .discrete(),
+        |m, _| m.out.v_c_m_s[0]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(301, "v_c_y_m_s")
+            .output()
+            .unit("m/s")
+            .description("Linear velocity command, camera frame y")
+            .discrete(),
+        |m, _| m.out.v_c_m_s[1]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(302, "v_c_z_m_s")
+            .output()
+            .unit("m/s")
+            .description("Linear velocity command, camera frame z (optical axis)")
+            .discrete(),
+        |m, _| m.out.v_c_m_s[2]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(303, "w_c_x_rad_s")
+            .output()
+            .unit("rad/s")
+            .description("Angular velocity command, camera frame x")
+            .discrete(),
+        |m, _| m.out.w_c_rad_s[0]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(304, "w_c_y_rad_s")
+            .output()
+            .unit("rad/s")
+            .description("Angular velocity command, camera frame y")
+            .discrete(),
+        |m, _| m.out.w_c_rad_s[1]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(305, "w_c_z_rad_s")
+            .output()
+            .unit("rad/s")
+            .description("Angular velocity command, camera frame z")
+            .discrete(),
+        |m, _| m.out.w_c_rad_s[2]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(306, "e_v_x")
+            .output()
+            .unit("1")
+            .description("Translation error e_v = m_e - m_ed, x (normalized coordinate)")
+            .discrete(),
+        |m, _| m.out.e_v[0]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(307, "e_v_y")
+            .output()
+            .unit("1")
+            .description("Translation error e_v, y (normalized coordinate)")
+            .discrete(),
+        |m, _| m.out.e_v[1]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(308, "e_v_z")
+            .output()
+            .unit("1")
+            .description("Translation error e_v, z (log depth ratio)")
+            .discrete(),
+        |m, _| m.out.e_v[2]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(309, "e_wn_x_rad")
+            .output()
+            .unit("rad")
+            .description("Rotation tracking error e_wn = e_w - e_wd, x")
+            .discrete(),
+        |m, _| m.out.e_wn_rad[0]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(310, "e_wn_y_rad")
+            .output()
+            .unit("rad")
+            .description("Rotation tracking error e_wn, y")
+            .discrete(),
+        |m, _| m.out.e_wn_rad[1]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(311, "e_wn_z_rad")
+            .output()
+            .unit("rad")
+            .description("Rotation tracking error e_wn, z")
+            .discrete(),
+        |m, _| m.out.e_wn_rad[2]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(312, "e_v_norm")
+            .output()
+            .unit("1")
+            .description("Norm of e_v")
+            .discrete(),
+        |m, _| m.out.e_v_norm
+    ),
+    field!(
+        ro f64,
+        Variable::float64(313, "e_wn_norm_rad")
+            .output()
+            .unit("rad")
+            .description("Norm of e_wn")
+            .discrete(),
+        |m, _| m.out.e_wn_norm_rad
+    ),
+    field!(
+        ro f64,
+        Variable::float64(314, "z1_hat_m")
+            .output()
+            .unit("m")
+            .description("Depth estimate of point 0: alpha_1 * z1_star_hat_m")
+            .discrete(),
+        |m, _| m.out.z1_hat_m
+    ),
+    field!(
+        ro f64,
+        Variable::float64(315, "de_wd_x_rad_s")
+            .output()
+            .unit("rad/s")
+            .description("Desired rotation-error rate used, x")
+            .discrete(),
+        |m, _| m.out.de_wd_rad_s[0]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(316, "de_wd_y_rad_s")
+            .output()
+            .unit("rad/s")
+            .description("Desired rotation-error rate used, y")
+            .discrete(),
+        |m, _| m.out.de_wd_rad_s[1]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(317, "de_wd_z_rad_s")
+            .output()
+            .unit("rad/s")
+            .description("Desired rotation-error rate used, z")
+            .discrete(),
+        |m, _| m.out.de_wd_rad_s[2]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(318, "dm_ed_x_1_s")
+            .output()
+            .unit("1/s")
+            .description("Desired extended-coordinate rate used, x")
+            .discrete(),
+        |m, _| m.out.dm_ed_1_s[0]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(319, "dm_ed_y_1_s")
+            .output()
+            .unit("1/s")
+            .description("Desired extended-coordinate rate used, y")
+            .discrete(),
+        |m, _| m.out.dm_ed_1_s[1]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(320, "dm_ed_z_1_s")
+            .output()
+            .unit("1/s")
+            .description("Desired extended-coordinate rate used, z")
+            .discrete(),
+        |m, _| m.out.dm_ed_1_s[2]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(321, "live_h_condition")
+            .output()
+            .unit("1")
+            .description("sigma_1 / sigma_3 of the live homography (0: not estimated)")
+            .discrete(),
+        |m, _| m.out.live_h_condition
+    ),
+    field!(
+        ro f64,
+        Variable::float64(322, "desired_h_condition")
+            .output()
+            .unit("1")
+            .description("sigma_1 / sigma_3 of the desired homography (0: not estimated)")
+            .discrete(),
+        |m, _| m.out.desired_h_condition
+    ),
+    field!(
+        ro i32,
+        Variable::int32(330, "status").output().description(
+            "-1 not run; 0 ok; 1 behind camera; 2 out of image; 3 live H; 4 desired H; \
+         5 L_w singular; 6 L_v singular; 7 non-finite; 8 count mismatch; 9 rate difference"
+        ),
+        |m, _| m.out.status
+    ),
+    field!(
+        ro i32,
+        Variable::int32(331, "status_index").output().description(
+            "Feature index for status 1 and 2, else -1"
+        ),
+        |m, _| m.out.status_index
+    ),
+    field!(
+        ro i32,
+        Variable::int32(332, "homography_status").output().description(
+            "For status 3, 4, 9: 1 too few points, 2 count mismatch, 3 degenerate, 4 non-finite, \
+         5 inconsistent depth, 6 no positive-depth solution; else 0"
+        ),
+        |m, _| m.out.homography_status
+    ),
+    field!(
+        ro i32,
+        Variable::int32(333, "live_solutions").output().description(
+            "Decompositions of the live homography (4 general, 1 pure rotation)"
+        ),
+        |m, _| m.out.live_solutions
+    ),
+    field!(
+        ro i32,
+        Variable::int32(334, "live_valid_solutions").output().description(
+            "Live decompositions passing the positive-depth test"
+        ),
+        |m, _| m.out.live_valid_solutions
+    ),
+    field!(
+        ro i32,
+        Variable::int32(335, "desired_solutions").output().description(
+            "Decompositions of the desired homography"
+        ),
+        |m, _| m.out.desired_solutions
+    ),
+    field!(
+        ro i32,
+        Variable::int32(336, "desired_valid_solutions").output().description(
+            "Desired decompositions passing the positive-depth test"
+        ),
+        |m, _| m.out.desired_valid_solutions
+    ),
+    field!(
+        ro bool,
+        Variable::boolean(340, "live_pure_rotation")
             .output()
             .description("The live decomposition was treated as a pure rotation"),
-    );
-    v
-}
+        |m, _| m.out.live_pure_rotation
+    ),
+];
 
 /// The inputs at one controller run.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -321,19 +653,60 @@ impl Inputs {
     }
 }
 
+/// The outputs of the last controller run.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Outputs {
-    f64: [f64; 23],
-    i32: [i32; 7],
+    v_c_m_s: [f64; 3],
+    w_c_rad_s: [f64; 3],
+    e_v: [f64; 3],
+    e_wn_rad: [f64; 3],
+    e_v_norm: f64,
+    e_wn_norm_rad: f64,
+    z1_hat_m: f64,
+    de_wd_rad_s: [f64; 3],
+    dm_ed_1_s: [f64; 3],
+    live_h_condition: f64,
+    desired_h_condition: f64,
+    status: i32,
+    status_index: i32,
+    homography_status: i32,
+    live_solutions: i32,
+    live_valid_solutions: i32,
+    desired_solutions: i32,
+    desired_valid_solutions: i32,
     live_pure_rotation: bool,
 }
 
 impl Default for Outputs {
     fn default() -> Self {
-        let mut i32 = [0; 7];
-        i32[0] = -1;
-        i32[1] = -1;
-        Self { f64: [0.0; 23], i32, live_pure_rotation: false }
+        Self {
+            v_c_m_s: [0.0; 3],
+            w_c_rad_s: [0.0; 3],
+            e_v: [0.0; 3],
+            e_wn_rad: [0.0; 3],
+            e_v_norm: 0.0,
+            e_wn_norm_rad: 0.0,
+            z1_hat_m: 0.0,
+            de_wd_rad_s: [0.0; 3],
+            dm_ed_1_s: [0.0; 3],
+            live_h_condition: 0.0,
+            desired_h_condition: 0.0,
+            status: -1,
+            status_index: -1,
+            homography_status: 0,
+            live_solutions: 0,
+            live_valid_solutions: 0,
+            desired_solutions: 0,
+            desired_valid_solutions: 0,
+            live_pure_rotation: false,
+        }
+    }
+}
+
+impl Outputs {
+    /// Sets (status, status_index, homography_status).
+    fn set_status(&mut self, [s, i, h]: [i32; 3]) {
+        (self.status, self.status_index, self.homography_status) = (s, i, h);
     }
 }
 
@@ -349,10 +722,13 @@ struct Running {
 /// The servo controller model behind the FMU.
 #[derive(Debug, Clone)]
 pub struct ServoFmu {
-    f64: Vec<f64>,
+    /// The parameters, bound field by field in `FIELDS`.
+    p: ServoSettings,
+    /// Time step tau of the directional difference of the desired rates.
+    rate_step_s: f64,
     n_points: i32,
-    require_in_image: bool,
     inputs: Inputs,
+    /// The settings in use, from the end of initialization.
     settings: Option<ServoSettings>,
     running: Option<Running>,
     out: Outputs,
@@ -407,29 +783,26 @@ fn homography_diagnostics(
 }
 
 impl ServoFmu {
+    /// The model with every parameter and input at its default.
+    fn fresh() -> Self {
+        Self {
+            p: ServoSettings::default(),
+            rate_step_s: 1e-3,
+            n_points: 4,
+            inputs: Inputs::default(),
+            settings: None,
+            running: None,
+            out: Outputs::default(),
+            journal: Vec::new(),
+        }
+    }
+
     fn settings_from_params(&self) -> Result<ServoSettings, String> {
-        let f = &self.f64;
-        let k = |i: usize| Intrinsics {
-            fx_px: f[i],
-            fy_px: f[i + 1],
-            skew_px: f[i + 2],
-            cx_px: f[i + 3],
-            cy_px: f[i + 4],
-        };
-        let s = ServoSettings {
-            k_v_per_s: f[0],
-            k_w_per_s: f[1],
-            z1_star_hat_m: f[2],
-            a_hat: k(3),
-            a_d_hat: k(8),
-            normal_ref: [f[13], f[14], f[15]],
-            require_in_image: self.require_in_image,
-            ..ServoSettings::default()
-        };
+        let s = self.p;
         if Vector3::from(s.normal_ref).norm() < 1e-6 {
+            let [x, y, z] = s.normal_ref;
             return Err(format!(
-                "normal_x, normal_y, normal_z = ({}, {}, {}): the normal must not be zero",
-                f[13], f[14], f[15]
+                "normal_x, normal_y, normal_z = ({x}, {y}, {z}): the normal must not be zero"
             ));
         }
         s.validate().map_err(|e| e.to_string())?;
@@ -468,7 +841,7 @@ impl ServoFmu {
         let mut rates = DesiredRates::default();
         let mut rate_failure = None;
         if moving && here.is_ok() {
-            let tau = self.f64[16];
+            let tau = self.rate_step_s;
             let shifted = |sign: f64| -> Vec<[f64; 2]> {
                 inp.desired[..n]
                     .iter()
@@ -490,7 +863,7 @@ impl ServoFmu {
         let out = match rate_failure {
             Some(e) => {
                 let mut o = Outputs::default();
-                o.i32[..3].copy_from_slice(&[9, -1, homography_code(e)]);
+                o.set_status([9, -1, homography_code(e)]);
                 o
             }
             None => {
@@ -503,76 +876,41 @@ impl ServoFmu {
         if live.iter().all(|f| f.pixel_px.is_some()) {
             let px: Vec<[f64; 2]> = live.iter().filter_map(|f| f.pixel_px).collect();
             let (c, a, b) = homography_diagnostics(&px, &reference_of(&inp, n), &s.a_hat, &s);
-            self.out.f64[21] = c;
-            self.out.i32[3] = a;
-            self.out.i32[4] = b;
+            self.out.live_h_condition = c;
+            self.out.live_solutions = a;
+            self.out.live_valid_solutions = b;
         }
         let (c, a, b) = homography_diagnostics(&desired, &reference_of(&inp, n), &s.a_d_hat, &s);
-        self.out.f64[22] = c;
-        self.out.i32[5] = a;
-        self.out.i32[6] = b;
+        self.out.desired_h_condition = c;
+        self.out.desired_solutions = a;
+        self.out.desired_valid_solutions = b;
         self.journal.push(inp);
         Ok(())
     }
 
     fn outputs_of(o: &ServoOutput, rates: &DesiredRates) -> Outputs {
         let d = &o.diagnostics;
-        let mut out = Outputs::default();
-        let f = &mut out.f64;
-        f[0..3].copy_from_slice(o.v_c_mps.as_slice());
-        f[3..6].copy_from_slice(o.w_c_radps.as_slice());
-        f[6..9].copy_from_slice(d.e_v.as_slice());
-        f[9..12].copy_from_slice(d.e_wn.as_slice());
-        f[12] = d.e_v.norm();
-        f[13] = d.e_wn.norm();
-        f[14] = d.z1_hat_m;
-        f[15..18].copy_from_slice(rates.de_wd_dt.as_slice());
-        f[18..21].copy_from_slice(rates.dm_ed_dt.as_slice());
-        out.i32[..3].copy_from_slice(&status_codes(o.status));
-        out.live_pure_rotation = d.live_pure_rotation;
+        let v = |x: &Vector3<f64>| [x.x, x.y, x.z];
+        let mut out = Outputs {
+            v_c_m_s: v(&o.v_c_mps),
+            w_c_rad_s: v(&o.w_c_radps),
+            e_v: v(&d.e_v),
+            e_wn_rad: v(&d.e_wn),
+            e_v_norm: d.e_v.norm(),
+            e_wn_norm_rad: d.e_wn.norm(),
+            z1_hat_m: d.z1_hat_m,
+            de_wd_rad_s: v(&rates.de_wd_dt),
+            dm_ed_1_s: v(&rates.dm_ed_dt),
+            live_pure_rotation: d.live_pure_rotation,
+            ..Outputs::default()
+        };
+        out.set_status(status_codes(o.status));
         out
     }
 }
 
 fn reference_of(inp: &Inputs, n: usize) -> Vec<[f64; 2]> {
     inp.reference[..n].to_vec()
-}
-
-fn f64_param_index(r: ValueRef) -> Option<usize> {
-    let i = r.checked_sub(vr::F64_PARAM0)? as usize;
-    (i < F64_PARAMS.len()).then_some(i)
-}
-
-/// Where an input Float64 value reference points: (block, slot, component).
-fn input_f64_slot(inputs: &mut Inputs, r: ValueRef) -> Option<&mut f64> {
-    let n = N_SLOTS as u32;
-    match r {
-        r if (vr::FEATURE0..vr::FEATURE0 + 4 * n).contains(&r) => {
-            let (i, k) = (((r - vr::FEATURE0) / 4) as usize, ((r - vr::FEATURE0) % 4) as usize);
-            (k < 2).then(|| &mut inputs.live[i][k])
-        }
-        r if (vr::DESIRED0..vr::DESIRED0 + 4 * n).contains(&r) => {
-            let i = (r - vr::DESIRED0) as usize;
-            Some(&mut inputs.desired[i / 4][i % 4])
-        }
-        r if (vr::REFERENCE0..vr::REFERENCE0 + 2 * n).contains(&r) => {
-            let i = (r - vr::REFERENCE0) as usize;
-            Some(&mut inputs.reference[i / 2][i % 2])
-        }
-        _ => None,
-    }
-}
-
-fn input_bool_slot(inputs: &mut Inputs, r: ValueRef) -> Option<&mut bool> {
-    if !(vr::FEATURE0..vr::FEATURE0 + 4 * N_SLOTS as u32).contains(&r) {
-        return None;
-    }
-    let (i, k) = (((r - vr::FEATURE0) / 4) as usize, (r - vr::FEATURE0) % 4);
-    match k {
-        2 => Some(&mut inputs.in_front[i]),
-        3 => Some(&mut inputs.in_image[i]),
-        _ => None,
-    }
 }
 
 impl FmuModel for ServoFmu {
@@ -593,89 +931,14 @@ impl FmuModel for ServoFmu {
         log_categories: STANDARD_LOG_CATEGORIES,
     };
 
-    fn variables() -> Cow<'static, [Variable]> {
-        Cow::Owned(table())
+    const FIELDS: &'static [Field<Self>] = FIELDS;
+
+    fn start_values() -> Option<Self> {
+        Some(Self::fresh())
     }
 
     fn new(_ctx: &InstantiateContext) -> Result<Self, String> {
-        Ok(Self {
-            f64: default_params(),
-            n_points: 4,
-            require_in_image: true,
-            inputs: Inputs::default(),
-            settings: None,
-            running: None,
-            out: Outputs::default(),
-            journal: Vec::new(),
-        })
-    }
-
-    fn get_f64(&self, r: ValueRef) -> Option<f64> {
-        if let Some(i) = f64_param_index(r) {
-            return Some(self.f64[i]);
-        }
-        if (vr::OUT0..vr::OUT0 + F64_OUT.len() as u32).contains(&r) {
-            return Some(self.out.f64[(r - vr::OUT0) as usize]);
-        }
-        let mut copy = self.inputs;
-        input_f64_slot(&mut copy, r).map(|v| *v)
-    }
-
-    fn set_f64(&mut self, r: ValueRef, v: f64) -> Result<(), String> {
-        if let Some(i) = f64_param_index(r) {
-            self.f64[i] = v;
-            return Ok(());
-        }
-        match input_f64_slot(&mut self.inputs, r) {
-            Some(slot) => {
-                *slot = v;
-                Ok(())
-            }
-            None => Err(format!("no settable Float64 variable with value reference {r}")),
-        }
-    }
-
-    fn get_i32(&self, r: ValueRef) -> Option<i32> {
-        match r {
-            vr::N_POINTS => Some(self.n_points),
-            r if (vr::STATUS..vr::STATUS + I32_OUT.len() as u32).contains(&r) => {
-                Some(self.out.i32[(r - vr::STATUS) as usize])
-            }
-            _ => None,
-        }
-    }
-
-    fn set_i32(&mut self, r: ValueRef, v: i32) -> Result<(), String> {
-        if r != vr::N_POINTS {
-            return Err(format!("no settable Int32 variable with value reference {r}"));
-        }
-        self.n_points = v;
-        Ok(())
-    }
-
-    fn get_bool(&self, r: ValueRef) -> Option<bool> {
-        match r {
-            vr::REQUIRE_IN_IMAGE => Some(self.require_in_image),
-            vr::LIVE_PURE_ROTATION => Some(self.out.live_pure_rotation),
-            r => {
-                let mut copy = self.inputs;
-                input_bool_slot(&mut copy, r).map(|v| *v)
-            }
-        }
-    }
-
-    fn set_bool(&mut self, r: ValueRef, v: bool) -> Result<(), String> {
-        if r == vr::REQUIRE_IN_IMAGE {
-            self.require_in_image = v;
-            return Ok(());
-        }
-        match input_bool_slot(&mut self.inputs, r) {
-            Some(slot) => {
-                *slot = v;
-                Ok(())
-            }
-            None => Err(format!("no settable Boolean variable with value reference {r}")),
-        }
+        Ok(Self::fresh())
     }
 
     fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), String> {
@@ -693,9 +956,7 @@ impl FmuModel for ServoFmu {
 
     fn serialize(&self) -> Vec<u8> {
         let mut b = Vec::new();
-        self.f64.iter().for_each(|v| b.extend(v.to_le_bytes()));
-        b.extend(self.n_points.to_le_bytes());
-        b.push(u8::from(self.require_in_image));
+        fields::write_parameters(FIELDS, self, &mut b);
         b.push(u8::from(self.settings.is_some()));
         b.extend((self.journal.len() as u64).to_le_bytes());
         self.journal.iter().for_each(|inp| inp.write(&mut b));
@@ -705,20 +966,9 @@ impl FmuModel for ServoFmu {
 
     fn deserialize(&mut self, bytes: &[u8]) -> Result<(), String> {
         let mut r = ByteReader::new(bytes, "servo state");
-        let mut next = Self::new(&InstantiateContext {
-            instance_name: String::new(),
-            resource_dir: None,
-            interface: uavtrack_fmu_export::InterfaceType::CoSimulation,
-            fmi_version: uavtrack_fmu_export::FmiVersion::V3,
-        })?;
-        for v in &mut next.f64 {
-            *v = r.f64()?;
-        }
-        next.n_points = r.i32()?;
-        if !(4..=N_SLOTS as i32).contains(&next.n_points) {
-            return Err(format!("servo state: n_points = {} out of range", next.n_points));
-        }
-        next.require_in_image = r.u8()? != 0;
+        let mut next = Self::fresh();
+        fields::read_parameters(FIELDS, &mut next, &mut r)
+            .map_err(|e| format!("servo state: {e}"))?;
         let initialized = r.u8()? != 0;
         let n = r.u64()? as usize;
         let mut journal = Vec::with_capacity(n.min(1 << 16));

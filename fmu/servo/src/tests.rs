@@ -25,6 +25,11 @@ fn log() -> Logger {
     Logger::capture(STANDARD_LOG_CATEGORIES)
 }
 
+/// The value reference of the variable `name` (from the FMU's table).
+fn vr(name: &str) -> u32 {
+    ServoFmu::variables().iter().find(|v| v.name == name).unwrap().vr
+}
+
 /// A servo FMU with the parameters of `s`, initialized.
 fn servo_fmu(s: &ServoSettings) -> ServoFmu {
     let mut f = ServoFmu::new(&ctx()).unwrap();
@@ -33,8 +38,15 @@ fn servo_fmu(s: &ServoSettings) -> ServoFmu {
     p.extend(k(s.a_hat));
     p.extend(k(s.a_d_hat));
     p.extend(s.normal_ref);
-    for (i, v) in p.iter().enumerate() {
-        f.set_f64(vr::F64_PARAM0 + i as u32, *v).unwrap();
+    let names = ["k_v", "k_w", "z1_star_hat_m"]
+        .into_iter()
+        .map(String::from)
+        .chain(["a_hat", "a_d_hat"].into_iter().flat_map(|a| {
+            ["fx_px", "fy_px", "skew_px", "cx_px", "cy_px"].map(|c| format!("{a}_{c}"))
+        }))
+        .chain(["normal_x", "normal_y", "normal_z"].map(String::from));
+    for (name, v) in names.zip(&p) {
+        f.set_f64(vr(&name), *v).unwrap();
     }
     f.exit_initialization(&mut log()).unwrap();
     f
@@ -63,25 +75,24 @@ fn loop_via_fmu(s: &ClosedLoopSettings, scene: &Scene) -> Trace {
         let feats = s.live_camera.project(&body.pose.points_in_camera(&scene.points_w_m), &mut rng);
         let (pd, dpd) = seq.sample_pixels(&rates, t);
         for i in 0..4 {
-            let r = vr::FEATURE0 + 4 * i as u32;
             let p = feats[i].pixel_px.unwrap();
-            fmu.set_f64(r, p[0]).unwrap();
-            fmu.set_f64(r + 1, p[1]).unwrap();
-            fmu.set_bool(r + 2, true).unwrap();
-            fmu.set_bool(r + 3, feats[i].in_image).unwrap();
-            let d = vr::DESIRED0 + 4 * i as u32;
-            for (j, v) in [pd[i][0], pd[i][1], dpd[i][0], dpd[i][1]].iter().enumerate() {
-                fmu.set_f64(d + j as u32, *v).unwrap();
+            fmu.set_f64(vr(&format!("feature[{i}].u_px")), p[0]).unwrap();
+            fmu.set_f64(vr(&format!("feature[{i}].v_px")), p[1]).unwrap();
+            fmu.set_bool(vr(&format!("feature[{i}].in_front")), true).unwrap();
+            fmu.set_bool(vr(&format!("feature[{i}].in_image")), feats[i].in_image).unwrap();
+            let desired = [pd[i][0], pd[i][1], dpd[i][0], dpd[i][1]];
+            for (c, v) in ["u_px", "v_px", "du_px_s", "dv_px_s"].iter().zip(desired) {
+                fmu.set_f64(vr(&format!("desired[{i}].{c}")), v).unwrap();
             }
-            fmu.set_f64(vr::REFERENCE0 + 2 * i as u32, reference[i][0]).unwrap();
-            fmu.set_f64(vr::REFERENCE0 + 2 * i as u32 + 1, reference[i][1]).unwrap();
+            fmu.set_f64(vr(&format!("reference[{i}].u_px")), reference[i][0]).unwrap();
+            fmu.set_f64(vr(&format!("reference[{i}].v_px")), reference[i][1]).unwrap();
         }
         fmu.do_step(t, s.dt_s, &mut log()).unwrap();
-        let g = |i: u32| fmu.get_f64(vr::OUT0 + i).unwrap();
-        let v = Vector3::new(g(0), g(1), g(2));
-        let w = Vector3::new(g(3), g(4), g(5));
-        rec.push([g(12), g(13), v.norm(), w.norm()]);
-        status.push(fmu.get_i32(vr::STATUS).unwrap());
+        let g = |name: &str| fmu.get_f64(vr(name)).unwrap();
+        let v = Vector3::new(g("v_c_x_m_s"), g("v_c_y_m_s"), g("v_c_z_m_s"));
+        let w = Vector3::new(g("w_c_x_rad_s"), g("w_c_y_rad_s"), g("w_c_z_rad_s"));
+        rec.push([g("e_v_norm"), g("e_wn_norm_rad"), v.norm(), w.norm()]);
+        status.push(fmu.get_i32(vr("status")).unwrap());
         body.advance(&v, &w, s.dt_s);
     }
     (rec, status, body.pose)
@@ -168,7 +179,7 @@ fn tracking_close_to_sim_run() {
 #[test]
 fn degenerate_inputs_report_status() {
     let mut f = servo_fmu(&ServoSettings::default());
-    assert_eq!(f.get_i32(vr::STATUS), Some(-1));
+    assert_eq!(f.get_i32(vr("status")), Some(-1));
     let refpx = [[200.0, 150.0], [450.0, 160.0], [430.0, 350.0], [210.0, 330.0]];
     for (i, p) in refpx.iter().enumerate() {
         f.inputs.reference[i] = *p;
@@ -176,19 +187,20 @@ fn degenerate_inputs_report_status() {
         f.inputs.live[i] = [100.0 * (i + 1) as f64, 100.0 * (i + 1) as f64];
     }
     f.do_step(0.0, 0.01, &mut log()).unwrap();
-    assert_eq!(&f.out.i32[..3], &[3, -1, 3]);
-    assert!(f.out.f64[..6].iter().all(|&x| x == 0.0));
+    let o = |f: &ServoFmu| [f.out.status, f.out.status_index, f.out.homography_status];
+    assert_eq!(o(&f), [3, -1, 3]);
+    assert!(f.out.v_c_m_s.iter().chain(&f.out.w_c_rad_s).all(|&x| x == 0.0));
     for (i, p) in refpx.iter().enumerate() {
         f.inputs.live[i] = *p;
     }
     f.inputs.in_front[2] = false;
     f.do_step(0.01, 0.01, &mut log()).unwrap();
-    assert_eq!(&f.out.i32[..3], &[1, 2, 0]);
+    assert_eq!(o(&f), [1, 2, 0]);
     f.inputs.in_front[2] = true;
     f.do_step(0.02, 0.01, &mut log()).unwrap();
-    assert_eq!(f.out.i32[0], 0);
+    assert_eq!(f.out.status, 0);
     // At the reference: pure rotation (identity), one solution, valid.
-    assert_eq!(&f.out.i32[3..5], &[1, 1]);
+    assert_eq!([f.out.live_solutions, f.out.live_valid_solutions], [1, 1]);
 }
 
 /// Serialize → deserialize (replaying the journal) → the same next output, bit for bit.
