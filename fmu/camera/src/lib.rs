@@ -44,103 +44,618 @@
 //! inputs, body state, the generator's position and the outputs; the taught sequence
 //! is recomputed from the parameters (deterministic).
 
-use std::borrow::Cow;
-
 use nalgebra::{Matrix3, Quaternion, Rotation3, UnitQuaternion, Vector3};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use uavtrack_fmu_export::{
-    ByteReader, DefaultExperiment, FmuModel, InstantiateContext, Logger, ModelInfo,
-    STANDARD_LOG_CATEGORIES, StepOutcome, ValueRef, Variable, export_fmu,
+    ByteReader, DefaultExperiment, Field, FmuModel, InstantiateContext, Logger, ModelInfo,
+    STANDARD_LOG_CATEGORIES, StepOutcome, Variable, export_fmu, field, fields,
 };
 use uavtrack_models::servo::body::{BodySettings, CameraBody, Pose};
-use uavtrack_models::servo::camera::{Feature, Intrinsics, PinholeCamera};
+use uavtrack_models::servo::camera::{Feature, PinholeCamera};
 use uavtrack_models::servo::sim::{ClosedLoopSettings, Scene};
 use uavtrack_models::servo::teach::{TaughtSequence, TeachSettings, teach};
 
 /// Number of feature-point slots.
 pub const N_SLOTS: usize = 8;
 
-/// Value references.
-pub mod vr {
-    #![allow(missing_docs)]
-    use super::ValueRef;
-    /// Float64 parameters 1.. in the order of `F64_PARAMS`.
-    pub const F64_PARAM0: ValueRef = 1;
-    /// Target points: point[i].{x,y,z}_m at 60 + 3 i.
-    pub const POINT0: ValueRef = 60;
-    pub const N_POINTS: ValueRef = 90;
-    pub const SEED: ValueRef = 91;
-    pub const LAG_SUBSTEPS: ValueRef = 92;
-    pub const MODE: ValueRef = 95;
-    /// Inputs v_c (x, y, z) then ω_c (x, y, z): 100..=105.
-    pub const TWIST0: ValueRef = 100;
-    /// Per slot i: feature[i].{u_px, v_px, du_px_s, dv_px_s} at 200 + 4 i.
-    pub const FEATURE0: ValueRef = 200;
-    /// Per slot i: feature[i].in_front at 240 + i.
-    pub const IN_FRONT0: ValueRef = 240;
-    /// Per slot i: feature[i].in_image at 250 + i.
-    pub const IN_IMAGE0: ValueRef = 250;
-    /// Per slot i: reference[i].{u_px, v_px} at 260 + 2 i.
-    pub const REFERENCE0: ValueRef = 260;
-    /// Pose: x, y, z (m) then qw, qx, qy, qz: 280..=286.
-    pub const POSE0: ValueRef = 280;
-}
-
-/// Float64 parameters: (name, unit, min, max, description); value references 1.. in order.
-const F64_PARAMS: &[(&str, &str, f64, f64, &str)] = &[
-    ("fx_px", "px", 1e-3, 1e7, "True intrinsics: focal length along x"),
-    ("fy_px", "px", 1e-3, 1e7, "True intrinsics: focal length along y"),
-    ("skew_px", "px", -1e6, 1e6, "True intrinsics: skew"),
-    ("cx_px", "px", -1e6, 1e6, "True intrinsics: principal point x"),
-    ("cy_px", "px", -1e6, 1e6, "True intrinsics: principal point y"),
-    ("width_px", "px", 1.0, 1e6, "Image width (features outside [0, width] are flagged)"),
-    ("height_px", "px", 1.0, 1e6, "Image height (features outside [0, height] are flagged)"),
-    ("noise_std_px", "px", 0.0, 100.0, "Standard deviation of the Gaussian pixel noise"),
-    ("min_depth_m", "m", 0.0, 1e3, "Points at or below this depth are behind the camera"),
-    ("lag_time_constant_s", "s", 0.0, 100.0, "Servo mode: first-order velocity lag (0 = ideal)"),
-    ("ref_x_m", "m", -1e6, 1e6, "Reference pose F*: camera origin x (world)"),
-    ("ref_y_m", "m", -1e6, 1e6, "Reference pose F*: camera origin y (world)"),
-    ("ref_z_m", "m", -1e6, 1e6, "Reference pose F*: camera origin z (world)"),
-    ("ref_qw", "1", -1.0, 1.0, "Reference pose F*: quaternion w of world <- camera"),
-    ("ref_qx", "1", -1.0, 1.0, "Reference pose F*: quaternion x of world <- camera"),
-    ("ref_qy", "1", -1.0, 1.0, "Reference pose F*: quaternion y of world <- camera"),
-    ("ref_qz", "1", -1.0, 1.0, "Reference pose F*: quaternion z of world <- camera"),
-    ("initial_rot_x_rad", "rad", -3.0, 3.0, "Servo mode: initial rotation offset (own frame) x"),
-    ("initial_rot_y_rad", "rad", -3.0, 3.0, "Servo mode: initial rotation offset (own frame) y"),
-    ("initial_rot_z_rad", "rad", -3.0, 3.0, "Servo mode: initial rotation offset (own frame) z"),
-    ("initial_offset_x_m", "m", -100.0, 100.0, "Servo mode: initial offset (own frame) x"),
-    ("initial_offset_y_m", "m", -100.0, 100.0, "Servo mode: initial offset (own frame) y"),
-    ("initial_offset_z_m", "m", -100.0, 100.0, "Servo mode: initial offset (own frame) z"),
-    ("teach_duration_s", "s", 0.0, 1e4, "Teach script duration T (0: one frame at F*)"),
-    ("teach_frame_dt_s", "s", 1e-4, 10.0, "Teach script: time between recorded frames"),
-    ("teach_start_rot_x_rad", "rad", -3.0, 3.0, "Teach script: start rotation offset x (in F*)"),
-    ("teach_start_rot_y_rad", "rad", -3.0, 3.0, "Teach script: start rotation offset y (in F*)"),
-    ("teach_start_rot_z_rad", "rad", -3.0, 3.0, "Teach script: start rotation offset z (in F*)"),
-    ("teach_start_offset_x_m", "m", -10.0, 10.0, "Teach script: start offset x (in F*)"),
-    ("teach_start_offset_y_m", "m", -10.0, 10.0, "Teach script: start offset y (in F*)"),
-    ("teach_start_offset_z_m", "m", -10.0, 10.0, "Teach script: start offset z (in F*)"),
-    ("teach_wiggle_rot_x_rad", "rad", -3.0, 3.0, "Teach script: wiggle rotation amplitude x"),
-    ("teach_wiggle_rot_y_rad", "rad", -3.0, 3.0, "Teach script: wiggle rotation amplitude y"),
-    ("teach_wiggle_rot_z_rad", "rad", -3.0, 3.0, "Teach script: wiggle rotation amplitude z"),
-    ("teach_wiggle_offset_x_m", "m", -10.0, 10.0, "Teach script: wiggle offset amplitude x"),
-    ("teach_wiggle_offset_y_m", "m", -10.0, 10.0, "Teach script: wiggle offset amplitude y"),
-    ("teach_wiggle_offset_z_m", "m", -10.0, 10.0, "Teach script: wiggle offset amplitude z"),
+/// The variable table: each variable with its explicit, stable value reference and
+/// the field it reads or writes (see `uavtrack_fmu_export::fields`); start values
+/// from `Params::new()` (`ClosedLoopSettings::default()`, `Scene::default()`). Value
+/// references: Float64 parameters 1..; `point[i].{x,y,z}_m` at 60 + 3 i; 90, 91, 92,
+/// 95; inputs v_c, ω_c 100..105; per slot i `feature[i].{u_px, v_px, du_px_s,
+/// dv_px_s}` at 200 + 4 i, `in_front` 240 + i, `in_image` 250 + i, `reference[i]` at
+/// 260 + 2 i; the pose 280..286. Never renumber: the committed modelDescriptions are
+/// the golden list.
+const FIELDS: &[Field<CameraFmu>] = &[
+    Field::time(0),
+    field!(
+        f64,
+        Variable::float64(1, "fx_px")
+            .parameter()
+            .range(1e-3, 1e7)
+            .unit("px")
+            .description("True intrinsics: focal length along x"),
+        |m, _| m.params.camera.intrinsics.fx_px
+    ),
+    field!(
+        f64,
+        Variable::float64(2, "fy_px")
+            .parameter()
+            .range(1e-3, 1e7)
+            .unit("px")
+            .description("True intrinsics: focal length along y"),
+        |m, _| m.params.camera.intrinsics.fy_px
+    ),
+    field!(
+        f64,
+        Variable::float64(3, "skew_px")
+            .parameter()
+            .range(-1e6, 1e6)
+            .unit("px")
+            .description("True intrinsics: skew"),
+        |m, _| m.params.camera.intrinsics.skew_px
+    ),
+    field!(
+        f64,
+        Variable::float64(4, "cx_px")
+            .parameter()
+            .range(-1e6, 1e6)
+            .unit("px")
+            .description("True intrinsics: principal point x"),
+        |m, _| m.params.camera.intrinsics.cx_px
+    ),
+    field!(
+        f64,
+        Variable::float64(5, "cy_px")
+            .parameter()
+            .range(-1e6, 1e6)
+            .unit("px")
+            .description("True intrinsics: principal point y"),
+        |m, _| m.params.camera.intrinsics.cy_px
+    ),
+    field!(
+        f64,
+        Variable::float64(6, "width_px")
+            .parameter()
+            .range(1.0, 1e6)
+            .unit("px")
+            .description("Image width (features outside [0, width] are flagged)"),
+        |m, _| m.params.camera.width_px
+    ),
+    field!(
+        f64,
+        Variable::float64(7, "height_px")
+            .parameter()
+            .range(1.0, 1e6)
+            .unit("px")
+            .description("Image height (features outside [0, height] are flagged)"),
+        |m, _| m.params.camera.height_px
+    ),
+    field!(
+        f64,
+        Variable::float64(8, "noise_std_px")
+            .parameter()
+            .range(0.0, 100.0)
+            .unit("px")
+            .description("Standard deviation of the Gaussian pixel noise"),
+        |m, _| m.params.camera.noise_std_px
+    ),
+    field!(
+        f64,
+        Variable::float64(9, "min_depth_m")
+            .parameter()
+            .range(0.0, 1e3)
+            .unit("m")
+            .description("Points at or below this depth are behind the camera"),
+        |m, _| m.params.camera.min_depth_m
+    ),
+    field!(
+        f64,
+        Variable::float64(10, "lag_time_constant_s")
+            .parameter()
+            .range(0.0, 100.0)
+            .unit("s")
+            .description("Servo mode: first-order velocity lag (0 = ideal)"),
+        |m, _| m.params.body.lag_time_constant_s
+    ),
+    field!(
+        f64,
+        Variable::float64(11, "ref_x_m")
+            .parameter()
+            .range(-1e6, 1e6)
+            .unit("m")
+            .description("Reference pose F*: camera origin x (world)"),
+        |m, _| m.params.ref_pos_m[0]
+    ),
+    field!(
+        f64,
+        Variable::float64(12, "ref_y_m")
+            .parameter()
+            .range(-1e6, 1e6)
+            .unit("m")
+            .description("Reference pose F*: camera origin y (world)"),
+        |m, _| m.params.ref_pos_m[1]
+    ),
+    field!(
+        f64,
+        Variable::float64(13, "ref_z_m")
+            .parameter()
+            .range(-1e6, 1e6)
+            .unit("m")
+            .description("Reference pose F*: camera origin z (world)"),
+        |m, _| m.params.ref_pos_m[2]
+    ),
+    field!(
+        f64,
+        Variable::float64(14, "ref_qw")
+            .parameter()
+            .range(-1.0, 1.0)
+            .unit("1")
+            .description("Reference pose F*: quaternion w of world <- camera"),
+        |m, _| m.params.ref_q[0]
+    ),
+    field!(
+        f64,
+        Variable::float64(15, "ref_qx")
+            .parameter()
+            .range(-1.0, 1.0)
+            .unit("1")
+            .description("Reference pose F*: quaternion x of world <- camera"),
+        |m, _| m.params.ref_q[1]
+    ),
+    field!(
+        f64,
+        Variable::float64(16, "ref_qy")
+            .parameter()
+            .range(-1.0, 1.0)
+            .unit("1")
+            .description("Reference pose F*: quaternion y of world <- camera"),
+        |m, _| m.params.ref_q[2]
+    ),
+    field!(
+        f64,
+        Variable::float64(17, "ref_qz")
+            .parameter()
+            .range(-1.0, 1.0)
+            .unit("1")
+            .description("Reference pose F*: quaternion z of world <- camera"),
+        |m, _| m.params.ref_q[3]
+    ),
+    field!(
+        f64,
+        Variable::float64(18, "initial_rot_x_rad")
+            .parameter()
+            .range(-3.0, 3.0)
+            .unit("rad")
+            .description("Servo mode: initial rotation offset (own frame) x"),
+        |m, _| m.params.initial_rot_rad[0]
+    ),
+    field!(
+        f64,
+        Variable::float64(19, "initial_rot_y_rad")
+            .parameter()
+            .range(-3.0, 3.0)
+            .unit("rad")
+            .description("Servo mode: initial rotation offset (own frame) y"),
+        |m, _| m.params.initial_rot_rad[1]
+    ),
+    field!(
+        f64,
+        Variable::float64(20, "initial_rot_z_rad")
+            .parameter()
+            .range(-3.0, 3.0)
+            .unit("rad")
+            .description("Servo mode: initial rotation offset (own frame) z"),
+        |m, _| m.params.initial_rot_rad[2]
+    ),
+    field!(
+        f64,
+        Variable::float64(21, "initial_offset_x_m")
+            .parameter()
+            .range(-100.0, 100.0)
+            .unit("m")
+            .description("Servo mode: initial offset (own frame) x"),
+        |m, _| m.params.initial_offset_m[0]
+    ),
+    field!(
+        f64,
+        Variable::float64(22, "initial_offset_y_m")
+            .parameter()
+            .range(-100.0, 100.0)
+            .unit("m")
+            .description("Servo mode: initial offset (own frame) y"),
+        |m, _| m.params.initial_offset_m[1]
+    ),
+    field!(
+        f64,
+        Variable::float64(23, "initial_offset_z_m")
+            .parameter()
+            .range(-100.0, 100.0)
+            .unit("m")
+            .description("Servo mode: initial offset (own frame) z"),
+        |m, _| m.params.initial_offset_m[2]
+    ),
+    field!(
+        f64,
+        Variable::float64(24, "teach_duration_s")
+            .parameter()
+            .range(0.0, 1e4)
+            .unit("s")
+            .description("Teach script duration T (0: one frame at F*)"),
+        |m, _| m.params.teach.duration_s
+    ),
+    field!(
+        f64,
+        Variable::float64(25, "teach_frame_dt_s")
+            .parameter()
+            .range(1e-4, 10.0)
+            .unit("s")
+            .description("Teach script: time between recorded frames"),
+        |m, _| m.params.teach.frame_dt_s
+    ),
+    field!(
+        f64,
+        Variable::float64(26, "teach_start_rot_x_rad")
+            .parameter()
+            .range(-3.0, 3.0)
+            .unit("rad")
+            .description("Teach script: start rotation offset x (in F*)"),
+        |m, _| m.params.teach.start_rot_rad[0]
+    ),
+    field!(
+        f64,
+        Variable::float64(27, "teach_start_rot_y_rad")
+            .parameter()
+            .range(-3.0, 3.0)
+            .unit("rad")
+            .description("Teach script: start rotation offset y (in F*)"),
+        |m, _| m.params.teach.start_rot_rad[1]
+    ),
+    field!(
+        f64,
+        Variable::float64(28, "teach_start_rot_z_rad")
+            .parameter()
+            .range(-3.0, 3.0)
+            .unit("rad")
+            .description("Teach script: start rotation offset z (in F*)"),
+        |m, _| m.params.teach.start_rot_rad[2]
+    ),
+    field!(
+        f64,
+        Variable::float64(29, "teach_start_offset_x_m")
+            .parameter()
+            .range(-10.0, 10.0)
+            .unit("m")
+            .description("Teach script: start offset x (in F*)"),
+        |m, _| m.params.teach.start_offset_m[0]
+    ),
+    field!(
+        f64,
+        Variable::float64(30, "teach_start_offset_y_m")
+            .parameter()
+            .range(-10.0, 10.0)
+            .unit("m")
+            .description("Teach script: start offset y (in F*)"),
+        |m, _| m.params.teach.start_offset_m[1]
+    ),
+    field!(
+        f64,
+        Variable::float64(31, "teach_start_offset_z_m")
+            .parameter()
+            .range(-10.0, 10.0)
+            .unit("m")
+            .description("Teach script: start offset z (in F*)"),
+        |m, _| m.params.teach.start_offset_m[2]
+    ),
+    field!(
+        f64,
+        Variable::float64(32, "teach_wiggle_rot_x_rad")
+            .parameter()
+            .range(-3.0, 3.0)
+            .unit("rad")
+            .description("Teach script: wiggle rotation amplitude x"),
+        |m, _| m.params.teach.wiggle_rot_rad[0]
+    ),
+    field!(
+        f64,
+        Variable::float64(33, "teach_wiggle_rot_y_rad")
+            .parameter()
+            .range(-3.0, 3.0)
+            .unit("rad")
+            .description("Teach script: wiggle rotation amplitude y"),
+        |m, _| m.params.teach.wiggle_rot_rad[1]
+    ),
+    field!(
+        f64,
+        Variable::float64(34, "teach_wiggle_rot_z_rad")
+            .parameter()
+            .range(-3.0, 3.0)
+            .unit("rad")
+            .description("Teach script: wiggle rotation amplitude z"),
+        |m, _| m.params.teach.wiggle_rot_rad[2]
+    ),
+    field!(
+        f64,
+        Variable::float64(35, "teach_wiggle_offset_x_m")
+            .parameter()
+            .range(-10.0, 10.0)
+            .unit("m")
+            .description("Teach script: wiggle offset amplitude x"),
+        |m, _| m.params.teach.wiggle_offset_m[0]
+    ),
+    field!(
+        f64,
+        Variable::float64(36, "teach_wiggle_offset_y_m")
+            .parameter()
+            .range(-10.0, 10.0)
+            .unit("m")
+            .description("Teach script: wiggle offset amplitude y"),
+        |m, _| m.params.teach.wiggle_offset_m[1]
+    ),
+    field!(
+        f64,
+        Variable::float64(37, "teach_wiggle_offset_z_m")
+            .parameter()
+            .range(-10.0, 10.0)
+            .unit("m")
+            .description("Teach script: wiggle offset amplitude z"),
+        |m, _| m.params.teach.wiggle_offset_m[2]
+    ),
+    field!(
+        f64,
+        Variable::float64(60, "x_m")
+            .parameter()
+            .range(-1e6, 1e6)
+            .unit("m")
+            .description("Target point on the plane (world frame); the first n_points are used"),
+        |m, i| m.params.points[i][0],
+        array("point", N_SLOTS as u32, 3)
+    ),
+    field!(
+        f64,
+        Variable::float64(61, "y_m")
+            .parameter()
+            .range(-1e6, 1e6)
+            .unit("m")
+            .description("Target point on the plane (world frame); the first n_points are used"),
+        |m, i| m.params.points[i][1],
+        array("point", N_SLOTS as u32, 3)
+    ),
+    field!(
+        f64,
+        Variable::float64(62, "z_m")
+            .parameter()
+            .range(-1e6, 1e6)
+            .unit("m")
+            .description("Target point on the plane (world frame); the first n_points are used"),
+        |m, i| m.params.points[i][2],
+        array("point", N_SLOTS as u32, 3)
+    ),
+    field!(
+        i32,
+        Variable::int32(90, "n_points")
+            .parameter()
+            .range(4.0, N_SLOTS as f64)
+            .description("Number of target points rendered (slots 0 .. n_points-1)"),
+        |m, _| m.params.n_points
+    ),
+    Field::i32(
+        Variable::int32(91, "seed")
+            .parameter()
+            .range(0.0, i32::MAX as f64)
+            .description("Seed of the pixel-noise generator"),
+        |m, _| m.params.seed as i32,
+        Some(|m, _, v| m.params.seed = v as u64),
+    ),
+    Field::i32(
+        Variable::int32(92, "lag_substeps")
+            .parameter()
+            .range(1.0, 10_000.0)
+            .description("Sub-steps per doStep when the velocity lag is on"),
+        |m, _| m.params.body.lag_substeps as i32,
+        Some(|m, _, v| m.params.body.lag_substeps = v as usize),
+    ),
+    Field::str(
+        Variable::string(95, "mode")
+            .parameter()
+            .start_str("servo")
+            .description("servo: driven by v_c, w_c; teach: flies the teach script (p_d(t), p*)"),
+        |m, _| m.params.mode,
+        Some(|m, _, v| {
+            m.params.mode = match v {
+                "servo" => "servo",
+                "teach" => "teach",
+                _ => return Err(format!("mode = `{v}`: expected `servo` or `teach`")),
+            };
+            Ok(())
+        }),
+    ),
+    field!(
+        f64,
+        Variable::float64(100, "v_c_x_m_s")
+            .input()
+            .range(-1e3, 1e3)
+            .unit("m/s")
+            .description("Commanded linear velocity, camera frame x"),
+        |m, _| m.v_c_m_s[0]
+    ),
+    field!(
+        f64,
+        Variable::float64(101, "v_c_y_m_s")
+            .input()
+            .range(-1e3, 1e3)
+            .unit("m/s")
+            .description("Commanded linear velocity, camera frame y"),
+        |m, _| m.v_c_m_s[1]
+    ),
+    field!(
+        f64,
+        Variable::float64(102, "v_c_z_m_s")
+            .input()
+            .range(-1e3, 1e3)
+            .unit("m/s")
+            .description("Commanded linear velocity, camera frame z (optical axis)"),
+        |m, _| m.v_c_m_s[2]
+    ),
+    field!(
+        f64,
+        Variable::float64(103, "w_c_x_rad_s")
+            .input()
+            .range(-1e3, 1e3)
+            .unit("rad/s")
+            .description("Commanded angular velocity, camera frame x"),
+        |m, _| m.w_c_rad_s[0]
+    ),
+    field!(
+        f64,
+        Variable::float64(104, "w_c_y_rad_s")
+            .input()
+            .range(-1e3, 1e3)
+            .unit("rad/s")
+            .description("Commanded angular velocity, camera frame y"),
+        |m, _| m.w_c_rad_s[1]
+    ),
+    field!(
+        f64,
+        Variable::float64(105, "w_c_z_rad_s")
+            .input()
+            .range(-1e3, 1e3)
+            .unit("rad/s")
+            .description("Commanded angular velocity, camera frame z"),
+        |m, _| m.w_c_rad_s[2]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(200, "u_px").output().unit("px").description(
+            "Pixel u (image right) of the point; teach mode: p_d(t)"
+        ).discrete(),
+        |m, i| m.out.feature[i].u_px,
+        array("feature", N_SLOTS as u32, 4)
+    ),
+    field!(
+        ro f64,
+        Variable::float64(201, "v_px").output().unit("px").description(
+            "Pixel v (image down) of the point; teach mode: p_d(t)"
+        ).discrete(),
+        |m, i| m.out.feature[i].v_px,
+        array("feature", N_SLOTS as u32, 4)
+    ),
+    field!(
+        ro f64,
+        Variable::float64(202, "du_px_s").output().unit("px/s").description(
+            "Teach mode: rate of p_d u (frame differences); servo mode: 0"
+        ).discrete(),
+        |m, i| m.out.feature[i].du_px_s,
+        array("feature", N_SLOTS as u32, 4)
+    ),
+    field!(
+        ro f64,
+        Variable::float64(203, "dv_px_s").output().unit("px/s").description(
+            "Teach mode: rate of p_d v (frame differences); servo mode: 0"
+        ).discrete(),
+        |m, i| m.out.feature[i].dv_px_s,
+        array("feature", N_SLOTS as u32, 4)
+    ),
+    field!(
+        ro bool,
+        Variable::boolean(240, "in_front")
+            .output()
+            .description("The point is in front of the camera (depth > min_depth_m)"),
+        |m, i| m.out.feature[i].in_front,
+        array("feature", N_SLOTS as u32, 1)
+    ),
+    field!(
+        ro bool,
+        Variable::boolean(250, "in_image")
+            .output()
+            .description("The pixel lies inside the image [0, width] x [0, height]"),
+        |m, i| m.out.feature[i].in_image,
+        array("feature", N_SLOTS as u32, 1)
+    ),
+    field!(
+        ro f64,
+        Variable::float64(260, "u_px")
+            .output()
+            .unit("px")
+            .description("Reference pixels p* (teach: last taught frame; servo: seen from F*)")
+            .discrete(),
+        |m, i| m.out.reference[i][0],
+        array("reference", N_SLOTS as u32, 2)
+    ),
+    field!(
+        ro f64,
+        Variable::float64(261, "v_px")
+            .output()
+            .unit("px")
+            .description("Reference pixels p* (teach: last taught frame; servo: seen from F*)")
+            .discrete(),
+        |m, i| m.out.reference[i][1],
+        array("reference", N_SLOTS as u32, 2)
+    ),
+    field!(
+        ro f64,
+        Variable::float64(280, "x_m").output().unit("m").description("True camera origin x (world)").discrete(),
+        |m, _| m.out.position_m[0]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(281, "y_m").output().unit("m").description("True camera origin y (world)").discrete(),
+        |m, _| m.out.position_m[1]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(282, "z_m").output().unit("m").description("True camera origin z (world)").discrete(),
+        |m, _| m.out.position_m[2]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(283, "qw").output().unit("1").description("True orientation: quaternion w (>= 0) of world <- camera").discrete(),
+        |m, _| m.out.q[0]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(284, "qx").output().unit("1").description("True orientation: quaternion x of world <- camera").discrete(),
+        |m, _| m.out.q[1]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(285, "qy").output().unit("1").description("True orientation: quaternion y of world <- camera").discrete(),
+        |m, _| m.out.q[2]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(286, "qz").output().unit("1").description("True orientation: quaternion z of world <- camera").discrete(),
+        |m, _| m.out.q[3]
+    ),
 ];
 
 /// Extra coplanar points (world plane z = 0) for the slots beyond the default scene's four.
 const EXTRA_POINTS: [[f64; 3]; 4] =
     [[0.05, 0.3, 0.0], [0.32, -0.03, 0.0], [-0.04, -0.28, 0.0], [-0.31, 0.02, 0.0]];
 
-/// The parameters.
+/// The parameters, bound field by field in `FIELDS`.
 #[derive(Debug, Clone, PartialEq)]
 struct Params {
-    f64: Vec<f64>,
+    /// The true camera (intrinsics, image size, noise, minimum depth).
+    camera: PinholeCamera,
+    /// The body's velocity lag.
+    body: BodySettings,
+    /// Reference pose F*: camera origin (world).
+    ref_pos_m: [f64; 3],
+    /// Reference pose F*: quaternion (w, x, y, z) of world ← camera.
+    ref_q: [f64; 4],
+    /// Servo mode: initial rotation offset (own frame).
+    initial_rot_rad: [f64; 3],
+    /// Servo mode: initial offset (own frame).
+    initial_offset_m: [f64; 3],
+    /// The teach script.
+    teach: TeachSettings,
     points: [[f64; 3]; N_SLOTS],
     n_points: i32,
-    seed: i32,
-    lag_substeps: i32,
-    mode: String,
+    seed: u64,
+    /// `"servo"` or `"teach"`.
+    mode: &'static str,
 }
 
 impl Params {
@@ -148,39 +663,7 @@ impl Params {
     fn new() -> Self {
         let s = ClosedLoopSettings::default();
         let scene = Scene::default();
-        let k = s.live_camera.intrinsics;
-        let c = s.live_camera;
-        let q = quaternion_of(&scene.reference.world_from_camera);
         let p = scene.reference.position_w_m;
-        let t = s.teach;
-        let mut f = vec![
-            k.fx_px,
-            k.fy_px,
-            k.skew_px,
-            k.cx_px,
-            k.cy_px,
-            c.width_px,
-            c.height_px,
-            c.noise_std_px,
-            c.min_depth_m,
-            s.body.lag_time_constant_s,
-            p.x,
-            p.y,
-            p.z,
-            q[0],
-            q[1],
-            q[2],
-            q[3],
-        ];
-        f.extend(s.initial_rot_rad);
-        f.extend(s.initial_offset_m);
-        f.push(t.duration_s);
-        f.push(t.frame_dt_s);
-        f.extend(t.start_rot_rad);
-        f.extend(t.start_offset_m);
-        f.extend(t.wiggle_rot_rad);
-        f.extend(t.wiggle_offset_m);
-        debug_assert_eq!(f.len(), F64_PARAMS.len());
         let mut points = [[0.0; 3]; N_SLOTS];
         for (i, slot) in points.iter_mut().enumerate() {
             *slot = match scene.points_w_m.get(i) {
@@ -189,91 +672,36 @@ impl Params {
             };
         }
         Self {
-            f64: f,
+            camera: s.live_camera,
+            body: s.body,
+            ref_pos_m: [p.x, p.y, p.z],
+            ref_q: quaternion_of(&scene.reference.world_from_camera),
+            initial_rot_rad: s.initial_rot_rad,
+            initial_offset_m: s.initial_offset_m,
+            teach: s.teach,
             points,
             n_points: scene.points_w_m.len() as i32,
-            seed: s.seed as i32,
-            lag_substeps: s.body.lag_substeps as i32,
-            mode: "servo".into(),
-        }
-    }
-
-    fn v3(&self, i: usize) -> [f64; 3] {
-        [self.f64[i], self.f64[i + 1], self.f64[i + 2]]
-    }
-
-    fn camera(&self) -> PinholeCamera {
-        let f = &self.f64;
-        PinholeCamera {
-            intrinsics: Intrinsics {
-                fx_px: f[0],
-                fy_px: f[1],
-                skew_px: f[2],
-                cx_px: f[3],
-                cy_px: f[4],
-            },
-            width_px: f[5],
-            height_px: f[6],
-            noise_std_px: f[7],
-            min_depth_m: f[8],
-        }
-    }
-
-    fn teach_settings(&self) -> TeachSettings {
-        TeachSettings {
-            duration_s: self.f64[23],
-            frame_dt_s: self.f64[24],
-            start_rot_rad: self.v3(25),
-            start_offset_m: self.v3(28),
-            wiggle_rot_rad: self.v3(31),
-            wiggle_offset_m: self.v3(34),
+            seed: s.seed,
+            mode: "servo",
         }
     }
 
     fn reference(&self) -> Result<Pose, String> {
-        let f = &self.f64;
-        let q = Quaternion::new(f[13], f[14], f[15], f[16]);
+        let [w, x, y, z] = self.ref_q;
+        let q = Quaternion::new(w, x, y, z);
         if q.norm() < 1e-6 {
             return Err(format!(
-                "ref_qw, ref_qx, ref_qy, ref_qz = ({}, {}, {}, {}): the quaternion must not be zero",
-                f[13], f[14], f[15], f[16]
+                "ref_qw, ref_qx, ref_qy, ref_qz = ({w}, {x}, {y}, {z}): the quaternion must not be zero"
             ));
         }
         Ok(Pose {
             world_from_camera: UnitQuaternion::new_normalize(q).to_rotation_matrix().into_inner(),
-            position_w_m: Vector3::new(f[10], f[11], f[12]),
+            position_w_m: Vector3::from(self.ref_pos_m),
         })
     }
 
     fn points(&self) -> Vec<Vector3<f64>> {
         self.points[..self.n_points as usize].iter().map(|p| Vector3::from(*p)).collect()
-    }
-
-    fn serialize(&self, b: &mut Vec<u8>) {
-        self.f64.iter().for_each(|v| b.extend(v.to_le_bytes()));
-        self.points.iter().flatten().for_each(|v| b.extend(v.to_le_bytes()));
-        for v in [self.n_points, self.seed, self.lag_substeps] {
-            b.extend(v.to_le_bytes());
-        }
-        b.push(u8::from(self.mode == "teach"));
-    }
-
-    fn deserialize(r: &mut ByteReader<'_>) -> Result<Self, String> {
-        let mut p = Self::new();
-        for v in &mut p.f64 {
-            *v = r.f64()?;
-        }
-        for v in p.points.iter_mut().flatten() {
-            *v = r.f64()?;
-        }
-        p.n_points = r.i32()?;
-        p.seed = r.i32()?;
-        p.lag_substeps = r.i32()?;
-        if !(4..=N_SLOTS as i32).contains(&p.n_points) || p.lag_substeps < 1 {
-            return Err("camera state: n_points or lag_substeps out of range".into());
-        }
-        p.mode = if r.u8()? != 0 { "teach" } else { "servo" }.into();
-        Ok(p)
     }
 }
 
@@ -284,184 +712,59 @@ fn quaternion_of(r: &Matrix3<f64>) -> [f64; 4] {
     [s * q.w, s * q.i, s * q.j, s * q.k]
 }
 
-/// The variable table, built for each instance (see `FmuModel::variables`).
-fn table() -> Vec<Variable> {
-    let d = Params::new();
-    let mut v = vec![Variable::time(0)];
-    for (i, (name, unit, lo, hi, desc)) in F64_PARAMS.iter().enumerate() {
-        v.push(
-            Variable::float64(vr::F64_PARAM0 + i as u32, name)
-                .parameter()
-                .start_f64(d.f64[i])
-                .range(*lo, *hi)
-                .unit(unit)
-                .description(desc),
-        );
-    }
-    for i in 0..N_SLOTS {
-        for (k, axis) in ["x_m", "y_m", "z_m"].iter().enumerate() {
-            v.push(
-                Variable::float64(vr::POINT0 + 3 * i as u32 + k as u32, axis)
-                    .in_array("point", i)
-                    .parameter()
-                    .start_f64(d.points[i][k])
-                    .range(-1e6, 1e6)
-                    .unit("m")
-                    .description(
-                        "Target point on the plane (world frame); the first n_points are used",
-                    ),
-            );
-        }
-    }
-    v.push(
-        Variable::int32(vr::N_POINTS, "n_points")
-            .parameter()
-            .start_i32(d.n_points)
-            .range(4.0, N_SLOTS as f64)
-            .description("Number of target points rendered (slots 0 .. n_points-1)"),
-    );
-    v.push(
-        Variable::int32(vr::SEED, "seed")
-            .parameter()
-            .start_i32(d.seed)
-            .range(0.0, f64::from(i32::MAX))
-            .description("Seed of the pixel-noise generator"),
-    );
-    v.push(
-        Variable::int32(vr::LAG_SUBSTEPS, "lag_substeps")
-            .parameter()
-            .start_i32(d.lag_substeps)
-            .range(1.0, 10_000.0)
-            .description("Sub-steps per doStep when the velocity lag is on"),
-    );
-    v.push(
-        Variable::string(vr::MODE, "mode")
-            .parameter()
-            .start_str("servo")
-            .description("servo: driven by v_c, w_c; teach: flies the teach script (p_d(t), p*)"),
-    );
-    let twist = [
-        ("v_c_x_m_s", "m/s", "Commanded linear velocity, camera frame x"),
-        ("v_c_y_m_s", "m/s", "Commanded linear velocity, camera frame y"),
-        ("v_c_z_m_s", "m/s", "Commanded linear velocity, camera frame z (optical axis)"),
-        ("w_c_x_rad_s", "rad/s", "Commanded angular velocity, camera frame x"),
-        ("w_c_y_rad_s", "rad/s", "Commanded angular velocity, camera frame y"),
-        ("w_c_z_rad_s", "rad/s", "Commanded angular velocity, camera frame z"),
-    ];
-    for (i, (name, unit, desc)) in twist.iter().enumerate() {
-        v.push(
-            Variable::float64(vr::TWIST0 + i as u32, name)
-                .input()
-                .start_f64(0.0)
-                .range(-1e3, 1e3)
-                .unit(unit)
-                .description(desc),
-        );
-    }
-    for i in 0..N_SLOTS {
-        let r = vr::FEATURE0 + 4 * i as u32;
-        for (k, (n, unit, desc)) in [
-            ("u_px", "px", "Pixel u (image right) of the point; teach mode: p_d(t)"),
-            ("v_px", "px", "Pixel v (image down) of the point; teach mode: p_d(t)"),
-            ("du_px_s", "px/s", "Teach mode: rate of p_d u (frame differences); servo mode: 0"),
-            ("dv_px_s", "px/s", "Teach mode: rate of p_d v (frame differences); servo mode: 0"),
-        ]
-        .iter()
-        .enumerate()
-        {
-            v.push(
-                Variable::float64(r + k as u32, n)
-                    .in_array("feature", i)
-                    .output()
-                    .unit(unit)
-                    .description(desc)
-                    .discrete(),
-            );
-        }
-        v.push(
-            Variable::boolean(vr::IN_FRONT0 + i as u32, "in_front")
-                .in_array("feature", i)
-                .output()
-                .description("The point is in front of the camera (depth > min_depth_m)"),
-        );
-        v.push(
-            Variable::boolean(vr::IN_IMAGE0 + i as u32, "in_image")
-                .in_array("feature", i)
-                .output()
-                .description("The pixel lies inside the image [0, width] x [0, height]"),
-        );
-        for (k, n) in ["u_px", "v_px"].iter().enumerate() {
-            v.push(
-                Variable::float64(vr::REFERENCE0 + 2 * i as u32 + k as u32, n)
-                    .in_array("reference", i)
-                    .output()
-                    .unit("px")
-                    .description(
-                        "Reference pixels p* (teach: last taught frame; servo: seen from F*)",
-                    )
-                    .discrete(),
-            );
-        }
-    }
-    for (k, (n, unit, desc)) in [
-        ("x_m", "m", "True camera origin x (world)"),
-        ("y_m", "m", "True camera origin y (world)"),
-        ("z_m", "m", "True camera origin z (world)"),
-        ("qw", "1", "True orientation: quaternion w (>= 0) of world <- camera"),
-        ("qx", "1", "True orientation: quaternion x of world <- camera"),
-        ("qy", "1", "True orientation: quaternion y of world <- camera"),
-        ("qz", "1", "True orientation: quaternion z of world <- camera"),
-    ]
-    .iter()
-    .enumerate()
-    {
-        v.push(
-            Variable::float64(vr::POSE0 + k as u32, n)
-                .output()
-                .unit(unit)
-                .description(desc)
-                .discrete(),
-        );
-    }
-    v
+/// One feature slot of the outputs.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct FeatureOut {
+    u_px: f64,
+    v_px: f64,
+    du_px_s: f64,
+    dv_px_s: f64,
+    in_front: bool,
+    in_image: bool,
 }
 
 /// The values the master reads.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 struct Outputs {
-    /// u, v, du, dv per slot.
-    feature: [[f64; 4]; N_SLOTS],
-    in_front: [bool; N_SLOTS],
-    in_image: [bool; N_SLOTS],
+    feature: [FeatureOut; N_SLOTS],
+    /// Pixel (u, v) per slot.
     reference: [[f64; 2]; N_SLOTS],
-    /// x, y, z, qw, qx, qy, qz.
-    pose: [f64; 7],
+    /// True camera origin (world).
+    position_m: [f64; 3],
+    /// True orientation (w, x, y, z) of world ← camera.
+    q: [f64; 4],
 }
 
 impl Outputs {
     fn to_bytes(self, b: &mut Vec<u8>) {
-        self.feature.iter().flatten().for_each(|v| b.extend(v.to_le_bytes()));
-        b.extend(self.in_front.iter().map(|&x| u8::from(x)));
-        b.extend(self.in_image.iter().map(|&x| u8::from(x)));
+        for f in &self.feature {
+            for v in [f.u_px, f.v_px, f.du_px_s, f.dv_px_s] {
+                b.extend(v.to_le_bytes());
+            }
+        }
+        b.extend(self.feature.iter().map(|f| u8::from(f.in_front)));
+        b.extend(self.feature.iter().map(|f| u8::from(f.in_image)));
         self.reference.iter().flatten().for_each(|v| b.extend(v.to_le_bytes()));
-        self.pose.iter().for_each(|v| b.extend(v.to_le_bytes()));
+        self.position_m.iter().chain(&self.q).for_each(|v| b.extend(v.to_le_bytes()));
     }
 
     fn from_bytes(r: &mut ByteReader<'_>) -> Result<Self, String> {
         let mut o = Self::default();
-        for v in o.feature.iter_mut().flatten() {
-            *v = r.f64()?;
+        for f in &mut o.feature {
+            for v in [&mut f.u_px, &mut f.v_px, &mut f.du_px_s, &mut f.dv_px_s] {
+                *v = r.f64()?;
+            }
         }
-        for v in &mut o.in_front {
-            *v = r.u8()? != 0;
+        for f in &mut o.feature {
+            f.in_front = r.u8()? != 0;
         }
-        for v in &mut o.in_image {
-            *v = r.u8()? != 0;
+        for f in &mut o.feature {
+            f.in_image = r.u8()? != 0;
         }
         for v in o.reference.iter_mut().flatten() {
             *v = r.f64()?;
         }
-        for v in &mut o.pose {
+        for v in o.position_m.iter_mut().chain(&mut o.q) {
             *v = r.f64()?;
         }
         Ok(o)
@@ -491,29 +794,40 @@ enum Run {
 #[derive(Debug, Clone)]
 pub struct CameraFmu {
     params: Params,
-    /// v_c then ω_c, camera frame.
-    twist: [f64; 6],
+    /// Input v_c, camera frame.
+    v_c_m_s: [f64; 3],
+    /// Input ω_c, camera frame.
+    w_c_rad_s: [f64; 3],
     run: Option<Run>,
     out: Outputs,
 }
 
 impl CameraFmu {
+    /// The model with every parameter and input at its default.
+    fn fresh() -> Self {
+        Self {
+            params: Params::new(),
+            v_c_m_s: [0.0; 3],
+            w_c_rad_s: [0.0; 3],
+            run: None,
+            out: Outputs::default(),
+        }
+    }
+
     fn set_pose(&mut self, pose: &Pose) {
         let q = quaternion_of(&pose.world_from_camera);
         let p = pose.position_w_m;
-        self.out.pose = [p.x, p.y, p.z, q[0], q[1], q[2], q[3]];
+        self.out.position_m = [p.x, p.y, p.z];
+        self.out.q = q;
     }
 
     fn write_features(&mut self, feats: &[Feature]) {
-        self.out.feature = [[0.0; 4]; N_SLOTS];
-        self.out.in_front = [false; N_SLOTS];
-        self.out.in_image = [false; N_SLOTS];
-        for (i, f) in feats.iter().enumerate() {
-            if let Some(p) = f.pixel_px {
-                self.out.feature[i] = [p[0], p[1], 0.0, 0.0];
-                self.out.in_front[i] = true;
+        self.out.feature = [FeatureOut::default(); N_SLOTS];
+        for (out, f) in self.out.feature.iter_mut().zip(feats) {
+            if let Some([u, v]) = f.pixel_px {
+                (out.u_px, out.v_px, out.in_front) = (u, v, true);
             }
-            self.out.in_image[i] = f.in_image;
+            out.in_image = f.in_image;
         }
     }
 
@@ -530,15 +844,18 @@ impl CameraFmu {
             Run::Teach { sequence, rates, script, reference } => {
                 let (px, d) = sequence.sample_pixels(rates, t_s);
                 let pose = script.pose_at(t_s, reference);
-                self.out.feature = [[0.0; 4]; N_SLOTS];
-                self.out.in_front = [false; N_SLOTS];
-                self.out.in_image = [false; N_SLOTS];
-                for (i, (p, d)) in px.iter().zip(&d).enumerate() {
-                    self.out.feature[i] = [p[0], p[1], d[0], d[1]];
+                self.out.feature = [FeatureOut::default(); N_SLOTS];
+                for (out, (p, d)) in self.out.feature.iter_mut().zip(px.iter().zip(&d)) {
                     // Every recorded frame had every point in front and in the image;
                     // the image rectangle is convex, so the interpolant is in it too.
-                    self.out.in_front[i] = true;
-                    self.out.in_image[i] = true;
+                    *out = FeatureOut {
+                        u_px: p[0],
+                        v_px: p[1],
+                        du_px_s: d[0],
+                        dv_px_s: d[1],
+                        in_front: true,
+                        in_image: true,
+                    };
                 }
                 self.set_pose(&pose);
             }
@@ -548,16 +865,16 @@ impl CameraFmu {
     /// Builds the run from the parameters (also used by deserialization).
     fn build(&mut self) -> Result<(), String> {
         let p = &self.params;
-        let camera = p.camera();
+        let camera = p.camera;
         camera.validate().map_err(|e| e.to_string())?;
-        let script = p.teach_settings();
+        let script = p.teach;
         script.validate().map_err(|e| format!("teach script: {e}"))?;
         let reference = p.reference()?;
         let points = p.points();
         let mut reference_px = [[0.0; 2]; N_SLOTS];
-        let run = match p.mode.as_str() {
+        let run = match p.mode {
             "teach" => {
-                let mut rng = ChaCha8Rng::seed_from_u64(p.seed as u64);
+                let mut rng = ChaCha8Rng::seed_from_u64(p.seed);
                 let sequence = teach(&script, &reference, &camera, &points, &mut rng)
                     .map_err(|e| format!("teach mode: {e}"))?;
                 for (slot, q) in reference_px.iter_mut().zip(sequence.reference_px()) {
@@ -567,21 +884,18 @@ impl CameraFmu {
                 Run::Teach { sequence, rates, script, reference }
             }
             "servo" => {
-                let body_settings = BodySettings {
-                    lag_time_constant_s: p.f64[9],
-                    lag_substeps: p.lag_substeps as usize,
-                };
-                let start = script
-                    .pose_at(0.0, &reference)
-                    .compose_local(&Vector3::from(p.v3(17)), &Vector3::from(p.v3(20)));
-                let body = CameraBody::new(body_settings, start).map_err(|e| e.to_string())?;
+                let start = script.pose_at(0.0, &reference).compose_local(
+                    &Vector3::from(p.initial_rot_rad),
+                    &Vector3::from(p.initial_offset_m),
+                );
+                let body = CameraBody::new(p.body, start).map_err(|e| e.to_string())?;
                 for (slot, f) in reference_px
                     .iter_mut()
                     .zip(camera.project_exact(&reference.points_in_camera(&points)))
                 {
                     *slot = f.pixel_px.unwrap_or([0.0; 2]);
                 }
-                let rng = Box::new(ChaCha8Rng::seed_from_u64(p.seed as u64));
+                let rng = Box::new(ChaCha8Rng::seed_from_u64(p.seed));
                 Run::Servo { body, rng, camera, points }
             }
             other => return Err(format!("mode = `{other}`: expected `servo` or `teach`")),
@@ -590,16 +904,6 @@ impl CameraFmu {
         self.run = Some(run);
         Ok(())
     }
-}
-
-fn f64_param_index(r: ValueRef) -> Option<usize> {
-    let i = r.checked_sub(vr::F64_PARAM0)? as usize;
-    (i < F64_PARAMS.len()).then_some(i)
-}
-
-fn point_index(r: ValueRef) -> Option<(usize, usize)> {
-    let i = r.checked_sub(vr::POINT0)? as usize;
-    (i < 3 * N_SLOTS).then_some((i / 3, i % 3))
 }
 
 impl FmuModel for CameraFmu {
@@ -621,96 +925,14 @@ impl FmuModel for CameraFmu {
         log_categories: STANDARD_LOG_CATEGORIES,
     };
 
-    fn variables() -> Cow<'static, [Variable]> {
-        Cow::Owned(table())
+    const FIELDS: &'static [Field<Self>] = FIELDS;
+
+    fn start_values() -> Option<Self> {
+        Some(Self::fresh())
     }
 
     fn new(_ctx: &InstantiateContext) -> Result<Self, String> {
-        Ok(Self { params: Params::new(), twist: [0.0; 6], run: None, out: Outputs::default() })
-    }
-
-    fn get_f64(&self, r: ValueRef) -> Option<f64> {
-        if let Some(i) = f64_param_index(r) {
-            return Some(self.params.f64[i]);
-        }
-        if let Some((i, k)) = point_index(r) {
-            return Some(self.params.points[i][k]);
-        }
-        let o = &self.out;
-        match r {
-            r if (vr::TWIST0..vr::TWIST0 + 6).contains(&r) => {
-                Some(self.twist[(r - vr::TWIST0) as usize])
-            }
-            r if (vr::FEATURE0..vr::FEATURE0 + 4 * N_SLOTS as u32).contains(&r) => {
-                let i = (r - vr::FEATURE0) as usize;
-                Some(o.feature[i / 4][i % 4])
-            }
-            r if (vr::REFERENCE0..vr::REFERENCE0 + 2 * N_SLOTS as u32).contains(&r) => {
-                let i = (r - vr::REFERENCE0) as usize;
-                Some(o.reference[i / 2][i % 2])
-            }
-            r if (vr::POSE0..vr::POSE0 + 7).contains(&r) => Some(o.pose[(r - vr::POSE0) as usize]),
-            _ => None,
-        }
-    }
-
-    fn set_f64(&mut self, r: ValueRef, v: f64) -> Result<(), String> {
-        if let Some(i) = f64_param_index(r) {
-            self.params.f64[i] = v;
-        } else if let Some((i, k)) = point_index(r) {
-            self.params.points[i][k] = v;
-        } else if (vr::TWIST0..vr::TWIST0 + 6).contains(&r) {
-            self.twist[(r - vr::TWIST0) as usize] = v;
-        } else {
-            return Err(format!("no settable Float64 variable with value reference {r}"));
-        }
-        Ok(())
-    }
-
-    fn get_i32(&self, r: ValueRef) -> Option<i32> {
-        match r {
-            vr::N_POINTS => Some(self.params.n_points),
-            vr::SEED => Some(self.params.seed),
-            vr::LAG_SUBSTEPS => Some(self.params.lag_substeps),
-            _ => None,
-        }
-    }
-
-    fn set_i32(&mut self, r: ValueRef, v: i32) -> Result<(), String> {
-        match r {
-            vr::N_POINTS => self.params.n_points = v,
-            vr::SEED => self.params.seed = v,
-            vr::LAG_SUBSTEPS => self.params.lag_substeps = v,
-            _ => return Err(format!("no settable Int32 variable with value reference {r}")),
-        }
-        Ok(())
-    }
-
-    fn get_bool(&self, r: ValueRef) -> Option<bool> {
-        match r {
-            r if (vr::IN_FRONT0..vr::IN_FRONT0 + N_SLOTS as u32).contains(&r) => {
-                Some(self.out.in_front[(r - vr::IN_FRONT0) as usize])
-            }
-            r if (vr::IN_IMAGE0..vr::IN_IMAGE0 + N_SLOTS as u32).contains(&r) => {
-                Some(self.out.in_image[(r - vr::IN_IMAGE0) as usize])
-            }
-            _ => None,
-        }
-    }
-
-    fn get_str(&self, r: ValueRef) -> Option<&str> {
-        (r == vr::MODE).then_some(self.params.mode.as_str())
-    }
-
-    fn set_str(&mut self, r: ValueRef, v: &str) -> Result<(), String> {
-        if r != vr::MODE {
-            return Err(format!("no String variable with value reference {r}"));
-        }
-        if v != "servo" && v != "teach" {
-            return Err(format!("mode = `{v}`: expected `servo` or `teach`"));
-        }
-        self.params.mode = v.to_string();
-        Ok(())
+        Ok(Self::fresh())
     }
 
     fn enter_initialization(&mut self, start_time_s: f64, _log: &mut Logger) -> Result<(), String> {
@@ -730,8 +952,8 @@ impl FmuModel for CameraFmu {
 
     fn do_step(&mut self, t_s: f64, h_s: f64, _log: &mut Logger) -> Result<StepOutcome, String> {
         if let Some(Run::Servo { body, .. }) = self.run.as_mut() {
-            let v = Vector3::new(self.twist[0], self.twist[1], self.twist[2]);
-            let w = Vector3::new(self.twist[3], self.twist[4], self.twist[5]);
+            let v = Vector3::from(self.v_c_m_s);
+            let w = Vector3::from(self.w_c_rad_s);
             body.advance(&v, &w, h_s);
             if !(body.pose.position_w_m.iter().chain(body.pose.world_from_camera.iter()))
                 .all(|x| x.is_finite())
@@ -745,8 +967,8 @@ impl FmuModel for CameraFmu {
 
     fn serialize(&self) -> Vec<u8> {
         let mut b = Vec::new();
-        self.params.serialize(&mut b);
-        self.twist.iter().for_each(|v| b.extend(v.to_le_bytes()));
+        fields::write_parameters(FIELDS, self, &mut b);
+        self.v_c_m_s.iter().chain(&self.w_c_rad_s).for_each(|v| b.extend(v.to_le_bytes()));
         match &self.run {
             None => b.push(0),
             Some(Run::Teach { .. }) => b.push(1),
@@ -768,9 +990,10 @@ impl FmuModel for CameraFmu {
 
     fn deserialize(&mut self, bytes: &[u8]) -> Result<(), String> {
         let mut r = ByteReader::new(bytes, "camera state");
-        let params = Params::deserialize(&mut r)?;
-        let mut next = Self { params, twist: [0.0; 6], run: None, out: Outputs::default() };
-        for v in &mut next.twist {
+        let mut next = Self::fresh();
+        fields::read_parameters(FIELDS, &mut next, &mut r)
+            .map_err(|e| format!("camera state: {e}"))?;
+        for v in next.v_c_m_s.iter_mut().chain(&mut next.w_c_rad_s) {
             *v = r.f64()?;
         }
         let kind = r.u8()?;
@@ -821,7 +1044,7 @@ mod tests {
     #[test]
     fn default_reference_is_the_scene_reference() {
         let p = Params::new();
-        assert_eq!(&p.f64[13..17], &[0.0, 1.0, 0.0, 0.0]);
+        assert_eq!(p.ref_q, [0.0, 1.0, 0.0, 0.0]);
         assert_eq!(p.reference().unwrap(), Scene::default().reference);
     }
 
@@ -831,9 +1054,9 @@ mod tests {
     fn serialize_round_trip_continues_identically() {
         let mut log = Logger::capture(STANDARD_LOG_CATEGORIES);
         let mut a = CameraFmu::new(&ctx()).unwrap();
-        a.params.f64[7] = 0.5;
+        a.params.camera.noise_std_px = 0.5;
         a.exit_initialization(&mut log).unwrap();
-        a.twist = [0.1, -0.2, 0.05, 0.3, 0.0, -0.1];
+        (a.v_c_m_s, a.w_c_rad_s) = ([0.1, -0.2, 0.05], [0.3, 0.0, -0.1]);
         a.do_step(0.0, 0.01, &mut log).unwrap();
         let bytes = a.serialize();
         let mut b = CameraFmu::new(&ctx()).unwrap();
