@@ -11,259 +11,368 @@
 //! `uavtrack-fmu-export`.
 
 use uavtrack_fmu_export::{
-    DefaultExperiment, FmuModel, InstantiateContext, Logger, ModelInfo, STANDARD_LOG_CATEGORIES,
-    StepOutcome, ValueRef, Variable, export_fmu,
+    ByteReader, DefaultExperiment, Field, FmuModel, Initial, InstantiateContext, Logger, ModelInfo,
+    STANDARD_LOG_CATEGORIES, StepOutcome, Variable, export_fmu, field, fields,
 };
 use uavtrack_models::tracking::plant::{self, PlantCommand, PlantParams, PlantState};
 
-/// Value references (one table, used by the code and the modelDescription alike).
-pub mod vr {
-    #![allow(missing_docs)]
-    use super::ValueRef;
-    pub const TIME: ValueRef = 0;
-    pub const MASS: ValueRef = 1;
-    pub const G: ValueRef = 2;
-    pub const C_DX: ValueRef = 3;
-    pub const C_DY: ValueRef = 4;
-    pub const TAU_ROLL: ValueRef = 5;
-    pub const TAU_PITCH: ValueRef = 6;
-    pub const TAU_THRUST: ValueRef = 7;
-    pub const TILT_MAX: ValueRef = 8;
-    pub const THRUST_MIN: ValueRef = 9;
-    pub const THRUST_MAX: ValueRef = 10;
-    pub const MAX_STEP: ValueRef = 11;
-    pub const ROLL_CMD: ValueRef = 20;
-    pub const PITCH_CMD: ValueRef = 21;
-    pub const THRUST_CMD: ValueRef = 22;
-    pub const WIND_X: ValueRef = 23;
-    pub const WIND_Y: ValueRef = 24;
-    pub const WIND_Z: ValueRef = 25;
-    /// States (x, y, z, vx, vy, vz, roll, pitch, thrust): 30..=38.
-    pub const STATE0: ValueRef = 30;
-    pub const CAM_X: ValueRef = 39;
-    pub const CAM_Y: ValueRef = 40;
-    pub const GIMBAL_ROLL: ValueRef = 41;
-    pub const GIMBAL_PITCH: ValueRef = 42;
-    /// Derivatives of the states: 50..=58.
-    pub const DER0: ValueRef = 50;
-}
-
 const PI_2: f64 = std::f64::consts::FRAC_PI_2;
 
-static VARIABLES: &[Variable] = &[
-    Variable::time(vr::TIME),
+/// The variable table: each variable with its explicit, stable value reference and
+/// the field it reads or writes (see `uavtrack_fmu_export::fields`); start values
+/// from `Multirotor::fresh()` (`PlantParams::default()`, hover at 20 m). Never
+/// renumber: the committed modelDescriptions are the golden list.
+const FIELDS: &[Field<Multirotor>] = &[
+    Field::time(0),
     // Parameters (the PlantParams fields, one to one).
-    Variable::float64(vr::MASS, "mass_kg")
-        .parameter()
-        .start_f64(1.5)
-        .range(0.01, 1000.0)
-        .unit("kg")
-        .description("Vehicle mass (cancels in the dynamics)"),
-    Variable::float64(vr::G, "g_m_s2")
-        .parameter()
-        .start_f64(9.81)
-        .range(0.1, 100.0)
-        .unit("m/s2")
-        .description("Gravitational acceleration"),
-    Variable::float64(vr::C_DX, "c_dx_s_m")
-        .parameter()
-        .start_f64(0.03)
-        .range(0.0, 10.0)
-        .unit("s/m")
-        .description("Induced-drag coefficient along the body x axis"),
-    Variable::float64(vr::C_DY, "c_dy_s_m")
-        .parameter()
-        .start_f64(0.03)
-        .range(0.0, 10.0)
-        .unit("s/m")
-        .description("Induced-drag coefficient along the body y axis"),
-    Variable::float64(vr::TAU_ROLL, "tau_roll_s")
-        .parameter()
-        .start_f64(0.15)
-        .range(1e-4, 100.0)
-        .unit("s")
-        .description("Roll lag time constant (seconds, not a rate)"),
-    Variable::float64(vr::TAU_PITCH, "tau_pitch_s")
-        .parameter()
-        .start_f64(0.15)
-        .range(1e-4, 100.0)
-        .unit("s")
-        .description("Pitch lag time constant (seconds, not a rate)"),
-    Variable::float64(vr::TAU_THRUST, "tau_thrust_s")
-        .parameter()
-        .start_f64(0.08)
-        .range(1e-4, 100.0)
-        .unit("s")
-        .description("Thrust lag time constant (seconds, not a rate)"),
-    Variable::float64(vr::TILT_MAX, "tilt_max_rad")
-        .parameter()
-        .start_f64(0.5235987755982988)
-        .range(1e-3, 1.5)
-        .unit("rad")
-        .description("Saturation of the roll and pitch commands"),
-    Variable::float64(vr::THRUST_MIN, "thrust_min")
-        .parameter()
-        .start_f64(0.3)
-        .range(0.0, 1.0)
-        .unit("1")
-        .description("Lower saturation of the normalized thrust command (1 = hover)"),
-    Variable::float64(vr::THRUST_MAX, "thrust_max")
-        .parameter()
-        .start_f64(2.0)
-        .range(1.0, 10.0)
-        .unit("1")
-        .description("Upper saturation of the normalized thrust command (1 = hover)"),
-    Variable::float64(vr::MAX_STEP, "max_step_s")
-        .parameter()
-        .start_f64(0.01)
-        .range(1e-6, 1.0)
-        .unit("s")
-        .description("Longest internal RK4 step"),
+    field!(
+        f64,
+        Variable::float64(1, "mass_kg")
+            .parameter()
+            .range(0.01, 1000.0)
+            .unit("kg")
+            .description("Vehicle mass (cancels in the dynamics)"),
+        |m, _| m.params.mass_kg
+    ),
+    field!(
+        f64,
+        Variable::float64(2, "g_m_s2")
+            .parameter()
+            .range(0.1, 100.0)
+            .unit("m/s2")
+            .description("Gravitational acceleration"),
+        |m, _| m.params.g_m_s2
+    ),
+    field!(
+        f64,
+        Variable::float64(3, "c_dx_s_m")
+            .parameter()
+            .range(0.0, 10.0)
+            .unit("s/m")
+            .description("Induced-drag coefficient along the body x axis"),
+        |m, _| m.params.c_dx_s_m
+    ),
+    field!(
+        f64,
+        Variable::float64(4, "c_dy_s_m")
+            .parameter()
+            .range(0.0, 10.0)
+            .unit("s/m")
+            .description("Induced-drag coefficient along the body y axis"),
+        |m, _| m.params.c_dy_s_m
+    ),
+    field!(
+        f64,
+        Variable::float64(5, "tau_roll_s")
+            .parameter()
+            .range(1e-4, 100.0)
+            .unit("s")
+            .description("Roll lag time constant (seconds, not a rate)"),
+        |m, _| m.params.tau_roll_s
+    ),
+    field!(
+        f64,
+        Variable::float64(6, "tau_pitch_s")
+            .parameter()
+            .range(1e-4, 100.0)
+            .unit("s")
+            .description("Pitch lag time constant (seconds, not a rate)"),
+        |m, _| m.params.tau_pitch_s
+    ),
+    field!(
+        f64,
+        Variable::float64(7, "tau_thrust_s")
+            .parameter()
+            .range(1e-4, 100.0)
+            .unit("s")
+            .description("Thrust lag time constant (seconds, not a rate)"),
+        |m, _| m.params.tau_thrust_s
+    ),
+    field!(
+        f64,
+        Variable::float64(8, "tilt_max_rad")
+            .parameter()
+            .range(1e-3, 1.5)
+            .unit("rad")
+            .description("Saturation of the roll and pitch commands"),
+        |m, _| m.params.tilt_max_rad
+    ),
+    field!(
+        f64,
+        Variable::float64(9, "thrust_min")
+            .parameter()
+            .range(0.0, 1.0)
+            .unit("1")
+            .description("Lower saturation of the normalized thrust command (1 = hover)"),
+        |m, _| m.params.thrust_min
+    ),
+    field!(
+        f64,
+        Variable::float64(10, "thrust_max")
+            .parameter()
+            .range(1.0, 10.0)
+            .unit("1")
+            .description("Upper saturation of the normalized thrust command (1 = hover)"),
+        |m, _| m.params.thrust_max
+    ),
+    field!(
+        f64,
+        Variable::float64(11, "max_step_s")
+            .parameter()
+            .range(1e-6, 1.0)
+            .unit("s")
+            .description("Longest internal RK4 step"),
+        |m, _| m.params.max_step_s
+    ),
     // Inputs.
-    Variable::float64(vr::ROLL_CMD, "roll_cmd_rad")
-        .input()
-        .start_f64(0.0)
-        .range(-PI_2, PI_2)
-        .unit("rad")
-        .description("Commanded roll (saturated at tilt_max_rad)"),
-    Variable::float64(vr::PITCH_CMD, "pitch_cmd_rad")
-        .input()
-        .start_f64(0.0)
-        .range(-PI_2, PI_2)
-        .unit("rad")
-        .description("Commanded pitch (saturated at tilt_max_rad)"),
-    Variable::float64(vr::THRUST_CMD, "thrust_cmd")
-        .input()
-        .start_f64(1.0)
-        .range(0.0, 10.0)
-        .unit("1")
-        .description("Commanded normalized thrust T/(m g), saturated to [thrust_min, thrust_max]"),
-    Variable::float64(vr::WIND_X, "wind_x_m_s")
-        .input()
-        .start_f64(0.0)
-        .range(-100.0, 100.0)
-        .unit("m/s")
-        .description("Wind velocity east (inertial frame, z up)"),
-    Variable::float64(vr::WIND_Y, "wind_y_m_s")
-        .input()
-        .start_f64(0.0)
-        .range(-100.0, 100.0)
-        .unit("m/s")
-        .description("Wind velocity north"),
-    Variable::float64(vr::WIND_Z, "wind_z_m_s")
-        .input()
-        .start_f64(0.0)
-        .range(-100.0, 100.0)
-        .unit("m/s")
-        .description("Wind velocity up"),
+    field!(
+        f64,
+        Variable::float64(20, "roll_cmd_rad")
+            .input()
+            .range(-PI_2, PI_2)
+            .unit("rad")
+            .description("Commanded roll (saturated at tilt_max_rad)"),
+        |m, _| m.command.roll_rad
+    ),
+    field!(
+        f64,
+        Variable::float64(21, "pitch_cmd_rad")
+            .input()
+            .range(-PI_2, PI_2)
+            .unit("rad")
+            .description("Commanded pitch (saturated at tilt_max_rad)"),
+        |m, _| m.command.pitch_rad
+    ),
+    field!(
+        f64,
+        Variable::float64(22, "thrust_cmd").input().range(0.0, 10.0).unit("1").description(
+            "Commanded normalized thrust T/(m g), saturated to [thrust_min, thrust_max]"
+        ),
+        |m, _| m.command.thrust
+    ),
+    field!(
+        f64,
+        Variable::float64(23, "wind_x_m_s")
+            .input()
+            .range(-100.0, 100.0)
+            .unit("m/s")
+            .description("Wind velocity east (inertial frame, z up)"),
+        |m, _| m.wind_m_s[0]
+    ),
+    field!(
+        f64,
+        Variable::float64(24, "wind_y_m_s")
+            .input()
+            .range(-100.0, 100.0)
+            .unit("m/s")
+            .description("Wind velocity north"),
+        |m, _| m.wind_m_s[1]
+    ),
+    field!(
+        f64,
+        Variable::float64(25, "wind_z_m_s")
+            .input()
+            .range(-100.0, 100.0)
+            .unit("m/s")
+            .description("Wind velocity up"),
+        |m, _| m.wind_m_s[2]
+    ),
     // States (outputs; their start values are the initial state).
-    Variable::float64(vr::STATE0, "x_m")
-        .output()
-        .start_f64(0.0)
-        .unit("m")
-        .description("Position east"),
-    Variable::float64(vr::STATE0 + 1, "y_m")
-        .output()
-        .start_f64(0.0)
-        .unit("m")
-        .description("Position north"),
-    Variable::float64(vr::STATE0 + 2, "z_m")
-        .output()
-        .start_f64(20.0)
-        .unit("m")
-        .description("Altitude (z up)"),
-    Variable::float64(vr::STATE0 + 3, "vx_m_s")
-        .output()
-        .start_f64(0.0)
-        .unit("m/s")
-        .description("Velocity east"),
-    Variable::float64(vr::STATE0 + 4, "vy_m_s")
-        .output()
-        .start_f64(0.0)
-        .unit("m/s")
-        .description("Velocity north"),
-    Variable::float64(vr::STATE0 + 5, "vz_m_s")
-        .output()
-        .start_f64(0.0)
-        .unit("m/s")
-        .description("Velocity up"),
-    Variable::float64(vr::STATE0 + 6, "roll_rad")
-        .output()
-        .start_f64(0.0)
-        .unit("rad")
-        .description("Roll (about the body x axis, after pitch)"),
-    Variable::float64(vr::STATE0 + 7, "pitch_rad")
-        .output()
-        .start_f64(0.0)
-        .unit("rad")
-        .description("Pitch (about the inertial y axis)"),
-    Variable::float64(vr::STATE0 + 8, "thrust")
-        .output()
-        .start_f64(1.0)
-        .unit("1")
-        .description("Normalized thrust T/(m g)"),
-    Variable::float64(vr::CAM_X, "cam_x_m")
-        .output()
-        .unit("m")
-        .description("Ground point of a body-fixed nadir camera's boresight, east"),
-    Variable::float64(vr::CAM_Y, "cam_y_m")
-        .output()
-        .unit("m")
-        .description("Ground point of a body-fixed nadir camera's boresight, north"),
-    Variable::float64(vr::GIMBAL_ROLL, "gimbal_roll_rad")
-        .output()
-        .unit("rad")
-        .description("Gimbal roll that keeps a gimbaled camera nadir (= -roll)"),
-    Variable::float64(vr::GIMBAL_PITCH, "gimbal_pitch_rad")
-        .output()
-        .unit("rad")
-        .description("Gimbal pitch that keeps a gimbaled camera nadir (= -pitch)"),
+    field!(
+        f64,
+        Variable::float64(30, "x_m")
+            .output()
+            .initial(Initial::Exact)
+            .unit("m")
+            .description("Position east"),
+        |m, _| m.state.pos_m[0]
+    ),
+    field!(
+        f64,
+        Variable::float64(31, "y_m")
+            .output()
+            .initial(Initial::Exact)
+            .unit("m")
+            .description("Position north"),
+        |m, _| m.state.pos_m[1]
+    ),
+    field!(
+        f64,
+        Variable::float64(32, "z_m")
+            .output()
+            .initial(Initial::Exact)
+            .unit("m")
+            .description("Altitude (z up)"),
+        |m, _| m.state.pos_m[2]
+    ),
+    field!(
+        f64,
+        Variable::float64(33, "vx_m_s")
+            .output()
+            .initial(Initial::Exact)
+            .unit("m/s")
+            .description("Velocity east"),
+        |m, _| m.state.vel_m_s[0]
+    ),
+    field!(
+        f64,
+        Variable::float64(34, "vy_m_s")
+            .output()
+            .initial(Initial::Exact)
+            .unit("m/s")
+            .description("Velocity north"),
+        |m, _| m.state.vel_m_s[1]
+    ),
+    field!(
+        f64,
+        Variable::float64(35, "vz_m_s")
+            .output()
+            .initial(Initial::Exact)
+            .unit("m/s")
+            .description("Velocity up"),
+        |m, _| m.state.vel_m_s[2]
+    ),
+    field!(
+        f64,
+        Variable::float64(36, "roll_rad")
+            .output()
+            .initial(Initial::Exact)
+            .unit("rad")
+            .description("Roll (about the body x axis, after pitch)"),
+        |m, _| m.state.roll_rad
+    ),
+    field!(
+        f64,
+        Variable::float64(37, "pitch_rad")
+            .output()
+            .initial(Initial::Exact)
+            .unit("rad")
+            .description("Pitch (about the inertial y axis)"),
+        |m, _| m.state.pitch_rad
+    ),
+    field!(
+        f64,
+        Variable::float64(38, "thrust")
+            .output()
+            .initial(Initial::Exact)
+            .unit("1")
+            .description("Normalized thrust T/(m g)"),
+        |m, _| m.state.thrust
+    ),
+    field!(
+        ro f64,
+        Variable::float64(39, "cam_x_m")
+            .output()
+            .unit("m")
+            .description("Ground point of a body-fixed nadir camera's boresight, east"),
+        |m, _| plant::fixed_camera_footprint_center(&m.state)[0]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(40, "cam_y_m")
+            .output()
+            .unit("m")
+            .description("Ground point of a body-fixed nadir camera's boresight, north"),
+        |m, _| plant::fixed_camera_footprint_center(&m.state)[1]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(41, "gimbal_roll_rad")
+            .output()
+            .unit("rad")
+            .description("Gimbal roll that keeps a gimbaled camera nadir (= -roll)"),
+        |m, _| plant::nadir_gimbal_angles(&m.state)[0]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(42, "gimbal_pitch_rad")
+            .output()
+            .unit("rad")
+            .description("Gimbal pitch that keeps a gimbaled camera nadir (= -pitch)"),
+        |m, _| plant::nadir_gimbal_angles(&m.state)[1]
+    ),
     // Derivatives (Model Exchange).
-    Variable::float64(vr::DER0, "der(x_m)")
-        .local()
-        .unit("m/s")
-        .derivative_of(vr::STATE0)
-        .description("d x_m / dt"),
-    Variable::float64(vr::DER0 + 1, "der(y_m)")
-        .local()
-        .unit("m/s")
-        .derivative_of(vr::STATE0 + 1)
-        .description("d y_m / dt"),
-    Variable::float64(vr::DER0 + 2, "der(z_m)")
-        .local()
-        .unit("m/s")
-        .derivative_of(vr::STATE0 + 2)
-        .description("d z_m / dt"),
-    Variable::float64(vr::DER0 + 3, "der(vx_m_s)")
-        .local()
-        .unit("m/s2")
-        .derivative_of(vr::STATE0 + 3)
-        .description("d vx / dt"),
-    Variable::float64(vr::DER0 + 4, "der(vy_m_s)")
-        .local()
-        .unit("m/s2")
-        .derivative_of(vr::STATE0 + 4)
-        .description("d vy / dt"),
-    Variable::float64(vr::DER0 + 5, "der(vz_m_s)")
-        .local()
-        .unit("m/s2")
-        .derivative_of(vr::STATE0 + 5)
-        .description("d vz / dt"),
-    Variable::float64(vr::DER0 + 6, "der(roll_rad)")
-        .local()
-        .unit("rad/s")
-        .derivative_of(vr::STATE0 + 6)
-        .description("d roll / dt"),
-    Variable::float64(vr::DER0 + 7, "der(pitch_rad)")
-        .local()
-        .unit("rad/s")
-        .derivative_of(vr::STATE0 + 7)
-        .description("d pitch / dt"),
-    Variable::float64(vr::DER0 + 8, "der(thrust)")
-        .local()
-        .unit("1/s")
-        .derivative_of(vr::STATE0 + 8)
-        .description("d thrust / dt"),
+    field!(
+        ro f64,
+        Variable::float64(50, "der(x_m)")
+            .local()
+            .unit("m/s")
+            .derivative_of(30)
+            .description("d x_m / dt"),
+        |m, _| m.derivative().pos_m[0]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(51, "der(y_m)")
+            .local()
+            .unit("m/s")
+            .derivative_of(31)
+            .description("d y_m / dt"),
+        |m, _| m.derivative().pos_m[1]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(52, "der(z_m)")
+            .local()
+            .unit("m/s")
+            .derivative_of(32)
+            .description("d z_m / dt"),
+        |m, _| m.derivative().pos_m[2]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(53, "der(vx_m_s)")
+            .local()
+            .unit("m/s2")
+            .derivative_of(33)
+            .description("d vx / dt"),
+        |m, _| m.derivative().vel_m_s[0]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(54, "der(vy_m_s)")
+            .local()
+            .unit("m/s2")
+            .derivative_of(34)
+            .description("d vy / dt"),
+        |m, _| m.derivative().vel_m_s[1]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(55, "der(vz_m_s)")
+            .local()
+            .unit("m/s2")
+            .derivative_of(35)
+            .description("d vz / dt"),
+        |m, _| m.derivative().vel_m_s[2]
+    ),
+    field!(
+        ro f64,
+        Variable::float64(56, "der(roll_rad)")
+            .local()
+            .unit("rad/s")
+            .derivative_of(36)
+            .description("d roll / dt"),
+        |m, _| m.derivative().roll_rad
+    ),
+    field!(
+        ro f64,
+        Variable::float64(57, "der(pitch_rad)")
+            .local()
+            .unit("rad/s")
+            .derivative_of(37)
+            .description("d pitch / dt"),
+        |m, _| m.derivative().pitch_rad
+    ),
+    field!(
+        ro f64,
+        Variable::float64(58, "der(thrust)")
+            .local()
+            .unit("1/s")
+            .derivative_of(38)
+            .description("d thrust / dt"),
+        |m, _| m.derivative().thrust
+    ),
 ];
 
 /// The multirotor model behind the FMU.
@@ -275,48 +384,26 @@ pub struct Multirotor {
     state: PlantState,
 }
 
-fn state_slot(s: &mut PlantState, i: u32) -> &mut f64 {
-    match i {
-        0..=2 => &mut s.pos_m[i as usize],
-        3..=5 => &mut s.vel_m_s[i as usize - 3],
-        6 => &mut s.roll_rad,
-        7 => &mut s.pitch_rad,
-        _ => &mut s.thrust,
-    }
-}
-
 impl Multirotor {
-    fn param_slot(&mut self, r: ValueRef) -> Option<&mut f64> {
-        let p = &mut self.params;
-        Some(match r {
-            vr::MASS => &mut p.mass_kg,
-            vr::G => &mut p.g_m_s2,
-            vr::C_DX => &mut p.c_dx_s_m,
-            vr::C_DY => &mut p.c_dy_s_m,
-            vr::TAU_ROLL => &mut p.tau_roll_s,
-            vr::TAU_PITCH => &mut p.tau_pitch_s,
-            vr::TAU_THRUST => &mut p.tau_thrust_s,
-            vr::TILT_MAX => &mut p.tilt_max_rad,
-            vr::THRUST_MIN => &mut p.thrust_min,
-            vr::THRUST_MAX => &mut p.thrust_max,
-            vr::MAX_STEP => &mut p.max_step_s,
-            vr::ROLL_CMD => &mut self.command.roll_rad,
-            vr::PITCH_CMD => &mut self.command.pitch_rad,
-            vr::THRUST_CMD => &mut self.command.thrust,
-            vr::WIND_X..=vr::WIND_Z => &mut self.wind_m_s[(r - vr::WIND_X) as usize],
-            r if (vr::STATE0..vr::STATE0 + 9).contains(&r) => {
-                state_slot(&mut self.state, r - vr::STATE0)
-            }
-            _ => return None,
-        })
+    /// The model with every parameter, input and state at its default.
+    fn fresh() -> Self {
+        Self {
+            params: PlantParams::default(),
+            command: PlantCommand::HOVER,
+            wind_m_s: [0.0; 3],
+            state: PlantState::hover_at([0.0, 0.0, 20.0]),
+        }
     }
 
-    fn derivative(&self) -> [f64; 9] {
+    /// The time derivative of the state, as a state (the library's order x, y, z, vx,
+    /// vy, vz, roll, pitch, thrust).
+    fn derivative(&self) -> PlantState {
         let c = self.params.saturate(self.command);
-        plant::derivative(&self.params, &self.state, &c, self.wind_m_s)
+        let [x, y, z, vx, vy, vz, roll_rad, pitch_rad, thrust] =
+            plant::derivative(&self.params, &self.state, &c, self.wind_m_s);
+        PlantState { pos_m: [x, y, z], vel_m_s: [vx, vy, vz], roll_rad, pitch_rad, thrust }
     }
 }
-
 impl FmuModel for Multirotor {
     const INFO: ModelInfo = ModelInfo {
         model_name: "multirotor",
@@ -335,46 +422,14 @@ impl FmuModel for Multirotor {
         log_categories: STANDARD_LOG_CATEGORIES,
     };
 
-    fn variables() -> std::borrow::Cow<'static, [Variable]> {
-        std::borrow::Cow::Borrowed(VARIABLES)
+    const FIELDS: &'static [Field<Self>] = FIELDS;
+
+    fn start_values() -> Option<Self> {
+        Some(Self::fresh())
     }
 
     fn new(_ctx: &InstantiateContext) -> Result<Self, String> {
-        Ok(Self {
-            params: PlantParams::default(),
-            command: PlantCommand::HOVER,
-            wind_m_s: [0.0; 3],
-            state: PlantState::hover_at([0.0, 0.0, 20.0]),
-        })
-    }
-
-    fn get_f64(&self, r: ValueRef) -> Option<f64> {
-        let s = &self.state;
-        Some(match r {
-            vr::CAM_X => plant::fixed_camera_footprint_center(s)[0],
-            vr::CAM_Y => plant::fixed_camera_footprint_center(s)[1],
-            vr::GIMBAL_ROLL => plant::nadir_gimbal_angles(s)[0],
-            vr::GIMBAL_PITCH => plant::nadir_gimbal_angles(s)[1],
-            r if (vr::DER0..vr::DER0 + 9).contains(&r) => {
-                self.derivative()[(r - vr::DER0) as usize]
-            }
-            // The layer answers time itself; the rest are plain fields (a copy of
-            // 26 floats lets one accessor serve both get and set).
-            r => {
-                let mut copy = *self;
-                *copy.param_slot(r)?
-            }
-        })
-    }
-
-    fn set_f64(&mut self, r: ValueRef, v: f64) -> Result<(), String> {
-        match self.param_slot(r) {
-            Some(slot) => {
-                *slot = v;
-                Ok(())
-            }
-            None => Err(format!("no settable Float64 variable with value reference {r}")),
-        }
+        Ok(Self::fresh())
     }
 
     fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), String> {
@@ -397,61 +452,31 @@ impl FmuModel for Multirotor {
     }
 
     fn serialize(&self) -> Vec<u8> {
-        let p = &self.params;
-        let mut v = vec![
-            p.mass_kg,
-            p.g_m_s2,
-            p.c_dx_s_m,
-            p.c_dy_s_m,
-            p.tau_roll_s,
-            p.tau_pitch_s,
-            p.tau_thrust_s,
-            p.tilt_max_rad,
-            p.thrust_min,
-            p.thrust_max,
-            p.max_step_s,
-            self.command.roll_rad,
-            self.command.pitch_rad,
-            self.command.thrust,
-        ];
-        v.extend(self.wind_m_s);
-        let mut s = self.state;
-        v.extend((0..9).map(|i| *state_slot(&mut s, i)));
-        v.iter().flat_map(|x| x.to_le_bytes()).collect()
+        let mut b = Vec::new();
+        fields::write_parameters(FIELDS, self, &mut b);
+        let (c, s) = (&self.command, &self.state);
+        let inputs = [c.roll_rad, c.pitch_rad, c.thrust].into_iter().chain(self.wind_m_s);
+        let state = s.pos_m.into_iter().chain(s.vel_m_s).chain([s.roll_rad, s.pitch_rad, s.thrust]);
+        inputs.chain(state).for_each(|x| b.extend(x.to_le_bytes()));
+        b
     }
 
     fn deserialize(&mut self, bytes: &[u8]) -> Result<(), String> {
-        const N: usize = 11 + 3 + 3 + 9;
-        if bytes.len() != 8 * N {
-            return Err(format!("multirotor state has {} bytes, expected {}", bytes.len(), 8 * N));
-        }
-        let v: Vec<f64> = bytes
-            .chunks_exact(8)
-            .map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes")))
-            .collect();
-        let refs = [
-            vr::MASS,
-            vr::G,
-            vr::C_DX,
-            vr::C_DY,
-            vr::TAU_ROLL,
-            vr::TAU_PITCH,
-            vr::TAU_THRUST,
-            vr::TILT_MAX,
-            vr::THRUST_MIN,
-            vr::THRUST_MAX,
-            vr::MAX_STEP,
-            vr::ROLL_CMD,
-            vr::PITCH_CMD,
-            vr::THRUST_CMD,
-            vr::WIND_X,
-            vr::WIND_Y,
-            vr::WIND_Z,
-        ];
+        let mut r = ByteReader::new(bytes, "multirotor state");
         let mut next = *self;
-        for (r, x) in refs.iter().chain(&(vr::STATE0..vr::STATE0 + 9).collect::<Vec<_>>()).zip(v) {
-            *next.param_slot(*r).expect("known reference") = x;
+        fields::read_parameters(FIELDS, &mut next, &mut r)
+            .map_err(|e| format!("multirotor state: {e}"))?;
+        let (c, s) = (&mut next.command, &mut next.state);
+        for x in [&mut c.roll_rad, &mut c.pitch_rad, &mut c.thrust]
+            .into_iter()
+            .chain(&mut next.wind_m_s)
+            .chain(&mut s.pos_m)
+            .chain(&mut s.vel_m_s)
+            .chain([&mut s.roll_rad, &mut s.pitch_rad, &mut s.thrust])
+        {
+            *x = r.f64()?;
         }
+        r.finish()?;
         *self = next;
         Ok(())
     }
