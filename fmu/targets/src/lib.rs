@@ -17,14 +17,13 @@
 //! times; deserializing rebuilds the source and replays the journal, which by
 //! determinism restores the state bit for bit.
 
-use std::borrow::Cow;
 use std::path::{Path, PathBuf};
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use uavtrack_fmu_export::{
-    ByteReader, DefaultExperiment, FmuModel, InstantiateContext, Logger, ModelInfo,
-    STANDARD_LOG_CATEGORIES, StepOutcome, ValueRef, Variable, export_fmu,
+    ByteReader, DefaultExperiment, Field, FmuModel, InstantiateContext, Logger, ModelInfo,
+    STANDARD_LOG_CATEGORIES, StepOutcome, Variable, export_fmu, field, fields,
 };
 use uavtrack_models::tracking::targets::{
     GroupSettings, GroupTargets, Measurement, MeasurementModel, MeasurementSettings,
@@ -35,160 +34,299 @@ use uavtrack_models::tracking::targets::{
 /// Number of target slots.
 pub const N_SLOTS: usize = 16;
 
-/// Float64 parameters (name, unit, min, max, start, description): vr 1.. in order.
-const F64_PARAMS: &[(&str, &str, f64, f64, f64, &str)] = &[
-    (
-        "spread_m",
-        "m",
-        0.0,
-        1e5,
-        40.0,
-        "Synthetic: diameter of the disc of initial positions (group: of the slots)",
-    ),
-    ("center_x_m", "m", -1e7, 1e7, 0.0, "Synthetic: center of that disc, east"),
-    ("center_y_m", "m", -1e7, 1e7, 0.0, "Synthetic: center of that disc, north"),
-    (
-        "roam_radius_m",
-        "m",
-        0.0,
-        1e6,
-        20.0,
-        "Synthetic: targets turn back beyond this distance from the center (0 = free)",
-    ),
-    ("rate_hz", "1/s", 0.01, 1000.0, 5.0, "Measurement rate"),
-    (
-        "noise_sigma_m",
-        "m",
-        0.0,
-        100.0,
-        0.0,
-        "Standard deviation of the Gaussian measurement noise per axis",
-    ),
-    ("dropout_prob", "1", 0.0, 1.0, 0.0, "Probability that a measurement is lost"),
-    ("rogue_start_s", "s", 0.0, 1e7, 15.0, "Rogue target: time it starts leaving"),
-    ("rogue_speed_m_s", "m/s", 0.0, 100.0, 5.0, "Rogue target: its speed from then on"),
-    (
-        "rogue_heading_rad",
-        "rad",
-        -10.0,
-        10.0,
-        1.0,
-        "Rogue target: its heading from north toward east",
-    ),
-];
-
-/// Int32 parameters (name, min, max, start, description): vr 30.. in order.
-const I32_PARAMS: &[(&str, i32, i32, i32, &str)] = &[
-    ("count", 1, N_SLOTS as i32, 5, "Synthetic: number of targets; CSV: most targets replayed"),
-    ("seed", 0, i32::MAX, 42, "Seed of the synthetic targets"),
-    ("measurement_seed", 0, i32::MAX, 7, "Seed of the measurement noise and dropouts"),
-    ("rogue_index", -1, N_SLOTS as i32 - 1, -1, "Synthetic: index of the rogue target (-1: none)"),
-];
-
-/// String parameters (name, start, description): vr 40.. in order.
-const STR_PARAMS: &[(&str, &str, &str)] = &[
-    ("source", "synthetic", "synthetic | group | csv"),
-    ("kind", "walk", "Synthetic: walk | bike | car | mixed"),
-    (
-        "csv_path",
-        "",
-        "CSV file t_s,target_id,x_m,y_m,kind (relative: resources, then working directory)",
-    ),
-    ("target_ids", "", "CSV: comma-separated ids to replay (empty: the `count` longest present)"),
-];
-
-const VR_SLOT0: ValueRef = 100;
-/// Per slot: id, valid, kind, x, y, vx, vy, measured, x_meas, y_meas, t_meas.
+/// Value-reference stride of the per-slot outputs `target[i].*` (base 100).
 const SLOT: u32 = 11;
-const VR_VALID_COUNT: ValueRef = 90;
 
-/// The variable table, built for each instance (see `FmuModel::variables`).
-fn table() -> Vec<Variable> {
-    let mut v = vec![Variable::time(0)];
-    for (i, (name, unit, lo, hi, start, desc)) in F64_PARAMS.iter().enumerate() {
-        v.push(
-            Variable::float64(1 + i as u32, name)
-                .parameter()
-                .start_f64(*start)
-                .range(*lo, *hi)
-                .unit(unit)
-                .description(desc),
-        );
-    }
-    for (i, (name, lo, hi, start, desc)) in I32_PARAMS.iter().enumerate() {
-        v.push(
-            Variable::int32(30 + i as u32, name)
-                .parameter()
-                .start_i32(*start)
-                .range(f64::from(*lo), f64::from(*hi))
-                .description(desc),
-        );
-    }
-    for (i, (name, start, desc)) in STR_PARAMS.iter().enumerate() {
-        v.push(
-            Variable::string(40 + i as u32, name).parameter().start_str(start).description(desc),
-        );
-    }
-    v.push(
-        Variable::int32(VR_VALID_COUNT, "valid_count")
-            .output()
-            .description("Number of slots with a valid target"),
-    );
-    for s in 0..N_SLOTS as u32 {
-        let r = VR_SLOT0 + s * SLOT;
-        let slot = |x: Variable| x.in_array("target", s as usize);
-        v.push(
-            slot(Variable::int32(r, "id"))
-                .output()
-                .description("Target id in this slot (-1: empty)"),
-        );
-        v.push(
-            slot(Variable::boolean(r + 1, "valid")).output().description("The target exists now"),
-        );
-        v.push(
-            slot(Variable::int32(r + 2, "kind"))
-                .output()
-                .description("0 walk, 1 bike, 2 car, 3 other"),
-        );
-        for (k, (name, unit, desc)) in [
-            ("x_m", "m", "True position east"),
-            ("y_m", "m", "True position north"),
-            ("vx_m_s", "m/s", "True velocity east"),
-            ("vy_m_s", "m/s", "True velocity north"),
-        ]
-        .iter()
-        .enumerate()
-        {
-            v.push(
-                slot(Variable::float64(r + 3 + k as u32, name))
-                    .output()
-                    .unit(unit)
-                    .description(desc),
-            );
+/// The variable table: each variable with its explicit, stable value reference and
+/// the field it reads or writes (see `uavtrack_fmu_export::fields`); start values
+/// from `Params::default()`. Value references: Float64 parameters 1..10, Int32
+/// 30..33, String 40..43, `valid_count` 90, per slot i the outputs at 100 + 11 i
+/// (id, valid, kind, x, y, vx, vy, measured, x_meas, y_meas, t_meas). Never renumber:
+/// the committed modelDescriptions are the golden list.
+const FIELDS: &[Field<TargetsFmu>] = &[
+    Field::time(0),
+    field!(
+        f64,
+        Variable::float64(1, "spread_m").parameter().range(0.0, 1e5).unit("m").description(
+            "Synthetic: diameter of the disc of initial positions (group: of the slots)"
+        ),
+        |m, _| m.p.spread_m
+    ),
+    field!(
+        f64,
+        Variable::float64(2, "center_x_m")
+            .parameter()
+            .range(-1e7, 1e7)
+            .unit("m")
+            .description("Synthetic: center of that disc, east"),
+        |m, _| m.p.center_m[0]
+    ),
+    field!(
+        f64,
+        Variable::float64(3, "center_y_m")
+            .parameter()
+            .range(-1e7, 1e7)
+            .unit("m")
+            .description("Synthetic: center of that disc, north"),
+        |m, _| m.p.center_m[1]
+    ),
+    field!(
+        f64,
+        Variable::float64(4, "roam_radius_m").parameter().range(0.0, 1e6).unit("m").description(
+            "Synthetic: targets turn back beyond this distance from the center (0 = free)"
+        ),
+        |m, _| m.p.roam_radius_m
+    ),
+    field!(
+        f64,
+        Variable::float64(5, "rate_hz")
+            .parameter()
+            .range(0.01, 1000.0)
+            .unit("1/s")
+            .description("Measurement rate"),
+        |m, _| m.p.rate_hz
+    ),
+    field!(
+        f64,
+        Variable::float64(6, "noise_sigma_m")
+            .parameter()
+            .range(0.0, 100.0)
+            .unit("m")
+            .description("Standard deviation of the Gaussian measurement noise per axis"),
+        |m, _| m.p.noise_sigma_m
+    ),
+    field!(
+        f64,
+        Variable::float64(7, "dropout_prob")
+            .parameter()
+            .range(0.0, 1.0)
+            .unit("1")
+            .description("Probability that a measurement is lost"),
+        |m, _| m.p.dropout_prob
+    ),
+    field!(
+        f64,
+        Variable::float64(8, "rogue_start_s")
+            .parameter()
+            .range(0.0, 1e7)
+            .unit("s")
+            .description("Rogue target: time it starts leaving"),
+        |m, _| m.p.rogue_start_s
+    ),
+    field!(
+        f64,
+        Variable::float64(9, "rogue_speed_m_s")
+            .parameter()
+            .range(0.0, 100.0)
+            .unit("m/s")
+            .description("Rogue target: its speed from then on"),
+        |m, _| m.p.rogue_speed_m_s
+    ),
+    field!(
+        f64,
+        Variable::float64(10, "rogue_heading_rad")
+            .parameter()
+            .range(-10.0, 10.0)
+            .unit("rad")
+            .description("Rogue target: its heading from north toward east"),
+        |m, _| m.p.rogue_heading_rad
+    ),
+    field!(
+        i32,
+        Variable::int32(30, "count")
+            .parameter()
+            .range(1.0, N_SLOTS as f64)
+            .description("Synthetic: number of targets; CSV: most targets replayed"),
+        |m, _| m.p.count
+    ),
+    field!(
+        i32,
+        Variable::int32(31, "seed")
+            .parameter()
+            .range(0.0, i32::MAX as f64)
+            .description("Seed of the synthetic targets"),
+        |m, _| m.p.seed
+    ),
+    field!(
+        i32,
+        Variable::int32(32, "measurement_seed")
+            .parameter()
+            .range(0.0, i32::MAX as f64)
+            .description("Seed of the measurement noise and dropouts"),
+        |m, _| m.p.measurement_seed
+    ),
+    field!(
+        i32,
+        Variable::int32(33, "rogue_index")
+            .parameter()
+            .range(-1.0, (N_SLOTS - 1) as f64)
+            .description("Synthetic: index of the rogue target (-1: none)"),
+        |m, _| m.p.rogue_index
+    ),
+    Field::str(
+        Variable::string(40, "source")
+            .parameter()
+            .start_str("synthetic")
+            .description("synthetic | group | csv"),
+        |m, _| &m.p.source,
+        Some(|m, _, v| {
+            v.clone_into(&mut m.p.source);
+            m.csv_text = None;
+            Ok(())
+        }),
+    ),
+    Field::str(
+        Variable::string(41, "kind")
+            .parameter()
+            .start_str("walk")
+            .description("Synthetic: walk | bike | car | mixed"),
+        |m, _| &m.p.kind,
+        Some(|m, _, v| {
+            v.clone_into(&mut m.p.kind);
+            m.csv_text = None;
+            Ok(())
+        }),
+    ),
+    Field::str(
+        Variable::string(42, "csv_path").parameter().start_str("").description(
+            "CSV file t_s,target_id,x_m,y_m,kind (relative: resources, then working directory)",
+        ),
+        |m, _| &m.p.csv_path,
+        Some(|m, _, v| {
+            v.clone_into(&mut m.p.csv_path);
+            m.csv_text = None;
+            Ok(())
+        }),
+    ),
+    Field::str(
+        Variable::string(43, "target_ids")
+            .parameter()
+            .start_str("")
+            .description("CSV: comma-separated ids to replay (empty: the `count` longest present)"),
+        |m, _| &m.p.target_ids,
+        Some(|m, _, v| {
+            v.clone_into(&mut m.p.target_ids);
+            m.csv_text = None;
+            Ok(())
+        }),
+    ),
+    field!(
+        ro i32,
+        Variable::int32(90, "valid_count").output().description("Number of slots with a valid target"),
+        |m, _| m.slots.iter().filter(|s| s.truth.is_some_and(|t| t.valid)).count() as i32
+    ),
+    field!(
+        ro i32,
+        Variable::int32(100, "id").output().description("Target id in this slot (-1: empty)"),
+        |m, i| m.slots[i].truth.map_or(-1, |t| t.id as i32),
+        array("target", N_SLOTS as u32, SLOT)
+    ),
+    field!(
+        ro bool,
+        Variable::boolean(101, "valid").output().description("The target exists now"),
+        |m, i| m.slots[i].truth.is_some_and(|t| t.valid),
+        array("target", N_SLOTS as u32, SLOT)
+    ),
+    field!(
+        ro i32,
+        Variable::int32(102, "kind").output().description("0 walk, 1 bike, 2 car, 3 other"),
+        |m, i| m.slots[i].truth.map_or(3, |t| kind_code(t.kind)),
+        array("target", N_SLOTS as u32, SLOT)
+    ),
+    field!(
+        ro f64,
+        Variable::float64(103, "x_m").output().unit("m").description("True position east"),
+        |m, i| m.slots[i].truth.map_or(0.0, |t| t.pos_m[0]),
+        array("target", N_SLOTS as u32, SLOT)
+    ),
+    field!(
+        ro f64,
+        Variable::float64(104, "y_m").output().unit("m").description("True position north"),
+        |m, i| m.slots[i].truth.map_or(0.0, |t| t.pos_m[1]),
+        array("target", N_SLOTS as u32, SLOT)
+    ),
+    field!(
+        ro f64,
+        Variable::float64(105, "vx_m_s").output().unit("m/s").description("True velocity east"),
+        |m, i| m.slots[i].truth.map_or(0.0, |t| t.vel_m_s[0]),
+        array("target", N_SLOTS as u32, SLOT)
+    ),
+    field!(
+        ro f64,
+        Variable::float64(106, "vy_m_s").output().unit("m/s").description("True velocity north"),
+        |m, i| m.slots[i].truth.map_or(0.0, |t| t.vel_m_s[1]),
+        array("target", N_SLOTS as u32, SLOT)
+    ),
+    field!(
+        ro bool,
+        Variable::boolean(107, "measured").output().description("A measurement of this target is available"),
+        |m, i| m.slots[i].meas.is_some(),
+        array("target", N_SLOTS as u32, SLOT)
+    ),
+    field!(
+        ro f64,
+        Variable::float64(108, "x_meas_m").output().discrete().unit("m").description("Newest measured position east"),
+        |m, i| m.slots[i].meas.map_or(0.0, |x| x.pos_m[0]),
+        array("target", N_SLOTS as u32, SLOT)
+    ),
+    field!(
+        ro f64,
+        Variable::float64(109, "y_meas_m").output().discrete().unit("m").description("Newest measured position north"),
+        |m, i| m.slots[i].meas.map_or(0.0, |x| x.pos_m[1]),
+        array("target", N_SLOTS as u32, SLOT)
+    ),
+    field!(
+        ro f64,
+        Variable::float64(110, "t_meas_s").output().discrete().unit("s").description("Time of the newest measurement"),
+        |m, i| m.slots[i].meas.map_or(0.0, |x| x.t_s),
+        array("target", N_SLOTS as u32, SLOT)
+    ),
+];
+
+/// The parameters (their defaults are the start values of the FMU).
+#[derive(Debug, Clone, PartialEq)]
+struct Params {
+    spread_m: f64,
+    center_m: [f64; 2],
+    roam_radius_m: f64,
+    rate_hz: f64,
+    noise_sigma_m: f64,
+    dropout_prob: f64,
+    rogue_start_s: f64,
+    rogue_speed_m_s: f64,
+    rogue_heading_rad: f64,
+    count: i32,
+    seed: i32,
+    measurement_seed: i32,
+    rogue_index: i32,
+    source: String,
+    kind: String,
+    csv_path: String,
+    target_ids: String,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Self {
+            spread_m: 40.0,
+            center_m: [0.0, 0.0],
+            roam_radius_m: 20.0,
+            rate_hz: 5.0,
+            noise_sigma_m: 0.0,
+            dropout_prob: 0.0,
+            rogue_start_s: 15.0,
+            rogue_speed_m_s: 5.0,
+            rogue_heading_rad: 1.0,
+            count: 5,
+            seed: 42,
+            measurement_seed: 7,
+            rogue_index: -1,
+            source: "synthetic".into(),
+            kind: "walk".into(),
+            csv_path: String::new(),
+            target_ids: String::new(),
         }
-        v.push(
-            slot(Variable::boolean(r + 7, "measured"))
-                .output()
-                .description("A measurement of this target is available"),
-        );
-        for (k, (name, unit, desc)) in [
-            ("x_meas_m", "m", "Newest measured position east"),
-            ("y_meas_m", "m", "Newest measured position north"),
-            ("t_meas_s", "s", "Time of the newest measurement"),
-        ]
-        .iter()
-        .enumerate()
-        {
-            v.push(
-                slot(Variable::float64(r + 8 + k as u32, name))
-                    .output()
-                    .discrete()
-                    .unit(unit)
-                    .description(desc),
-            );
-        }
     }
-    v
 }
 
 #[derive(Debug, Clone)]
@@ -217,9 +355,8 @@ struct Slot {
 /// The targets model behind the FMU.
 #[derive(Debug, Clone)]
 pub struct TargetsFmu {
-    f64p: Vec<f64>,
-    i32p: Vec<i32>,
-    strp: Vec<String>,
+    /// The parameters, bound field by field in `FIELDS`.
+    p: Params,
     resource_dir: Option<PathBuf>,
     /// The CSV text read at initialization (kept so a serialized state is self-contained).
     csv_text: Option<String>,
@@ -243,16 +380,20 @@ fn kind_code(k: TargetKind) -> i32 {
 }
 
 impl TargetsFmu {
-    fn f(&self, name: &str) -> f64 {
-        self.f64p[F64_PARAMS.iter().position(|p| p.0 == name).expect("known parameter")]
-    }
-
-    fn i(&self, name: &str) -> i32 {
-        self.i32p[I32_PARAMS.iter().position(|p| p.0 == name).expect("known parameter")]
-    }
-
-    fn s(&self, name: &str) -> &str {
-        &self.strp[STR_PARAMS.iter().position(|p| p.0 == name).expect("known parameter")]
+    /// The model with every parameter at its default.
+    fn fresh(resource_dir: Option<PathBuf>) -> Self {
+        Self {
+            p: Params::default(),
+            resource_dir,
+            csv_text: None,
+            source: None,
+            measure: None,
+            rng: ChaCha8Rng::seed_from_u64(0),
+            slots: [Slot::default(); N_SLOTS],
+            truth: Vec::with_capacity(N_SLOTS),
+            batch: Vec::with_capacity(N_SLOTS),
+            journal: Vec::new(),
+        }
     }
 
     fn resolve(&self, path: &str) -> PathBuf {
@@ -270,16 +411,17 @@ impl TargetsFmu {
 
     /// Builds the source and the measurement model from the parameters.
     fn build(&mut self) -> Result<(), String> {
-        let count = self.i("count") as usize;
-        let kind = match self.s("kind") {
+        let p = self.p.clone();
+        let count = p.count as usize;
+        let kind = match p.kind.as_str() {
             "walk" => SyntheticKind::Walk,
             "bike" => SyntheticKind::Bike,
             "car" => SyntheticKind::Car,
             "mixed" => SyntheticKind::Mixed,
             other => return Err(format!("kind = `{other}`: expected walk, bike, car or mixed")),
         };
-        let roam = self.f("roam_radius_m");
-        let rogue_index = self.i("rogue_index");
+        let roam = p.roam_radius_m;
+        let rogue_index = p.rogue_index;
         if rogue_index >= count as i32 {
             return Err(format!(
                 "rogue_index = {rogue_index} must be below count = {count} (or -1)"
@@ -288,19 +430,19 @@ impl TargetsFmu {
         let synth = SyntheticSettings {
             count,
             kind,
-            spread_m: self.f("spread_m"),
-            center_m: [self.f("center_x_m"), self.f("center_y_m")],
+            spread_m: p.spread_m,
+            center_m: p.center_m,
             roam_radius_m: (roam > 0.0).then_some(roam),
             rogue: (rogue_index >= 0).then(|| RogueSettings {
                 index: rogue_index as usize,
-                start_s: self.f("rogue_start_s"),
-                speed_m_s: self.f("rogue_speed_m_s"),
-                heading_rad: self.f("rogue_heading_rad"),
+                start_s: p.rogue_start_s,
+                speed_m_s: p.rogue_speed_m_s,
+                heading_rad: p.rogue_heading_rad,
             }),
             ..SyntheticSettings::default()
         };
-        let seed = self.i("seed") as u64;
-        let source = match self.s("source") {
+        let seed = p.seed as u64;
+        let source = match p.source.as_str() {
             "synthetic" => {
                 Source::Synthetic(SyntheticTargets::new(synth, seed).map_err(|e| e.to_string())?)
             }
@@ -315,7 +457,7 @@ impl TargetsFmu {
                 let text = match &self.csv_text {
                     Some(t) => t.clone(),
                     None => {
-                        let path = self.s("csv_path").to_string();
+                        let path = p.csv_path.clone();
                         if path.is_empty() {
                             return Err("source = csv needs csv_path".into());
                         }
@@ -327,10 +469,10 @@ impl TargetsFmu {
                 };
                 let mut rec =
                     RecordedTargets::parse_csv(&text).map_err(|e| format!("csv_path: {e}"))?;
-                let ids: Vec<u32> = if self.s("target_ids").trim().is_empty() {
+                let ids: Vec<u32> = if p.target_ids.trim().is_empty() {
                     rec.auto_subset(count, 0.0)
                 } else {
-                    self.s("target_ids")
+                    p.target_ids
                         .split(',')
                         .map(|x| {
                             x.trim()
@@ -352,12 +494,12 @@ impl TargetsFmu {
             other => return Err(format!("source = `{other}`: expected synthetic, group or csv")),
         };
         let ms = MeasurementSettings {
-            rate_hz: self.f("rate_hz"),
-            noise_sigma_m: self.f("noise_sigma_m"),
-            dropout_prob: self.f("dropout_prob"),
+            rate_hz: p.rate_hz,
+            noise_sigma_m: p.noise_sigma_m,
+            dropout_prob: p.dropout_prob,
         };
         self.measure = Some(MeasurementModel::new(ms).map_err(|e| e.to_string())?);
-        self.rng = ChaCha8Rng::seed_from_u64(self.i("measurement_seed") as u64);
+        self.rng = ChaCha8Rng::seed_from_u64(self.p.measurement_seed as u64);
         self.source = Some(source);
         self.slots = [Slot::default(); N_SLOTS];
         self.journal.clear();
@@ -386,21 +528,6 @@ impl TargetsFmu {
         }
         self.journal.push(t_s);
     }
-
-    fn slot_f64(&self, s: usize, k: u32) -> Option<f64> {
-        let slot = &self.slots[s];
-        let t = slot.truth;
-        Some(match k {
-            3 => t.map_or(0.0, |t| t.pos_m[0]),
-            4 => t.map_or(0.0, |t| t.pos_m[1]),
-            5 => t.map_or(0.0, |t| t.vel_m_s[0]),
-            6 => t.map_or(0.0, |t| t.vel_m_s[1]),
-            8 => slot.meas.map_or(0.0, |m| m.pos_m[0]),
-            9 => slot.meas.map_or(0.0, |m| m.pos_m[1]),
-            10 => slot.meas.map_or(0.0, |m| m.t_s),
-            _ => return None,
-        })
-    }
 }
 
 impl FmuModel for TargetsFmu {
@@ -420,98 +547,14 @@ impl FmuModel for TargetsFmu {
         log_categories: STANDARD_LOG_CATEGORIES,
     };
 
-    fn variables() -> Cow<'static, [Variable]> {
-        Cow::Owned(table())
+    const FIELDS: &'static [Field<Self>] = FIELDS;
+
+    fn start_values() -> Option<Self> {
+        Some(Self::fresh(None))
     }
 
     fn new(ctx: &InstantiateContext) -> Result<Self, String> {
-        Ok(Self {
-            f64p: F64_PARAMS.iter().map(|p| p.4).collect(),
-            i32p: I32_PARAMS.iter().map(|p| p.3).collect(),
-            strp: STR_PARAMS.iter().map(|p| p.1.to_string()).collect(),
-            resource_dir: ctx.resource_dir.clone(),
-            csv_text: None,
-            source: None,
-            measure: None,
-            rng: ChaCha8Rng::seed_from_u64(0),
-            slots: [Slot::default(); N_SLOTS],
-            truth: Vec::with_capacity(N_SLOTS),
-            batch: Vec::with_capacity(N_SLOTS),
-            journal: Vec::new(),
-        })
-    }
-
-    fn get_f64(&self, r: ValueRef) -> Option<f64> {
-        match r {
-            1..=10 => Some(self.f64p[r as usize - 1]),
-            r if (VR_SLOT0..VR_SLOT0 + SLOT * N_SLOTS as u32).contains(&r) => {
-                self.slot_f64(((r - VR_SLOT0) / SLOT) as usize, (r - VR_SLOT0) % SLOT)
-            }
-            _ => None,
-        }
-    }
-
-    fn set_f64(&mut self, r: ValueRef, v: f64) -> Result<(), String> {
-        match r {
-            1..=10 => {
-                self.f64p[r as usize - 1] = v;
-                Ok(())
-            }
-            _ => Err(format!("no settable Float64 variable with value reference {r}")),
-        }
-    }
-
-    fn get_i32(&self, r: ValueRef) -> Option<i32> {
-        match r {
-            30..=33 => Some(self.i32p[r as usize - 30]),
-            VR_VALID_COUNT => {
-                Some(self.slots.iter().filter(|s| s.truth.is_some_and(|t| t.valid)).count() as i32)
-            }
-            r if (VR_SLOT0..VR_SLOT0 + SLOT * N_SLOTS as u32).contains(&r) => {
-                let slot = &self.slots[((r - VR_SLOT0) / SLOT) as usize];
-                match (r - VR_SLOT0) % SLOT {
-                    0 => Some(slot.truth.map_or(-1, |t| t.id as i32)),
-                    2 => Some(slot.truth.map_or(3, |t| kind_code(t.kind))),
-                    _ => None,
-                }
-            }
-            _ => None,
-        }
-    }
-
-    fn set_i32(&mut self, r: ValueRef, v: i32) -> Result<(), String> {
-        match r {
-            30..=33 => {
-                self.i32p[r as usize - 30] = v;
-                Ok(())
-            }
-            _ => Err(format!("no settable Int32 variable with value reference {r}")),
-        }
-    }
-
-    fn get_bool(&self, r: ValueRef) -> Option<bool> {
-        if !(VR_SLOT0..VR_SLOT0 + SLOT * N_SLOTS as u32).contains(&r) {
-            return None;
-        }
-        let slot = &self.slots[((r - VR_SLOT0) / SLOT) as usize];
-        match (r - VR_SLOT0) % SLOT {
-            1 => Some(slot.truth.is_some_and(|t| t.valid)),
-            7 => Some(slot.meas.is_some()),
-            _ => None,
-        }
-    }
-
-    fn get_str(&self, r: ValueRef) -> Option<&str> {
-        (40..=43).contains(&r).then(|| self.strp[r as usize - 40].as_str())
-    }
-
-    fn set_str(&mut self, r: ValueRef, v: &str) -> Result<(), String> {
-        if !(40..=43).contains(&r) {
-            return Err(format!("no String variable with value reference {r}"));
-        }
-        self.strp[r as usize - 40] = v.to_string();
-        self.csv_text = None;
-        Ok(())
+        Ok(Self::fresh(ctx.resource_dir.clone()))
     }
 
     fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), String> {
@@ -535,12 +578,7 @@ impl FmuModel for TargetsFmu {
 
     fn serialize(&self) -> Vec<u8> {
         let mut b = Vec::new();
-        self.f64p.iter().for_each(|v| b.extend(v.to_le_bytes()));
-        self.i32p.iter().for_each(|v| b.extend(v.to_le_bytes()));
-        for s in &self.strp {
-            b.extend((s.len() as u32).to_le_bytes());
-            b.extend(s.as_bytes());
-        }
+        fields::write_parameters(FIELDS, self, &mut b);
         let csv = self.csv_text.as_deref().unwrap_or("");
         b.push(u8::from(self.source.is_some()));
         b.extend((csv.len() as u64).to_le_bytes());
@@ -553,17 +591,8 @@ impl FmuModel for TargetsFmu {
     fn deserialize(&mut self, bytes: &[u8]) -> Result<(), String> {
         let mut r = ByteReader::new(bytes, "targets state");
         let mut next = self.clone();
-        for v in &mut next.f64p {
-            *v = r.f64()?;
-        }
-        for v in &mut next.i32p {
-            *v = r.i32()?;
-        }
-        for s in &mut next.strp {
-            let n = r.u32()? as usize;
-            *s = String::from_utf8(r.take(n)?.to_vec())
-                .map_err(|_| "targets state: string is not UTF-8")?;
-        }
+        fields::read_parameters(FIELDS, &mut next, &mut r)
+            .map_err(|e| format!("targets state: {e}"))?;
         let built = r.u8()? != 0;
         let n = r.u64()? as usize;
         let csv = String::from_utf8(r.take(n)?.to_vec())
