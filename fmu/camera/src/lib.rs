@@ -48,8 +48,8 @@ use nalgebra::{Matrix3, Quaternion, Rotation3, UnitQuaternion, Vector3};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use uavtrack_fmu_export::{
-    ByteReader, DefaultExperiment, Field, FmuModel, InstantiateContext, Logger, ModelInfo,
-    STANDARD_LOG_CATEGORIES, StepOutcome, Variable, export_fmu, field, fields,
+    ByteReader, DefaultExperiment, Field, FmuModel, InstantiateContext, Logger, ModelError,
+    ModelInfo, STANDARD_LOG_CATEGORIES, StepOutcome, Variable, export_fmu, field, fields,
 };
 use uavtrack_models::servo::body::{BodySettings, CameraBody, Pose};
 use uavtrack_models::servo::camera::{Feature, PinholeCamera};
@@ -363,26 +363,36 @@ impl FmuModel for CameraFmu {
         Some(Self::fresh())
     }
 
-    fn new(_ctx: &InstantiateContext) -> Result<Self, String> {
+    fn new(_ctx: &InstantiateContext) -> Result<Self, ModelError> {
         Ok(Self::fresh())
     }
 
-    fn enter_initialization(&mut self, start_time_s: f64, _log: &mut Logger) -> Result<(), String> {
+    fn enter_initialization(
+        &mut self,
+        start_time_s: f64,
+        _log: &mut Logger,
+    ) -> Result<(), ModelError> {
         if start_time_s != 0.0 {
             return Err(format!(
                 "start time {start_time_s} s: the camera FMU starts its script at t = 0"
-            ));
+            )
+            .into());
         }
         Ok(())
     }
 
-    fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), String> {
+    fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), ModelError> {
         self.build()?;
         self.render(0.0);
         Ok(())
     }
 
-    fn do_step(&mut self, t_s: f64, h_s: f64, _log: &mut Logger) -> Result<StepOutcome, String> {
+    fn do_step(
+        &mut self,
+        t_s: f64,
+        h_s: f64,
+        _log: &mut Logger,
+    ) -> Result<StepOutcome, ModelError> {
         if let Some(Run::Servo { body, .. }) = self.run.as_mut() {
             let v = Vector3::from(self.v_c_m_s);
             let w = Vector3::from(self.w_c_rad_s);
@@ -390,7 +400,7 @@ impl FmuModel for CameraFmu {
             if !(body.pose.position_w_m.iter().chain(body.pose.world_from_camera.iter()))
                 .all(|x| x.is_finite())
             {
-                return Err(format!("camera pose became non-finite over a {h_s} s step"));
+                return Err(format!("camera pose became non-finite over a {h_s} s step").into());
             }
         }
         self.render(t_s + h_s);
@@ -420,7 +430,7 @@ impl FmuModel for CameraFmu {
         b
     }
 
-    fn deserialize(&mut self, bytes: &[u8]) -> Result<(), String> {
+    fn deserialize(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
         let mut r = ByteReader::new(bytes, "camera state");
         let mut next = Self::fresh();
         fields::read_parameters(FIELDS, &mut next, &mut r)

@@ -9,8 +9,8 @@
 //! It depends only on the export layer; it is not a uavtrack model.
 
 use uavtrack_fmu_export::{
-    ByteReader, DefaultExperiment, Field, FmuModel, InstantiateContext, Logger, ModelInfo,
-    STANDARD_LOG_CATEGORIES, StepOutcome, Variable, field, fields,
+    ByteReader, DefaultExperiment, Field, FmuModel, InstantiateContext, Logger, ModelError,
+    ModelInfo, STANDARD_LOG_CATEGORIES, StepOutcome, Variable, field, fields,
 };
 
 /// Value references.
@@ -223,7 +223,7 @@ impl FmuModel for Demo {
 
     const FIELDS: &'static [Field<Self>] = FIELDS;
 
-    fn new(_ctx: &InstantiateContext) -> Result<Self, String> {
+    fn new(_ctx: &InstantiateContext) -> Result<Self, ModelError> {
         Ok(Self {
             tau_s: 1.0,
             gain: 1.0,
@@ -239,15 +239,22 @@ impl FmuModel for Demo {
         })
     }
 
-    fn exit_initialization(&mut self, log: &mut Logger) -> Result<(), String> {
+    fn exit_initialization(&mut self, log: &mut Logger) -> Result<(), ModelError> {
         if self.y_min >= self.y_max {
-            return Err(format!("y_min = {} must be below y_max = {}", self.y_min, self.y_max));
+            return Err(
+                format!("y_min = {} must be below y_max = {}", self.y_min, self.y_max).into()
+            );
         }
         log.info(&format!("demo \"{}\" initialized: tau = {} s", self.label, self.tau_s));
         Ok(())
     }
 
-    fn do_step(&mut self, _t_s: f64, h_s: f64, _log: &mut Logger) -> Result<StepOutcome, String> {
+    fn do_step(
+        &mut self,
+        _t_s: f64,
+        h_s: f64,
+        _log: &mut Logger,
+    ) -> Result<StepOutcome, ModelError> {
         assert!(!self.test_panic, "test_panic_in_do_step is set");
         let n = self.n_substeps.max(1);
         let dt = h_s / f64::from(n);
@@ -277,7 +284,7 @@ impl FmuModel for Demo {
         b
     }
 
-    fn deserialize(&mut self, bytes: &[u8]) -> Result<(), String> {
+    fn deserialize(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
         let mut r = ByteReader::new(bytes, "demo state");
         let mut next = self.clone();
         fields::read_parameters(FIELDS, &mut next, &mut r)?;

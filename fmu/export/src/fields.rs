@@ -32,7 +32,7 @@
 //!   a setter runs, so a setter only stores (a String setter may refuse a value).
 
 use crate::bytes::ByteReader;
-use crate::model::{Causality, FmuModel, Initial, Start, ValueRef, VarType, Variable};
+use crate::model::{Causality, FmuModel, Initial, ModelError, Start, ValueRef, VarType, Variable};
 
 /// How the element `i` of an entry is read and written.
 pub enum Access<M> {
@@ -302,13 +302,13 @@ pub fn get_f64<M>(fields: &[Field<M>], m: &M, vr: ValueRef) -> Option<f64> {
 ///
 /// # Errors
 /// No settable Float64 variable has this value reference.
-pub fn set_f64<M>(fields: &[Field<M>], m: &mut M, vr: ValueRef, v: f64) -> Result<(), String> {
+pub fn set_f64<M>(fields: &[Field<M>], m: &mut M, vr: ValueRef, v: f64) -> Result<(), ModelError> {
     match find(fields, vr) {
         Some((Field { access: Access::F64 { set: Some(set), .. }, .. }, i)) => {
             set(m, i, v);
             Ok(())
         }
-        _ => Err(no_setter("Float64", vr)),
+        _ => Err(no_setter("Float64", vr).into()),
     }
 }
 
@@ -325,13 +325,13 @@ pub fn get_i32<M>(fields: &[Field<M>], m: &M, vr: ValueRef) -> Option<i32> {
 ///
 /// # Errors
 /// No settable Int32 variable has this value reference.
-pub fn set_i32<M>(fields: &[Field<M>], m: &mut M, vr: ValueRef, v: i32) -> Result<(), String> {
+pub fn set_i32<M>(fields: &[Field<M>], m: &mut M, vr: ValueRef, v: i32) -> Result<(), ModelError> {
     match find(fields, vr) {
         Some((Field { access: Access::I32 { set: Some(set), .. }, .. }, i)) => {
             set(m, i, v);
             Ok(())
         }
-        _ => Err(no_setter("Int32", vr)),
+        _ => Err(no_setter("Int32", vr).into()),
     }
 }
 
@@ -348,13 +348,18 @@ pub fn get_bool<M>(fields: &[Field<M>], m: &M, vr: ValueRef) -> Option<bool> {
 ///
 /// # Errors
 /// No settable Boolean variable has this value reference.
-pub fn set_bool<M>(fields: &[Field<M>], m: &mut M, vr: ValueRef, v: bool) -> Result<(), String> {
+pub fn set_bool<M>(
+    fields: &[Field<M>],
+    m: &mut M,
+    vr: ValueRef,
+    v: bool,
+) -> Result<(), ModelError> {
     match find(fields, vr) {
         Some((Field { access: Access::Bool { set: Some(set), .. }, .. }, i)) => {
             set(m, i, v);
             Ok(())
         }
-        _ => Err(no_setter("Boolean", vr)),
+        _ => Err(no_setter("Boolean", vr).into()),
     }
 }
 
@@ -371,10 +376,10 @@ pub fn get_str<'m, M>(fields: &[Field<M>], m: &'m M, vr: ValueRef) -> Option<&'m
 ///
 /// # Errors
 /// No settable String variable has this value reference, or the model refuses the value.
-pub fn set_str<M>(fields: &[Field<M>], m: &mut M, vr: ValueRef, v: &str) -> Result<(), String> {
+pub fn set_str<M>(fields: &[Field<M>], m: &mut M, vr: ValueRef, v: &str) -> Result<(), ModelError> {
     match find(fields, vr) {
-        Some((Field { access: Access::Str { set: Some(set), .. }, .. }, i)) => set(m, i, v),
-        _ => Err(no_setter("String", vr)),
+        Some((Field { access: Access::Str { set: Some(set), .. }, .. }, i)) => Ok(set(m, i, v)?),
+        _ => Err(no_setter("String", vr).into()),
     }
 }
 
@@ -415,11 +420,11 @@ pub fn read_parameters<M>(
     fields: &[Field<M>],
     m: &mut M,
     r: &mut ByteReader<'_>,
-) -> Result<(), String> {
+) -> Result<(), ModelError> {
     let n = r.u32()? as usize;
     let expected = parameters(fields).count();
     if n != expected {
-        return Err(format!("{n} parameters in the state, expected {expected}"));
+        return Err(format!("{n} parameters in the state, expected {expected}").into());
     }
     let check = |f: &Field<M>, x: f64| {
         let v = &f.var;

@@ -338,7 +338,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// The message of a value the model refused (`what` names the kind of value).
-    fn refused(&self, what: &str, vr: ValueRef, e: &str) -> String {
+    fn refused(&self, what: &str, vr: ValueRef, e: &dyn std::fmt::Display) -> String {
         let name = self.var(vr).map_or("?", |v| &v.name);
         format!("{what} \"{name}\": {e}")
     }

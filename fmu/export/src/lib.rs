@@ -87,8 +87,8 @@ pub use instance::{Instance, Snapshot, State, StateSet, TIME_TOLERANCE, panic_me
 pub use log::{LogRecord, Logger, Status};
 pub use model::{
     Causality, DefaultExperiment, FmiVersion, FmuModel, Initial, InstantiateContext, InterfaceType,
-    LogCategory, ModelInfo, STANDARD_LOG_CATEGORIES, Start, StepOutcome, ValueRef, VarType,
-    Variability, Variable,
+    LogCategory, ModelError, ModelInfo, STANDARD_LOG_CATEGORIES, Start, StepOutcome, ValueRef,
+    VarType, Variability, Variable,
 };
 pub use table::{KNOWN_UNITS, UnitDef, find_unit, validate_table};
 

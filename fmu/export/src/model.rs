@@ -470,6 +470,53 @@ pub enum InterfaceType {
 
 pub use uavtrack_fmi_abi::FmiVersion;
 
+/// The error of a model's call (creation, a setter, initialization, a step, restoring
+/// a state): the message the layer logs with status Error, naming what was refused.
+/// Model code builds it from a `String` or `&str` (`Err(format!(..).into())`, or `?`
+/// on a `Result<_, String>`).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ModelError(String);
+
+impl ModelError {
+    /// An error with this message.
+    #[must_use]
+    pub fn new(message: impl Into<String>) -> Self {
+        Self(message.into())
+    }
+
+    /// The message.
+    #[must_use]
+    pub fn message(&self) -> &str {
+        &self.0
+    }
+}
+
+impl std::fmt::Display for ModelError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for ModelError {}
+
+impl From<String> for ModelError {
+    fn from(s: String) -> Self {
+        Self(s)
+    }
+}
+
+impl From<&str> for ModelError {
+    fn from(s: &str) -> Self {
+        Self(s.to_owned())
+    }
+}
+
+impl From<ModelError> for String {
+    fn from(e: ModelError) -> Self {
+        e.0
+    }
+}
+
 /// What the model gets at instantiation.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct InstantiateContext {
@@ -538,7 +585,7 @@ pub trait FmuModel: Clone + Send + 'static {
     ///
     /// # Errors
     /// A message when the model cannot be created (e.g. a missing resource).
-    fn new(ctx: &InstantiateContext) -> Result<Self, String>;
+    fn new(ctx: &InstantiateContext) -> Result<Self, ModelError>;
 
     /// The current value of a Float64 variable, `None` for an unknown reference
     /// (default: through [`Self::FIELDS`]).
@@ -550,7 +597,7 @@ pub trait FmuModel: Clone + Send + 'static {
     ///
     /// # Errors
     /// A message when the model refuses the value.
-    fn set_f64(&mut self, vr: ValueRef, v: f64) -> Result<(), String> {
+    fn set_f64(&mut self, vr: ValueRef, v: f64) -> Result<(), ModelError> {
         crate::fields::set_f64(Self::FIELDS, self, vr, v)
     }
 
@@ -563,7 +610,7 @@ pub trait FmuModel: Clone + Send + 'static {
     ///
     /// # Errors
     /// A message when the model refuses the value.
-    fn set_i32(&mut self, vr: ValueRef, v: i32) -> Result<(), String> {
+    fn set_i32(&mut self, vr: ValueRef, v: i32) -> Result<(), ModelError> {
         crate::fields::set_i32(Self::FIELDS, self, vr, v)
     }
 
@@ -576,7 +623,7 @@ pub trait FmuModel: Clone + Send + 'static {
     ///
     /// # Errors
     /// A message when the model refuses the value.
-    fn set_bool(&mut self, vr: ValueRef, v: bool) -> Result<(), String> {
+    fn set_bool(&mut self, vr: ValueRef, v: bool) -> Result<(), ModelError> {
         crate::fields::set_bool(Self::FIELDS, self, vr, v)
     }
 
@@ -589,7 +636,7 @@ pub trait FmuModel: Clone + Send + 'static {
     ///
     /// # Errors
     /// A message when the model refuses the value.
-    fn set_str(&mut self, vr: ValueRef, v: &str) -> Result<(), String> {
+    fn set_str(&mut self, vr: ValueRef, v: &str) -> Result<(), ModelError> {
         crate::fields::set_str(Self::FIELDS, self, vr, v)
     }
 
@@ -601,7 +648,7 @@ pub trait FmuModel: Clone + Send + 'static {
         &mut self,
         _start_time_s: f64,
         _log: &mut Logger,
-    ) -> Result<(), String> {
+    ) -> Result<(), ModelError> {
         Ok(())
     }
 
@@ -610,7 +657,7 @@ pub trait FmuModel: Clone + Send + 'static {
     ///
     /// # Errors
     /// A message naming the inconsistent parameters; initialization fails.
-    fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), String> {
+    fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), ModelError> {
         Ok(())
     }
 
@@ -618,7 +665,7 @@ pub trait FmuModel: Clone + Send + 'static {
     ///
     /// # Errors
     /// A message; the instance goes into the error state.
-    fn do_step(&mut self, t_s: f64, h_s: f64, log: &mut Logger) -> Result<StepOutcome, String>;
+    fn do_step(&mut self, t_s: f64, h_s: f64, log: &mut Logger) -> Result<StepOutcome, ModelError>;
 
     /// The model's complete state as bytes (for `fmi3SerializeFMUState`).
     fn serialize(&self) -> Vec<u8>;
@@ -627,7 +674,7 @@ pub trait FmuModel: Clone + Send + 'static {
     ///
     /// # Errors
     /// A message for malformed bytes (never panic).
-    fn deserialize(&mut self, bytes: &[u8]) -> Result<(), String>;
+    fn deserialize(&mut self, bytes: &[u8]) -> Result<(), ModelError>;
 
     /// Model Exchange: the master sets the time (the states are the variables named by
     /// `derivative_of` in the table and are set through [`FmuModel::set_f64`]; the
@@ -638,7 +685,7 @@ pub trait FmuModel: Clone + Send + 'static {
     ///
     /// # Errors
     /// A message; the instance goes into the error state.
-    fn completed_integrator_step(&mut self, _log: &mut Logger) -> Result<StepOutcome, String> {
+    fn completed_integrator_step(&mut self, _log: &mut Logger) -> Result<StepOutcome, ModelError> {
         Ok(StepOutcome::Continue)
     }
 }

@@ -54,7 +54,7 @@ impl FmuModel for T {
     fn variables() -> std::borrow::Cow<'static, [Variable]> {
         VARS.into()
     }
-    fn new(_: &InstantiateContext) -> Result<Self, String> {
+    fn new(_: &InstantiateContext) -> Result<Self, ModelError> {
         Ok(Self {
             k: 0.0,
             u: 0.0,
@@ -77,7 +77,7 @@ impl FmuModel for T {
             _ => return None,
         })
     }
-    fn set_f64(&mut self, vr: ValueRef, v: f64) -> Result<(), String> {
+    fn set_f64(&mut self, vr: ValueRef, v: f64) -> Result<(), ModelError> {
         match vr {
             1 => self.k = v,
             2 => self.u = v,
@@ -91,32 +91,32 @@ impl FmuModel for T {
     fn get_i32(&self, vr: ValueRef) -> Option<i32> {
         (vr == 5).then_some(self.n)
     }
-    fn set_i32(&mut self, _: ValueRef, v: i32) -> Result<(), String> {
+    fn set_i32(&mut self, _: ValueRef, v: i32) -> Result<(), ModelError> {
         self.n = v;
         Ok(())
     }
     fn get_bool(&self, vr: ValueRef) -> Option<bool> {
         (vr == 6).then_some(self.flag)
     }
-    fn set_bool(&mut self, _: ValueRef, v: bool) -> Result<(), String> {
+    fn set_bool(&mut self, _: ValueRef, v: bool) -> Result<(), ModelError> {
         self.flag = v;
         Ok(())
     }
     fn get_str(&self, vr: ValueRef) -> Option<&str> {
         (vr == 7).then_some(self.name.as_str())
     }
-    fn set_str(&mut self, _: ValueRef, v: &str) -> Result<(), String> {
+    fn set_str(&mut self, _: ValueRef, v: &str) -> Result<(), ModelError> {
         self.name = v.to_owned();
         Ok(())
     }
-    fn exit_initialization(&mut self, _: &mut Logger) -> Result<(), String> {
+    fn exit_initialization(&mut self, _: &mut Logger) -> Result<(), ModelError> {
         if self.lo < self.hi {
             Ok(())
         } else {
-            Err(format!("lo = {} must be below hi = {}", self.lo, self.hi))
+            Err(format!("lo = {} must be below hi = {}", self.lo, self.hi).into())
         }
     }
-    fn do_step(&mut self, _t: f64, h: f64, _: &mut Logger) -> Result<StepOutcome, String> {
+    fn do_step(&mut self, _t: f64, h: f64, _: &mut Logger) -> Result<StepOutcome, ModelError> {
         assert!(!self.flag, "forced panic");
         self.x += h * (-self.k * self.x + self.u);
         Ok(StepOutcome::Continue)
@@ -124,7 +124,7 @@ impl FmuModel for T {
     fn serialize(&self) -> Vec<u8> {
         [self.k, self.u, self.x].iter().flat_map(|v| v.to_le_bytes()).collect()
     }
-    fn deserialize(&mut self, b: &[u8]) -> Result<(), String> {
+    fn deserialize(&mut self, b: &[u8]) -> Result<(), ModelError> {
         if b.len() != 24 {
             return Err("length".into());
         }
@@ -371,22 +371,22 @@ fn invalid_tables_are_refused() {
         fn variables() -> std::borrow::Cow<'static, [Variable]> {
             BAD.into()
         }
-        fn new(_: &InstantiateContext) -> Result<Self, String> {
+        fn new(_: &InstantiateContext) -> Result<Self, ModelError> {
             Ok(Self)
         }
         fn get_f64(&self, _: ValueRef) -> Option<f64> {
             None
         }
-        fn set_f64(&mut self, _: ValueRef, _: f64) -> Result<(), String> {
+        fn set_f64(&mut self, _: ValueRef, _: f64) -> Result<(), ModelError> {
             Ok(())
         }
-        fn do_step(&mut self, _: f64, _: f64, _: &mut Logger) -> Result<StepOutcome, String> {
+        fn do_step(&mut self, _: f64, _: f64, _: &mut Logger) -> Result<StepOutcome, ModelError> {
             Ok(StepOutcome::Continue)
         }
         fn serialize(&self) -> Vec<u8> {
             Vec::new()
         }
-        fn deserialize(&mut self, _: &[u8]) -> Result<(), String> {
+        fn deserialize(&mut self, _: &[u8]) -> Result<(), ModelError> {
             Ok(())
         }
     }

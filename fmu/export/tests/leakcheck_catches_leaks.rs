@@ -8,8 +8,8 @@ use std::sync::LazyLock;
 
 use uavtrack_fmu_export::leakcheck::{CountingAllocator, check};
 use uavtrack_fmu_export::{
-    DefaultExperiment, FmuModel, InstantiateContext, Logger, ModelInfo, STANDARD_LOG_CATEGORIES,
-    StepOutcome, ValueRef, Variable,
+    DefaultExperiment, FmuModel, InstantiateContext, Logger, ModelError, ModelInfo,
+    STANDARD_LOG_CATEGORIES, StepOutcome, ValueRef, Variable,
 };
 
 #[global_allocator]
@@ -52,16 +52,16 @@ impl<const HOARD: bool> FmuModel for Leaky<HOARD> {
     fn variables() -> Cow<'static, [Variable]> {
         if HOARD { Cow::Owned(table()) } else { Cow::Borrowed(&CACHED) }
     }
-    fn new(_: &InstantiateContext) -> Result<Self, String> {
+    fn new(_: &InstantiateContext) -> Result<Self, ModelError> {
         Ok(Self)
     }
     fn get_f64(&self, vr: ValueRef) -> Option<f64> {
         (1..=4).contains(&vr).then_some(0.0)
     }
-    fn set_f64(&mut self, _: ValueRef, _: f64) -> Result<(), String> {
+    fn set_f64(&mut self, _: ValueRef, _: f64) -> Result<(), ModelError> {
         Err("outputs only".into())
     }
-    fn do_step(&mut self, _: f64, _: f64, _: &mut Logger) -> Result<StepOutcome, String> {
+    fn do_step(&mut self, _: f64, _: f64, _: &mut Logger) -> Result<StepOutcome, ModelError> {
         if HOARD {
             std::hint::black_box(Box::leak(Box::new([0u8; 64])));
         }
@@ -70,7 +70,7 @@ impl<const HOARD: bool> FmuModel for Leaky<HOARD> {
     fn serialize(&self) -> Vec<u8> {
         Vec::new()
     }
-    fn deserialize(&mut self, _: &[u8]) -> Result<(), String> {
+    fn deserialize(&mut self, _: &[u8]) -> Result<(), ModelError> {
         Ok(())
     }
 }

@@ -11,8 +11,9 @@
 //! `uavtrack-fmu-export`.
 
 use uavtrack_fmu_export::{
-    ByteReader, DefaultExperiment, Field, FmuModel, Initial, InstantiateContext, Logger, ModelInfo,
-    STANDARD_LOG_CATEGORIES, StepOutcome, Variable, export_fmu, field, fields,
+    ByteReader, DefaultExperiment, Field, FmuModel, Initial, InstantiateContext, Logger,
+    ModelError, ModelInfo, STANDARD_LOG_CATEGORIES, StepOutcome, Variable, export_fmu, field,
+    fields,
 };
 use uavtrack_models::tracking::plant::{self, PlantCommand, PlantParams, PlantState};
 
@@ -428,11 +429,11 @@ impl FmuModel for Multirotor {
         Some(Self::fresh())
     }
 
-    fn new(_ctx: &InstantiateContext) -> Result<Self, String> {
+    fn new(_ctx: &InstantiateContext) -> Result<Self, ModelError> {
         Ok(Self::fresh())
     }
 
-    fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), String> {
+    fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), ModelError> {
         // `PlantParams::validate` checks the pair thrust_min < thrust_max first and
         // names both bounds.
         self.params.validate().map_err(|e| e.to_string())?;
@@ -442,10 +443,15 @@ impl FmuModel for Multirotor {
         Ok(())
     }
 
-    fn do_step(&mut self, _t_s: f64, h_s: f64, _log: &mut Logger) -> Result<StepOutcome, String> {
+    fn do_step(
+        &mut self,
+        _t_s: f64,
+        h_s: f64,
+        _log: &mut Logger,
+    ) -> Result<StepOutcome, ModelError> {
         let next = plant::advance(&self.params, &self.state, &self.command, self.wind_m_s, h_s);
         if !next.is_finite() {
-            return Err(format!("plant state became non-finite over a {h_s} s step"));
+            return Err(format!("plant state became non-finite over a {h_s} s step").into());
         }
         self.state = next;
         Ok(StepOutcome::Continue)
@@ -461,7 +467,7 @@ impl FmuModel for Multirotor {
         b
     }
 
-    fn deserialize(&mut self, bytes: &[u8]) -> Result<(), String> {
+    fn deserialize(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
         let mut r = ByteReader::new(bytes, "multirotor state");
         let mut next = *self;
         fields::read_parameters(FIELDS, &mut next, &mut r)

@@ -47,8 +47,8 @@
 
 use nalgebra::{SVD, Vector3};
 use uavtrack_fmu_export::{
-    ByteReader, DefaultExperiment, Field, FmuModel, InstantiateContext, Logger, ModelInfo,
-    STANDARD_LOG_CATEGORIES, StepOutcome, Variable, export_fmu, field, fields,
+    ByteReader, DefaultExperiment, Field, FmuModel, InstantiateContext, Logger, ModelError,
+    ModelInfo, STANDARD_LOG_CATEGORIES, StepOutcome, Variable, export_fmu, field, fields,
 };
 use uavtrack_models::servo::camera::{Feature, Intrinsics};
 use uavtrack_models::servo::control::{
@@ -400,11 +400,11 @@ impl FmuModel for ServoFmu {
         Some(Self::fresh())
     }
 
-    fn new(_ctx: &InstantiateContext) -> Result<Self, String> {
+    fn new(_ctx: &InstantiateContext) -> Result<Self, ModelError> {
         Ok(Self::fresh())
     }
 
-    fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), String> {
+    fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), ModelError> {
         self.settings = Some(self.settings_from_params()?);
         self.running = None;
         self.out = Outputs::default();
@@ -412,7 +412,12 @@ impl FmuModel for ServoFmu {
         Ok(())
     }
 
-    fn do_step(&mut self, _t_s: f64, _h_s: f64, _log: &mut Logger) -> Result<StepOutcome, String> {
+    fn do_step(
+        &mut self,
+        _t_s: f64,
+        _h_s: f64,
+        _log: &mut Logger,
+    ) -> Result<StepOutcome, ModelError> {
         self.run_controller()?;
         Ok(StepOutcome::Continue)
     }
@@ -427,7 +432,7 @@ impl FmuModel for ServoFmu {
         b
     }
 
-    fn deserialize(&mut self, bytes: &[u8]) -> Result<(), String> {
+    fn deserialize(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
         let mut r = ByteReader::new(bytes, "servo state");
         let mut next = Self::fresh();
         fields::read_parameters(FIELDS, &mut next, &mut r)

@@ -22,8 +22,8 @@ use std::path::{Path, PathBuf};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use uavtrack_fmu_export::{
-    ByteReader, DefaultExperiment, Field, FmuModel, InstantiateContext, Logger, ModelInfo,
-    STANDARD_LOG_CATEGORIES, StepOutcome, Variable, export_fmu, field, fields,
+    ByteReader, DefaultExperiment, Field, FmuModel, InstantiateContext, Logger, ModelError,
+    ModelInfo, STANDARD_LOG_CATEGORIES, StepOutcome, Variable, export_fmu, field, fields,
 };
 use uavtrack_models::tracking::targets::{
     GroupSettings, GroupTargets, Measurement, MeasurementModel, MeasurementSettings,
@@ -553,25 +553,36 @@ impl FmuModel for TargetsFmu {
         Some(Self::fresh(None))
     }
 
-    fn new(ctx: &InstantiateContext) -> Result<Self, String> {
+    fn new(ctx: &InstantiateContext) -> Result<Self, ModelError> {
         Ok(Self::fresh(ctx.resource_dir.clone()))
     }
 
-    fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), String> {
+    fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), ModelError> {
         self.csv_text = None;
         self.build()?;
         self.update(0.0);
         Ok(())
     }
 
-    fn enter_initialization(&mut self, start_time_s: f64, _log: &mut Logger) -> Result<(), String> {
+    fn enter_initialization(
+        &mut self,
+        start_time_s: f64,
+        _log: &mut Logger,
+    ) -> Result<(), ModelError> {
         if start_time_s != 0.0 {
-            return Err(format!("start time {start_time_s} s: the targets FMU starts at t = 0"));
+            return Err(
+                format!("start time {start_time_s} s: the targets FMU starts at t = 0").into()
+            );
         }
         Ok(())
     }
 
-    fn do_step(&mut self, t_s: f64, h_s: f64, _log: &mut Logger) -> Result<StepOutcome, String> {
+    fn do_step(
+        &mut self,
+        t_s: f64,
+        h_s: f64,
+        _log: &mut Logger,
+    ) -> Result<StepOutcome, ModelError> {
         self.update(t_s + h_s);
         Ok(StepOutcome::Continue)
     }
@@ -588,7 +599,7 @@ impl FmuModel for TargetsFmu {
         b
     }
 
-    fn deserialize(&mut self, bytes: &[u8]) -> Result<(), String> {
+    fn deserialize(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
         let mut r = ByteReader::new(bytes, "targets state");
         let mut next = self.clone();
         fields::read_parameters(FIELDS, &mut next, &mut r)

@@ -20,8 +20,8 @@
 //! state bit for bit.
 
 use uavtrack_fmu_export::{
-    ByteReader, DefaultExperiment, Field, FmuModel, InstantiateContext, Logger, ModelInfo,
-    STANDARD_LOG_CATEGORIES, StepOutcome, Variable, export_fmu, field, fields,
+    ByteReader, DefaultExperiment, Field, FmuModel, InstantiateContext, Logger, ModelError,
+    ModelInfo, STANDARD_LOG_CATEGORIES, StepOutcome, Variable, export_fmu, field, fields,
 };
 use uavtrack_models::tracking::camera::CameraMount;
 use uavtrack_models::tracking::mpc::MpcStatus;
@@ -257,11 +257,11 @@ impl FmuModel for TrackerFmu {
         Some(Self::fresh())
     }
 
-    fn new(_ctx: &InstantiateContext) -> Result<Self, String> {
+    fn new(_ctx: &InstantiateContext) -> Result<Self, ModelError> {
         Ok(Self::fresh())
     }
 
-    fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), String> {
+    fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), ModelError> {
         let settings = self.settings()?;
         self.tracker = Some(Tracker::new(settings).map_err(|e| e.to_string())?);
         self.next_sample = 0;
@@ -269,7 +269,12 @@ impl FmuModel for TrackerFmu {
         Ok(())
     }
 
-    fn do_step(&mut self, t_s: f64, h_s: f64, _log: &mut Logger) -> Result<StepOutcome, String> {
+    fn do_step(
+        &mut self,
+        t_s: f64,
+        h_s: f64,
+        _log: &mut Logger,
+    ) -> Result<StepOutcome, ModelError> {
         #[cfg(feature = "test-hooks")]
         if self.test_panic_in_do_step {
             panic!("test_panic_in_do_step is set: deliberate panic inside doStep");
@@ -302,7 +307,7 @@ impl FmuModel for TrackerFmu {
         b
     }
 
-    fn deserialize(&mut self, bytes: &[u8]) -> Result<(), String> {
+    fn deserialize(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
         let mut r = ByteReader::new(bytes, "tracker state");
         let mut next = Self::fresh();
         fields::read_parameters(FIELDS, &mut next, &mut r)
