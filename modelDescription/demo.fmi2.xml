@@ -67,18 +67,14 @@
       <String start="demo"/>
     </ScalarVariable>
     <!-- index="11" -->
-    <ScalarVariable name="test_panic_in_do_step" valueReference="10" description="Test only: do_step panics when true" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <!-- index="12" -->
     <ScalarVariable name="steps" valueReference="11" description="Number of communication steps taken" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="13" -->
+    <!-- index="12" -->
     <ScalarVariable name="saturated" valueReference="12" description="Whether the last step clamped y" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="14" -->
+    <!-- index="13" -->
     <ScalarVariable name="label_length" valueReference="13" description="Length of label in bytes" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
@@ -86,18 +82,18 @@
   <ModelStructure>
     <Outputs>
       <Unknown index="5"/>
+      <Unknown index="11"/>
       <Unknown index="12"/>
       <Unknown index="13"/>
-      <Unknown index="14"/>
     </Outputs>
     <Derivatives>
       <Unknown index="6"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="6"/>
+      <Unknown index="11"/>
       <Unknown index="12"/>
       <Unknown index="13"/>
-      <Unknown index="14"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

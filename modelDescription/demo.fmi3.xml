@@ -38,7 +38,6 @@
     <String name="label" valueReference="9" description="A label, to test String parameters (non-empty)" causality="parameter" variability="fixed">
       <Start value="demo"/>
     </String>
-    <Boolean name="test_panic_in_do_step" valueReference="10" description="Test only: do_step panics when true" causality="parameter" variability="tunable" start="false"/>
     <Int32 name="steps" valueReference="11" description="Number of communication steps taken" causality="output" variability="discrete" initial="calculated"/>
     <Boolean name="saturated" valueReference="12" description="Whether the last step clamped y" causality="output" variability="discrete" initial="calculated"/>
     <Int32 name="label_length" valueReference="13" description="Length of label in bytes" causality="output" variability="discrete" initial="calculated"/>

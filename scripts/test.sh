@@ -33,8 +33,8 @@ echo "== cargo fmt --check"
 cargo fmt --all --check
 echo "== cargo clippy -D warnings"
 cargo clippy --workspace --all-targets --locked -- -D warnings
-echo "== build the FMUs (cargo xtask fmu)"
-cargo xtask fmu >/dev/null
+echo "== build the FMUs with their test hooks (cargo xtask fmu --test-hooks)"
+cargo xtask fmu --test-hooks >/dev/null
 echo "== Rust tests"
 if cargo nextest --version >/dev/null 2>&1; then
   cargo nextest run --workspace --locked --no-fail-fast

@@ -1,7 +1,8 @@
 """Session fixtures shared by every test folder: what the tests need is built once per run.
 
-- `fmus_built`: `cargo xtask fmu` (debug) once; returns `target/fmu` (with `fmi3/` and
-  `fmi2/`, one `<id>.fmu` each).
+- `fmus_built`: `cargo xtask fmu --test-hooks` (debug) once: the FMUs with their test-only
+  variables (`test_panic_in_do_step`); returns `target/fmu` (with `fmi3/` and `fmi2/`,
+  one `<id>.fmu` each).
 - `binaries`: `cargo build --locked --bin uavtrack --bin fmu-master` (debug) once; returns
   {"uavtrack": path, "fmu-master": path} as reported by cargo (so CARGO_TARGET_DIR is
   honoured).
@@ -69,8 +70,11 @@ def target_dir():
 
 @pytest.fixture(scope="session")
 def fmus_built():
-    """Builds every FMU (`cargo xtask fmu`) once; returns the folder `target/fmu`."""
-    subprocess.run(["cargo", "xtask", "fmu"], cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
+    """Builds every FMU with its test hooks (`cargo xtask fmu --test-hooks`) once; returns
+    the folder `target/fmu`."""
+    subprocess.run(
+        ["cargo", "xtask", "fmu", "--test-hooks"], cwd=ROOT, check=True, stdout=subprocess.DEVNULL
+    )
     return target_dir() / "fmu"
 
 

@@ -14,5 +14,5 @@ def fmu_path(name, version):
 
 @pytest.fixture(scope="session")
 def built_fmus(fmus_built):
-    """Every FMU built (`cargo xtask fmu`, once per session); returns the function fmu_path."""
+    """Every FMU built (`cargo xtask fmu --test-hooks`, once per session); returns the function fmu_path."""
     return fmu_path

@@ -4,7 +4,7 @@ Run from the repository root:
 
     .venv/bin/python -m pytest tests/fmu/probe_demo.py
 
-The session fixture `built_fmus` (conftest.py) runs `cargo xtask fmu`, which builds and
+The session fixture `built_fmus` (conftest.py) runs `cargo xtask fmu --test-hooks`, which builds and
 bundles `target/fmu/fmi{3,2}/demo.fmu` with the other FMUs.
 Every misuse probe runs in its own Python process (this file run as a script), so a
 crash of the FMU shows up as a failed test instead of killing pytest.

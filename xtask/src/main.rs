@@ -3,7 +3,10 @@
 //! - `cargo xtask fmu [--release]`: builds every FMU crate as a shared library, bundles
 //!   each into `target/fmu/fmi3/<name>.fmu` and `target/fmu/fmi2/<name>.fmu` (one binary
 //!   exporting both APIs, two modelDescriptions), and rewrites the committed
-//!   `modelDescription/<name>.fmi3.xml` and `<name>.fmi2.xml`.
+//!   `modelDescription/<name>.fmi3.xml` and `<name>.fmi2.xml`. `--test-hooks`: the same
+//!   FMUs with their test-only variables (cargo feature `test-hooks` of each FMU crate,
+//!   e.g. `test_panic_in_do_step`), as the test suites need; the committed
+//!   modelDescriptions are not rewritten then.
 //! - `cargo xtask docs [--check]`: writes `docs/fmus.md` (parameters, inputs, outputs of
 //!   every FMU) and the parameter tables of `README.md` from the committed
 //!   modelDescriptions, and the README's scenario key table from `uavtrack-master`;
@@ -61,6 +64,12 @@ fn description_path(id: &str, version: &str) -> PathBuf {
 
 /// `timings`: cargo's `--timings` report (`target/cargo-timings/`), for `docs/build.md`.
 fn build_fmus(release: bool, timings: bool) -> Result<()> {
+    build_fmus_with(release, timings, false)
+}
+
+/// `test_hooks`: the FMUs with their test-only variables (feature `test-hooks` of every
+/// FMU crate), for the test suites; the committed modelDescriptions are then left alone.
+fn build_fmus_with(release: bool, timings: bool, test_hooks: bool) -> Result<()> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut cmd = Command::new(&cargo);
     cmd.current_dir(root()).args(["build", "--locked", "--lib", "--bins"]);
@@ -72,6 +81,11 @@ fn build_fmus(release: bool, timings: bool) -> Result<()> {
     }
     for f in FMUS {
         cmd.args(["-p", f.package]);
+    }
+    if test_hooks {
+        let features: Vec<String> =
+            FMUS.iter().map(|f| format!("{}/test-hooks", f.package)).collect();
+        cmd.args(["--features", &features.join(",")]);
     }
     let status = cmd.status().context("running cargo build")?;
     if !status.success() {
@@ -109,7 +123,9 @@ fn build_fmus(release: bool, timings: bool) -> Result<()> {
                 &out,
             )
             .with_context(|| format!("bundling {}", out.display()))?;
-            std::fs::write(description_path(f.identifier, dir), &xml)?;
+            if !test_hooks {
+                std::fs::write(description_path(f.identifier, dir), &xml)?;
+            }
             println!("{}", out.display());
         }
     }
@@ -120,7 +136,7 @@ fn main() -> Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let flag = |f: &str| args.iter().any(|a| a == f);
     match args.first().map(String::as_str) {
-        Some("fmu") => build_fmus(flag("--release"), flag("--timings")),
+        Some("fmu") => build_fmus_with(flag("--release"), flag("--timings"), flag("--test-hooks")),
         Some("docs") => docs::run(&root(), flag("--check")),
         Some("demo") => {
             let out = args.iter().position(|a| a == "--out").and_then(|i| args.get(i + 1));
@@ -128,7 +144,7 @@ fn main() -> Result<()> {
         }
         _ => {
             eprintln!(
-                "usage: cargo xtask fmu [--release] [--timings] | cargo xtask docs [--check] | cargo xtask demo [--out DIR] [--timings]"
+                "usage: cargo xtask fmu [--release] [--timings] [--test-hooks] | cargo xtask docs [--check] | cargo xtask demo [--out DIR] [--timings]"
             );
             std::process::exit(2)
         }

@@ -3,8 +3,9 @@
 //! Co-Simulation (RK4 with `n_substeps` sub-steps per communication step), the bare
 //! ODE in Model Exchange. It has a parameter of each type (Float64 with
 //! min/max/unit, Int32, Boolean, String), an input, outputs, one continuous state,
-//! and the test-only Boolean parameter `test_panic_in_do_step` that makes `do_step`
-//! panic (to prove the panic guard).
+//! and, with the cargo feature `test-hooks` (off by default, so not in the committed
+//! modelDescription), the test-only Boolean parameter `test_panic_in_do_step` that makes
+//! `do_step` panic (to prove the panic guard).
 //!
 //! It depends only on the export layer; it is not a uavtrack model.
 
@@ -35,7 +36,7 @@ pub mod vr {
     pub const Y_MAX: u32 = 8;
     /// A label (String parameter).
     pub const LABEL: u32 = 9;
-    /// Test-only: panic in do_step.
+    /// Test-only: panic in do_step (feature `test-hooks`).
     pub const TEST_PANIC: u32 = 10;
     /// Number of steps taken.
     pub const STEPS: u32 = 11;
@@ -147,6 +148,7 @@ const FIELDS: &[Field<Demo>] = &[
             Ok(())
         }),
     ),
+    #[cfg(feature = "test-hooks")]
     field!(
         bool,
         Variable::boolean(vr::TEST_PANIC, "test_panic_in_do_step")
@@ -193,6 +195,8 @@ pub struct Demo {
     y_min: f64,
     y_max: f64,
     label: String,
+    /// Test hook: panic in `do_step` (feature `test-hooks` only).
+    #[cfg(feature = "test-hooks")]
     test_panic: bool,
     steps: i32,
     saturated: bool,
@@ -233,6 +237,7 @@ impl FmuModel for Demo {
             y_min: f64::NEG_INFINITY,
             y_max: f64::INFINITY,
             label: String::new(),
+            #[cfg(feature = "test-hooks")]
             test_panic: false,
             steps: 0,
             saturated: false,
@@ -255,6 +260,7 @@ impl FmuModel for Demo {
         h_s: f64,
         _log: &mut Logger,
     ) -> Result<StepOutcome, ModelError> {
+        #[cfg(feature = "test-hooks")]
         assert!(!self.test_panic, "test_panic_in_do_step is set");
         let n = self.n_substeps.max(1);
         let dt = h_s / f64::from(n);

@@ -1,5 +1,5 @@
 //! The master's own importer (`uavtrack_master::fmu`) on the demo FMU of `target/fmu`
-//! (built by `cargo xtask fmu`): every call of [`FmuInstance`] in both FMI versions, the
+//! (built by `cargo xtask fmu --test-hooks`): every call of [`FmuInstance`] in both FMI versions, the
 //! FMU's log messages (FMI 2.0 through the variadic C shim, byte for byte), and the load
 //! errors of broken archives, each naming the file and what is wrong.
 
@@ -17,7 +17,7 @@ fn demo(v: FmiVersion) -> PathBuf {
         env!("CARGO_MANIFEST_DIR"),
         v.major()
     ));
-    assert!(p.is_file(), "{} is missing: run `cargo xtask fmu` first", p.display());
+    assert!(p.is_file(), "{} is missing: run `cargo xtask fmu --test-hooks` first", p.display());
     p
 }
 

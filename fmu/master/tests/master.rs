@@ -1,5 +1,5 @@
 //! The master end to end through the real `.fmu` archives of `target/fmu` (built by
-//! `cargo xtask fmu`): every built-in runs, overrides reach the right FMU parameter,
+//! `cargo xtask fmu --test-hooks`): every built-in runs, overrides reach the right FMU parameter,
 //! errors are clear, runs are deterministic, FMI 2.0 and 3.0 give identical snapshots.
 
 use std::path::PathBuf;
@@ -16,7 +16,11 @@ fn fmu_dir() -> PathBuf {
     for v in ["fmi3", "fmi2"] {
         for id in ["multirotor", "targets", "tracker", "camera", "servo"] {
             let p = d.join(v).join(format!("{id}.fmu"));
-            assert!(p.is_file(), "{} is missing: run `cargo xtask fmu` first", p.display());
+            assert!(
+                p.is_file(),
+                "{} is missing: run `cargo xtask fmu --test-hooks` first",
+                p.display()
+            );
         }
     }
     d
