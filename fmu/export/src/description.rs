@@ -343,12 +343,36 @@ pub fn describe_main<M: FmuModel>() -> i32 {
 /// drift test, see [`crate::model_description_drift_test!`]).
 pub fn assert_descriptions_current<M: FmuModel>(dir: &std::path::Path) {
     for (generated, path, committed) in committed_descriptions::<M>(dir) {
+        // The committed files are the golden list of value references: a variable that
+        // kept its name but not its value reference breaks every master wired to it.
+        let before = value_references(&committed);
+        for (name, vr) in value_references(&generated) {
+            if let Some((_, old)) = before.iter().find(|(n, _)| *n == name) {
+                assert!(
+                    *old == vr,
+                    "{}: value reference of `{name}` changed from {old} to {vr}; value \
+                     references are stable (restore it, or give a new variable a new one)",
+                    path.display()
+                );
+            }
+        }
         assert!(
             generated == committed,
             "{} is stale: run `cargo xtask fmu` and commit modelDescription/",
             path.display()
         );
     }
+}
+
+/// `(name, valueReference)` of every variable element of a modelDescription.
+pub(crate) fn value_references(xml: &str) -> Vec<(&str, &str)> {
+    fn attr<'a>(tag: &'a str, key: &str) -> Option<&'a str> {
+        let i = tag.find(&format!(" {key}=\""))? + key.len() + 3;
+        tag[i..].split('"').next()
+    }
+    xml.split('<')
+        .filter_map(|tag| Some((attr(tag, "name")?, attr(tag, "valueReference")?)))
+        .collect()
 }
 
 /// Emits the drift test of an FMU crate: the committed

@@ -537,3 +537,29 @@ fn fmu_states_belong_to_their_instance() {
         ffi3::free_instance::<T>(b);
     }
 }
+
+/// A changed value reference fails the drift check with a message naming the variable,
+/// even when everything else of the description is regenerated.
+#[test]
+fn drift_check_names_a_changed_value_reference() {
+    let dir = std::env::temp_dir().join(format!("uavtrack-vr-golden-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let id = T::INFO.model_identifier;
+    let fmi3 = model_description_fmi3::<T>();
+    let pairs = crate::description::value_references(&fmi3);
+    assert!(
+        pairs.len() >= 3 && pairs.iter().all(|(n, v)| !n.is_empty() && v.parse::<u32>().is_ok())
+    );
+    let (name, vr) = pairs[1];
+    let moved = fmi3.replace(
+        &format!("name=\"{name}\" valueReference=\"{vr}\""),
+        &format!("name=\"{name}\" valueReference=\"9999\""),
+    );
+    std::fs::write(dir.join(format!("{id}.fmi3.xml")), &moved).unwrap();
+    std::fs::write(dir.join(format!("{id}.fmi2.xml")), model_description_fmi2::<T>()).unwrap();
+    let e = std::panic::catch_unwind(|| crate::assert_descriptions_current::<T>(&dir))
+        .expect_err("a changed value reference must fail");
+    let m = crate::instance::panic_message(&*e);
+    assert!(m.contains(&format!("value reference of `{name}` changed from 9999 to {vr}")), "{m}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
