@@ -445,14 +445,17 @@ impl FmuModel for CameraFmu {
         match (kind, next.run.as_mut()) {
             (0, _) | (1, Some(Run::Teach { .. })) => {}
             (2, Some(Run::Servo { body, rng, .. })) => {
-                let mut x = [0.0; 18];
-                for v in &mut x {
+                // As written by `serialize`: rotation (column major), position, v, ω.
+                let p = &mut body.pose;
+                for v in p
+                    .world_from_camera
+                    .iter_mut()
+                    .chain(p.position_w_m.iter_mut())
+                    .chain(body.v_mps.iter_mut())
+                    .chain(body.w_radps.iter_mut())
+                {
                     *v = r.f64()?;
                 }
-                body.pose.world_from_camera = Matrix3::from_column_slice(&x[..9]);
-                body.pose.position_w_m = Vector3::new(x[9], x[10], x[11]);
-                body.v_mps = Vector3::new(x[12], x[13], x[14]);
-                body.w_radps = Vector3::new(x[15], x[16], x[17]);
                 let pos = r.u128()?;
                 rng.set_word_pos(pos);
             }

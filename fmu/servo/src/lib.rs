@@ -62,6 +62,15 @@ use vars::FIELDS;
 /// Number of feature slots.
 pub const N_SLOTS: usize = 8;
 
+/// The desired image of one slot: p_d and its rate.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct Desired {
+    u_px: f64,
+    v_px: f64,
+    du_px_s: f64,
+    dv_px_s: f64,
+}
+
 /// The inputs at one controller run.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Inputs {
@@ -70,7 +79,7 @@ struct Inputs {
     in_front: [bool; N_SLOTS],
     in_image: [bool; N_SLOTS],
     /// u, v, du, dv per slot.
-    desired: [[f64; 4]; N_SLOTS],
+    desired: [Desired; N_SLOTS],
     reference: [[f64; 2]; N_SLOTS],
 }
 
@@ -80,7 +89,7 @@ impl Default for Inputs {
             live: [[0.0; 2]; N_SLOTS],
             in_front: [true; N_SLOTS],
             in_image: [true; N_SLOTS],
-            desired: [[0.0; 4]; N_SLOTS],
+            desired: [Desired::default(); N_SLOTS],
             reference: [[0.0; 2]; N_SLOTS],
         }
     }
@@ -91,7 +100,11 @@ impl Inputs {
         self.live.iter().flatten().for_each(|v| b.extend(v.to_le_bytes()));
         b.extend(self.in_front.iter().map(|&x| u8::from(x)));
         b.extend(self.in_image.iter().map(|&x| u8::from(x)));
-        self.desired.iter().flatten().for_each(|v| b.extend(v.to_le_bytes()));
+        for d in &self.desired {
+            for v in [d.u_px, d.v_px, d.du_px_s, d.dv_px_s] {
+                b.extend(v.to_le_bytes());
+            }
+        }
         self.reference.iter().flatten().for_each(|v| b.extend(v.to_le_bytes()));
     }
 
@@ -106,8 +119,10 @@ impl Inputs {
         for v in &mut x.in_image {
             *v = r.u8()? != 0;
         }
-        for v in x.desired.iter_mut().flatten() {
-            *v = r.f64()?;
+        for d in &mut x.desired {
+            for v in [&mut d.u_px, &mut d.v_px, &mut d.du_px_s, &mut d.dv_px_s] {
+                *v = r.f64()?;
+            }
         }
         for v in x.reference.iter_mut().flatten() {
             *v = r.f64()?;
@@ -293,8 +308,8 @@ impl ServoFmu {
                 in_image: inp.in_image[i],
             })
             .collect();
-        let desired: Vec<[f64; 2]> = inp.desired[..n].iter().map(|d| [d[0], d[1]]).collect();
-        let moving = inp.desired[..n].iter().any(|d| d[2] != 0.0 || d[3] != 0.0);
+        let desired: Vec<[f64; 2]> = inp.desired[..n].iter().map(|d| [d.u_px, d.v_px]).collect();
+        let moving = inp.desired[..n].iter().any(|d| d.du_px_s != 0.0 || d.dv_px_s != 0.0);
         // The rate tracker follows p_d for its continuity; its clones evaluate the
         // desired signals at p_d ± τ ṗ_d.
         let here = run.rates.update(&desired, &s);
@@ -308,7 +323,7 @@ impl ServoFmu {
             let shifted = |sign: f64| -> Vec<[f64; 2]> {
                 inp.desired[..n]
                     .iter()
-                    .map(|d| [d[0] + sign * tau * d[2], d[1] + sign * tau * d[3]])
+                    .map(|d| [d.u_px + sign * tau * d.du_px_s, d.v_px + sign * tau * d.dv_px_s])
                     .collect()
             };
             let plus = run.rates.clone().update(&shifted(1.0), &s);

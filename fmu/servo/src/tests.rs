@@ -183,7 +183,7 @@ fn degenerate_inputs_report_status() {
     let refpx = [[200.0, 150.0], [450.0, 160.0], [430.0, 350.0], [210.0, 330.0]];
     for (i, p) in refpx.iter().enumerate() {
         f.inputs.reference[i] = *p;
-        f.inputs.desired[i] = [p[0], p[1], 0.0, 0.0];
+        f.inputs.desired[i] = Desired { u_px: p[0], v_px: p[1], ..Desired::default() };
         f.inputs.live[i] = [100.0 * (i + 1) as f64, 100.0 * (i + 1) as f64];
     }
     f.do_step(0.0, 0.01, &mut log()).unwrap();
@@ -220,7 +220,8 @@ fn serialize_round_trip() {
         let feats = cam.project_exact(&pose.points_in_camera(&scene.points_w_m));
         for i in 0..4 {
             f.inputs.reference[i] = refpx[i];
-            f.inputs.desired[i] = [refpx[i][0], refpx[i][1], 0.0, 0.0];
+            f.inputs.desired[i] =
+                Desired { u_px: refpx[i][0], v_px: refpx[i][1], ..Desired::default() };
             f.inputs.live[i] = feats[i].pixel_px.unwrap();
         }
         f.do_step(k as f64 * 0.01, 0.01, &mut log()).unwrap();

@@ -226,7 +226,7 @@ pub(crate) const FIELDS: &[Field<ServoFmu>] = &[
             .range(-1e7, 1e7)
             .unit("px")
             .description("Desired image p_d(t): pixel u"),
-        |m, i| m.inputs.desired[i][0],
+        |m, i| m.inputs.desired[i].u_px,
         array("desired", N_SLOTS as u32, 4)
     ),
     field!(
@@ -236,7 +236,7 @@ pub(crate) const FIELDS: &[Field<ServoFmu>] = &[
             .range(-1e7, 1e7)
             .unit("px")
             .description("Desired image p_d(t): pixel v"),
-        |m, i| m.inputs.desired[i][1],
+        |m, i| m.inputs.desired[i].v_px,
         array("desired", N_SLOTS as u32, 4)
     ),
     field!(
@@ -246,7 +246,7 @@ pub(crate) const FIELDS: &[Field<ServoFmu>] = &[
             .range(-1e7, 1e7)
             .unit("px/s")
             .description("Desired pixel rate dp_d/dt: u"),
-        |m, i| m.inputs.desired[i][2],
+        |m, i| m.inputs.desired[i].du_px_s,
         array("desired", N_SLOTS as u32, 4)
     ),
     field!(
@@ -256,7 +256,7 @@ pub(crate) const FIELDS: &[Field<ServoFmu>] = &[
             .range(-1e7, 1e7)
             .unit("px/s")
             .description("Desired pixel rate dp_d/dt: v"),
-        |m, i| m.inputs.desired[i][3],
+        |m, i| m.inputs.desired[i].dv_px_s,
         array("desired", N_SLOTS as u32, 4)
     ),
     field!(
