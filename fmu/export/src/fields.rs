@@ -34,6 +34,9 @@
 use crate::bytes::ByteReader;
 use crate::model::{Causality, FmuModel, Initial, ModelError, Start, ValueRef, VarType, Variable};
 
+/// The setter of a String entry: stores element `i`, or refuses the value with a message.
+pub type StrSetter<M> = fn(&mut M, usize, &str) -> Result<(), String>;
+
 /// How the element `i` of an entry is read and written.
 pub enum Access<M> {
     /// The independent variable (time): kept by the layer, not by the model.
@@ -64,7 +67,7 @@ pub enum Access<M> {
         /// Reads element `i`.
         get: fn(&M, usize) -> &str,
         /// Writes element `i`, or refuses the value with a message (`None`: read-only).
-        set: Option<fn(&mut M, usize, &str) -> Result<(), String>>,
+        set: Option<StrSetter<M>>,
     },
 }
 
@@ -144,7 +147,7 @@ impl<M> Field<M> {
     pub const fn str(
         var: Variable,
         get: fn(&M, usize) -> &str,
-        set: Option<fn(&mut M, usize, &str) -> Result<(), String>>,
+        set: Option<StrSetter<M>>,
     ) -> Self {
         Self { var, array: None, access: Access::Str { get, set } }
     }

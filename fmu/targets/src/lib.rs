@@ -433,7 +433,7 @@ impl TargetsFmu {
             spread_m: p.spread_m,
             center_m: p.center_m,
             roam_radius_m: (roam > 0.0).then_some(roam),
-            rogue: (rogue_index >= 0).then(|| RogueSettings {
+            rogue: (rogue_index >= 0).then_some(RogueSettings {
                 index: rogue_index as usize,
                 start_s: p.rogue_start_s,
                 speed_m_s: p.rogue_speed_m_s,
