@@ -144,11 +144,7 @@ impl<M> Field<M> {
 
     /// A String entry.
     #[must_use]
-    pub const fn str(
-        var: Variable,
-        get: fn(&M, usize) -> &str,
-        set: Option<StrSetter<M>>,
-    ) -> Self {
+    pub const fn str(var: Variable, get: fn(&M, usize) -> &str, set: Option<StrSetter<M>>) -> Self {
         Self { var, array: None, access: Access::Str { get, set } }
     }
 
