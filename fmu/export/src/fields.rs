@@ -18,10 +18,13 @@
 //! - Value references are literals in the table and never derived from the position
 //!   of an entry: inserting an entry changes no other value reference. The committed
 //!   `modelDescription/*.xml` are the golden list (the drift test of each FMU crate
-//!   fails when a name, value reference, causality or type changes).
-//! - An array entry (`.array(name, len, stride)`) stands for `len` variables
-//!   `name[i].<var name>` with value references `vr + i * stride`; its accessors get
-//!   the element index `i` (0 for a scalar entry).
+//!   fails when a name, value reference, causality or type changes, and names the
+//!   variable whose value reference changed).
+//! - An array entry (`field!(…, array(name, len, stride))`, or [`Field::array`]) stands
+//!   for `len` variables `name[i].<var name>` with value references `vr + i * stride`;
+//!   its accessors get the element index `i` (0 for a scalar entry). The variables are
+//!   listed in entry order, a run of consecutive array entries of one length element by
+//!   element (see [`expand`]).
 //! - Start values: an explicit `start_*` on the [`Variable`] wins; otherwise every
 //!   entry that needs one (parameters, inputs, explicit `initial` exact/approx) takes
 //!   the value its getter reads from [`FmuModel::start_values`] — normally the model

@@ -1,10 +1,13 @@
 //! The FMI 3.0 and FMI 2.0 export layer of uavtrack: the one crate of the workspace
-//! with `unsafe` FFI. A model author writes safe Rust — a variable table
-//! (`&'static [Variable]`) and an [`FmuModel`] implementation — and calls
+//! with `unsafe` FFI. A model author writes safe Rust — a field-bound variable table
+//! ([`FmuModel::FIELDS`], a `const` slice of [`Field`]s: name, explicit value
+//! reference, metadata and the accessor of the model field, see [`fields`]) and an
+//! [`FmuModel`] implementation without getters or setters of its own — and calls
 //! [`export_fmu!`] once in a cdylib crate; the shared library then exports every C
 //! function of FMI 3.0 *and* FMI 2.0 (Co-Simulation, and Model Exchange where the
 //! model offers it), and [`model_description_fmi3`] / [`model_description_fmi2`]
-//! generate the matching `modelDescription.xml` from the same table.
+//! generate the matching `modelDescription.xml` from the same table. Model calls fail
+//! with a [`ModelError`].
 //!
 //! This crate must not depend on the models (`uavtrack-models`) or on anything but
 //! the project's FMI C declarations (`uavtrack-fmi-abi`, checked against the official
