@@ -148,7 +148,7 @@ fn check_state_size(len: usize, limit: usize) -> Result<(), String> {
 }
 
 const SERIAL_MAGIC: &[u8; 8] = b"UAVTFMUS";
-const SERIAL_VERSION: u16 = 1;
+const SERIAL_VERSION: u16 = 2;
 
 /// A saved FMU state: a clone of the model and of the layer state.
 #[derive(Debug, Clone)]
@@ -309,8 +309,8 @@ impl<M: FmuModel> Instance<M> {
 
     fn version_prefix(&self) -> &'static str {
         match self.ctx.fmi_version {
-            FmiVersion::Fmi2 => "fmi2",
-            FmiVersion::Fmi3 => "fmi3",
+            FmiVersion::V2 => "fmi2",
+            FmiVersion::V3 => "fmi3",
         }
     }
 
@@ -355,7 +355,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// The message of a value the model refused (`what` names the kind of value).
-    fn refused(&self, what: &str, vr: ValueRef, e: &str) -> String {
+    fn refused(&self, what: &str, vr: ValueRef, e: &dyn std::fmt::Display) -> String {
         let name = self.var(vr).map_or("?", |v| &v.name);
         format!("{what} \"{name}\": {e}")
     }
