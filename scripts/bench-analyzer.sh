@@ -12,7 +12,7 @@ DIR=${DIR:-${TMPDIR:-/tmp}}
 LOG="$DIR/uavtrack-bench-$$.mcap"
 trap 'rm -f "$LOG"' EXIT
 
-cargo build -q --profile "$PROFILE" -p uavtrack-analyzer --bin uavtrack --bench gen_bench_log
+cargo build -q --profile "$PROFILE" -p uavtrack -p uavtrack-analyzer --bin uavtrack --bench gen_bench_log
 OUT=target/$([ "$PROFILE" = dev ] && echo debug || echo "$PROFILE")
 GEN=$(ls -t "$OUT"/deps/gen_bench_log-* | grep -v '\.d$' | head -1)
 

@@ -2,7 +2,7 @@
 # Regenerates the sample flight logs in logs/ (or in the directory given) from the list in
 # logs/logs.txt, with `uavtrack simulate` and the FMUs of `cargo xtask fmu`.
 # Usage: scripts/make-logs.sh [OUT_DIR]
-# The logs are deterministic: analyzer/tests/record_logs.rs regenerates them into a
+# The logs are deterministic: cli/tests/record_logs.rs regenerates them into a
 # temporary directory and compares the bytes.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -5,7 +5,7 @@
 # Each study is one `uavtrack sweep`; every run goes through the FMUs (FMI 3.0).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-[ -n "${NO_BUILD:-}" ] || cargo build --quiet --locked -p uavtrack-analyzer --bin uavtrack
+[ -n "${NO_BUILD:-}" ] || cargo build --quiet --locked -p uavtrack --bin uavtrack
 UAVTRACK=target/debug/uavtrack
 OUT=docs/trade-studies
 JOBS=${JOBS:-$(nproc)}

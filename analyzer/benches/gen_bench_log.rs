@@ -8,8 +8,8 @@
 
 use std::f64::consts::PI;
 
-use uavtrack_analyzer::format::Quaternion;
-use uavtrack_analyzer::testlog::{
+use uavtrack_flightlog::Quaternion;
+use uavtrack_testlog::{
     TestTarget, TrackingLogSpec, camera_down, square_calibration, write_tracking_log,
 };
 

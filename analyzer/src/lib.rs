@@ -1,22 +1,18 @@
-//! uavtrack flight logs: the MCAP format ([`format`]), reading any MCAP file in bounded
-//! memory ([`read`], [`decode`], [`info`]), the analyzer that scores tracking and servo runs
-//! from ground truth ([`analyze`], [`mapping`]), its tables ([`table`]) and plots ([`plot`]),
-//! and the `uavtrack` command line ([`cli`]).
+//! The uavtrack flight-log analyzer: reading any MCAP file in bounded memory ([`read`],
+//! [`decode`], [`info`]), scoring tracking and servo runs from ground truth ([`analyze`],
+//! [`mapping`]), its tables ([`table`]) and plots ([`plot`]).
 //!
-//! Architecture invariant: only this crate knows MCAP and the table formats (its own CSV and
-//! Parquet code, [`table`]); the log format is defined
-//! once in [`format`] and used by both the recorder and the analyzer. The analyzer never
-//! trusts a controller's claims where truth allows recomputing them.
+//! Architecture invariant: the analyzer knows the log format (`uavtrack-flightlog`, re-exported
+//! as [`format`]) and MCAP, and nothing of FMI, the co-simulation master, the recorder or the
+//! command line: scoring a log compiles no FMU importer. It never trusts a controller's claims
+//! where truth allows recomputing them.
+
+pub use uavtrack_flightlog as format;
 
 pub mod analyze;
-pub mod cli;
 pub mod decode;
-pub mod format;
 pub mod info;
 pub mod mapping;
 pub mod plot;
 pub mod read;
-pub mod record;
-pub mod sweep;
 pub mod table;
-pub mod testlog;

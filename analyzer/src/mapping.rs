@@ -8,7 +8,7 @@ use crate::analyze::geometry::FrameConvention;
 use crate::format::{FRAME_CAMERA, FRAME_VEHICLE, topics};
 
 /// How the camera is mounted when the log has no vehicle→camera transform.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum CameraMount {
     /// Stabilized, looking straight down whatever the attitude; image right = east, image

@@ -30,8 +30,9 @@ pub struct PlotError {
     pub what: String,
 }
 
-/// Registers the embedded font with plotters (once per process).
-pub(crate) fn register_font() {
+/// Registers the embedded font with plotters (once per process); every plot of the
+/// analyzer calls it, and so must any other crate drawing with plotters (the sweep plots).
+pub fn register_font() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
         // The embedded font is valid; should it not be, text is simply not drawn.

@@ -5,9 +5,9 @@ use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 
 use uavtrack_analyzer::analyze::{AnalyzeOptions, analyze_file};
-use uavtrack_analyzer::format::Quaternion;
 use uavtrack_analyzer::info::file_info;
-use uavtrack_analyzer::testlog::{
+use uavtrack_flightlog::Quaternion;
+use uavtrack_testlog::{
     ServoLogSpec, TestTarget, TrackingLogSpec, camera_down, square_calibration, write_servo_log,
     write_tracking_log,
 };

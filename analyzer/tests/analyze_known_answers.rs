@@ -4,8 +4,8 @@ use std::f64::consts::PI;
 use std::path::PathBuf;
 
 use uavtrack_analyzer::analyze::{AnalyzeOptions, analyze_file};
-use uavtrack_analyzer::format::{Pose, Quaternion, Vector3};
-use uavtrack_analyzer::testlog::{
+use uavtrack_flightlog::{Pose, Quaternion, Vector3};
+use uavtrack_testlog::{
     ServoLogSpec, TestTarget, TrackingLogSpec, axis_angle, camera_down, quat_mul,
     square_calibration, write_servo_log, write_tracking_log,
 };
@@ -349,7 +349,7 @@ fn a_truncated_log_gives_a_clear_error_and_the_scores_of_what_was_read() {
 fn truth_between_sparse_poses_uses_the_interpolated_pose() {
     // Poses at 1 Hz only (x = 10 t, exactly linear), truth at 10 Hz, a target at x = 15.05 m
     // under a 90° nadir camera at 10 m: in view for t ∈ [0.505, 2.505] s, as with dense poses.
-    use uavtrack_analyzer::format::{
+    use uavtrack_flightlog::{
         CameraCalibration, FrameTransform, FrameTransforms, PoseInFrame, TargetTruth, Targets,
         Timestamp, schema_json,
     };

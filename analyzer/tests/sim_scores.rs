@@ -13,16 +13,16 @@
 use std::path::PathBuf;
 
 use uavtrack_analyzer::analyze::{AnalyzeOptions, analyze_file};
-use uavtrack_analyzer::format::Quaternion;
-use uavtrack_analyzer::testlog::{
-    TestTarget, TrackingLogSpec, axis_angle, camera_down, quat_mul, square_calibration,
-    write_tracking_log,
-};
+use uavtrack_flightlog::Quaternion;
 use uavtrack_models::tracking::camera::CameraMount;
 use uavtrack_models::tracking::sim::{
     ClosedLoopResult, ClosedLoopSettings, ScoreOptions, run, score,
 };
 use uavtrack_models::tracking::targets::{SyntheticSettings, SyntheticTargets};
+use uavtrack_testlog::{
+    TestTarget, TrackingLogSpec, axis_angle, camera_down, quat_mul, square_calibration,
+    write_tracking_log,
+};
 
 /// Samples every 0.1 s (every 10th plant step).
 const RECORD_EVERY: usize = 10;

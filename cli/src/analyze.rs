@@ -11,11 +11,11 @@ use std::process::ExitCode;
 
 use anyhow::Context as _;
 
-use crate::analyze::geometry::FrameConvention;
-use crate::analyze::report::Report;
-use crate::analyze::{AnalyzeOptions, analyze_file};
-use crate::mapping::{CameraMount, Mapping};
-use crate::table::{TableFormat, write_tables};
+use uavtrack_analyzer::analyze::geometry::FrameConvention;
+use uavtrack_analyzer::analyze::report::Report;
+use uavtrack_analyzer::analyze::{AnalyzeOptions, analyze_file};
+use uavtrack_analyzer::mapping::{CameraMount, Mapping};
+use uavtrack_analyzer::table::{TableFormat, write_tables};
 
 /// Arguments of `uavtrack analyze`.
 #[derive(Debug, clap::Args)]
@@ -62,44 +62,44 @@ pub struct Args {
 #[derive(Debug, clap::Args)]
 pub struct MappingArgs {
     /// Vehicle pose topic (foxglove.PoseInFrame).
-    #[arg(long, value_name = "TOPIC", default_value = crate::format::topics::VEHICLE_POSE)]
+    #[arg(long, value_name = "TOPIC", default_value = uavtrack_flightlog::topics::VEHICLE_POSE)]
     pub pose_topic: String,
     /// Transforms topic (foxglove.FrameTransforms).
-    #[arg(long, value_name = "TOPIC", default_value = crate::format::topics::TF)]
+    #[arg(long, value_name = "TOPIC", default_value = uavtrack_flightlog::topics::TF)]
     pub tf_topic: String,
     /// Camera calibration topic (foxglove.CameraCalibration).
-    #[arg(long, value_name = "TOPIC", default_value = crate::format::topics::CAMERA_CALIBRATION)]
+    #[arg(long, value_name = "TOPIC", default_value = uavtrack_flightlog::topics::CAMERA_CALIBRATION)]
     pub calibration_topic: String,
     /// Ground-truth targets topic (uavtrack.Targets).
-    #[arg(long, value_name = "TOPIC", default_value = crate::format::topics::TARGETS_TRUTH)]
+    #[arg(long, value_name = "TOPIC", default_value = uavtrack_flightlog::topics::TARGETS_TRUTH)]
     pub truth_topic: String,
     /// Tracker status topic (uavtrack.TrackerStatus).
-    #[arg(long, value_name = "TOPIC", default_value = crate::format::topics::TRACKER_STATUS)]
+    #[arg(long, value_name = "TOPIC", default_value = uavtrack_flightlog::topics::TRACKER_STATUS)]
     pub status_topic: String,
     /// Servo state topic (uavtrack.ServoState).
-    #[arg(long, value_name = "TOPIC", default_value = crate::format::topics::SERVO_STATE)]
+    #[arg(long, value_name = "TOPIC", default_value = uavtrack_flightlog::topics::SERVO_STATE)]
     pub servo_state_topic: String,
     /// Servo features topic (uavtrack.ServoFeatures).
-    #[arg(long, value_name = "TOPIC", default_value = crate::format::topics::SERVO_FEATURES)]
+    #[arg(long, value_name = "TOPIC", default_value = uavtrack_flightlog::topics::SERVO_FEATURES)]
     pub servo_features_topic: String,
     /// Servo calibration topic (uavtrack.ServoCalibration).
-    #[arg(long, value_name = "TOPIC", default_value = crate::format::topics::SERVO_CALIBRATION)]
+    #[arg(long, value_name = "TOPIC", default_value = uavtrack_flightlog::topics::SERVO_CALIBRATION)]
     pub servo_calibration_topic: String,
     /// Live camera pose topic (foxglove.PoseInFrame).
-    #[arg(long, value_name = "TOPIC", default_value = crate::format::topics::CAMERA_POSE_LIVE)]
+    #[arg(long, value_name = "TOPIC", default_value = uavtrack_flightlog::topics::CAMERA_POSE_LIVE)]
     pub camera_pose_live_topic: String,
     /// Desired camera pose topic (foxglove.PoseInFrame).
-    #[arg(long, value_name = "TOPIC", default_value = crate::format::topics::CAMERA_POSE_DESIRED)]
+    #[arg(long, value_name = "TOPIC", default_value = uavtrack_flightlog::topics::CAMERA_POSE_DESIRED)]
     pub camera_pose_desired_topic: String,
     /// Vehicle frame id in the transforms.
-    #[arg(long, value_name = "FRAME", default_value = crate::format::FRAME_VEHICLE)]
+    #[arg(long, value_name = "FRAME", default_value = uavtrack_flightlog::FRAME_VEHICLE)]
     pub vehicle_frame: String,
     /// Camera frame id in the transforms.
-    #[arg(long, value_name = "FRAME", default_value = crate::format::FRAME_CAMERA)]
+    #[arg(long, value_name = "FRAME", default_value = uavtrack_flightlog::FRAME_CAMERA)]
     pub camera_frame: String,
     /// World/body frame convention of the log's poses.
-    #[arg(long, value_enum, default_value_t = FrameConvention::Enu)]
-    pub frame_convention: FrameConvention,
+    #[arg(long, value_enum, default_value_t = FrameConventionArg::Enu)]
+    pub frame_convention: FrameConventionArg,
     /// Ground-truth targets from a CSV `t_s,target_id,x_m,y_m,kind` (t since the log start;
     /// x east, y north) instead of the truth topic.
     #[arg(long, value_name = "FILE")]
@@ -109,10 +109,48 @@ pub struct MappingArgs {
     pub camera_fov_deg: Option<String>,
     /// Camera mounting, when the transforms have no vehicle→camera.
     #[arg(long, value_enum)]
-    pub camera_mount: Option<CameraMount>,
+    pub camera_mount: Option<CameraMountArg>,
     /// Use --camera-fov-deg / --camera-mount even when the log has a calibration / mount.
     #[arg(long)]
     pub force_camera: bool,
+}
+
+/// [`FrameConvention`] on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum FrameConventionArg {
+    /// World x east, y north, z up; body x forward, y left, z up (the project's).
+    #[default]
+    Enu,
+    /// World x north, y east, z down; body x forward, y right, z down (PX4, aerospace).
+    Ned,
+}
+
+impl From<FrameConventionArg> for FrameConvention {
+    fn from(a: FrameConventionArg) -> Self {
+        match a {
+            FrameConventionArg::Enu => Self::Enu,
+            FrameConventionArg::Ned => Self::Ned,
+        }
+    }
+}
+
+/// [`CameraMount`] on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum CameraMountArg {
+    /// Stabilized, looking straight down whatever the attitude; image right = east, image
+    /// down = south.
+    Nadir,
+    /// Fixed to the body, looking along the body's down axis; image right = body forward.
+    Body,
+}
+
+impl From<CameraMountArg> for CameraMount {
+    fn from(a: CameraMountArg) -> Self {
+        match a {
+            CameraMountArg::Nadir => Self::Nadir,
+            CameraMountArg::Body => Self::Body,
+        }
+    }
 }
 
 impl MappingArgs {
@@ -145,10 +183,10 @@ impl MappingArgs {
             camera_pose_desired_topic: self.camera_pose_desired_topic.clone(),
             vehicle_frame: self.vehicle_frame.clone(),
             camera_frame: self.camera_frame.clone(),
-            frame_convention: self.frame_convention,
+            frame_convention: self.frame_convention.into(),
             targets_csv: self.targets_csv.clone(),
             camera_fov_rad: fov,
-            camera_mount: self.camera_mount,
+            camera_mount: self.camera_mount.map(Into::into),
             force_camera: self.force_camera,
         })
     }
@@ -177,8 +215,10 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     for (i, path) in args.logs.iter().enumerate() {
         let analysis = match analyze_file(path, &opts) {
             Ok(a) => a,
-            Err(e @ crate::analyze::AnalyzeError::Options(_)) => return Err(e.into()),
-            Err(e @ crate::analyze::AnalyzeError::TargetsCsv(_)) => return Err(e.into()),
+            Err(e @ uavtrack_analyzer::analyze::AnalyzeError::Options(_)) => return Err(e.into()),
+            Err(e @ uavtrack_analyzer::analyze::AnalyzeError::TargetsCsv(_)) => {
+                return Err(e.into());
+            }
             Err(e) => {
                 eprintln!("error: {e}");
                 failed = true;
@@ -201,7 +241,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             if nothing && r.missing.is_empty() {
                 eprintln!("{}: no tracking or servo data to score", r.file);
             }
-            if let Ok(info) = crate::info::file_info(path, false) {
+            if let Ok(info) = uavtrack_analyzer::info::file_info(path, false) {
                 eprintln!("{}: what the file contains:\n{}", r.file, indent(&info.to_text()));
             }
         }
@@ -210,7 +250,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
                 .file_stem()
                 .map_or_else(|| format!("log{i}"), |s| s.to_string_lossy().into_owned());
             let prefix = if args.logs.len() > 1 { format!("{i:02}_{stem}") } else { stem };
-            let files = crate::plot::write_plots(
+            let files = uavtrack_analyzer::plot::write_plots(
                 dir,
                 &prefix,
                 r,

@@ -29,7 +29,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let mut failed = false;
     let mut infos = Vec::new();
     for p in &args.logs {
-        match crate::info::file_info(p, args.scan) {
+        match uavtrack_analyzer::info::file_info(p, args.scan) {
             Ok(i) => infos.push(i),
             Err(e) => {
                 eprintln!("error: {e}");

@@ -1,4 +1,9 @@
-//! The `uavtrack` subcommands. Each module owns its clap `Args` struct and a `run` function.
+//! The `uavtrack` command line: every subcommand (`simulate`, `scenarios`, `analyze`, `info`,
+//! `sweep`, `merge`), one module each with its clap `Args` and `run`.
+//!
+//! The only crate that depends on clap, anyhow and indicatif; the libraries below it report
+//! typed errors and draw no progress. It adds no behaviour of its own beyond parsing
+//! arguments, printing and exit codes.
 
 pub mod analyze;
 pub mod info;

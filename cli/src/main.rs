@@ -3,8 +3,8 @@
 use clap::Parser as _;
 
 fn main() -> std::process::ExitCode {
-    let cli = uavtrack_analyzer::cli::Cli::parse();
-    match uavtrack_analyzer::cli::run(cli) {
+    let cli = uavtrack_cli::Cli::parse();
+    match uavtrack_cli::run(cli) {
         Ok(code) => code,
         Err(e) => {
             eprintln!("error: {e:#}");

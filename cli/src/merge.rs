@@ -1,12 +1,12 @@
 //! `uavtrack merge`: the per-shard tables of a sweep into one (see
-//! [`crate::sweep::merge_csv`]).
+//! [`uavtrack_sweep::merge_csv`]).
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::Context as _;
 
-use crate::table::{TableFormat, write_table};
+use uavtrack_analyzer::table::{TableFormat, write_table};
 
 /// Arguments of `uavtrack merge`.
 #[derive(Debug, clap::Args)]
@@ -33,20 +33,21 @@ pub struct Args {
 /// # Errors
 /// Unreadable or inconsistent tables, an unwritable output.
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
-    let (text, missing) = crate::sweep::merge_csv(&args.tables)?;
+    let (text, missing) = uavtrack_sweep::merge_csv(&args.tables)?;
     std::fs::write(&args.out, &text).with_context(|| format!("writing {}", args.out.display()))?;
     let rows = text.lines().count().saturating_sub(1);
     println!("{}: {rows} runs from {} tables", args.out.display(), args.tables.len());
     if args.parquet.is_some() || args.plots.is_some() {
-        let table = crate::table::csv::from_csv(&text, &crate::sweep::run::sweep_column_type)
-            .with_context(|| format!("reading back {}", args.out.display()))?;
+        let table =
+            uavtrack_analyzer::table::csv::from_csv(&text, &uavtrack_sweep::run::sweep_column_type)
+                .with_context(|| format!("reading back {}", args.out.display()))?;
         if let Some(p) = &args.parquet {
             write_table(&table, p, TableFormat::Parquet)?;
             println!("{}", p.display());
         }
         if let Some(dir) = &args.plots {
             let plots =
-                crate::sweep::plot::write_sweep_plots(&table, dir).map_err(anyhow::Error::msg)?;
+                uavtrack_sweep::plot::write_sweep_plots(&table, dir).map_err(anyhow::Error::msg)?;
             println!("{} plots in {}", plots.len(), dir.display());
         }
     }

@@ -1,5 +1,5 @@
 //! `uavtrack simulate`: runs a scenario through the FMUs (the co-simulation master of
-//! `uavtrack-master`) and writes an MCAP flight log ([`crate::record::McapRecorder`]).
+//! `uavtrack-master`) and writes an MCAP flight log ([`uavtrack_recorder::McapRecorder`]).
 //!
 //! The log is written to `<out>.partial` and renamed to `<out>` when the run has finished,
 //! so a failed run never leaves a truncated file under the requested name. A progress bar is
@@ -14,7 +14,7 @@ use std::time::Instant;
 use anyhow::Context as _;
 use uavtrack_master::{Scenario, SimOptions, Simulation};
 
-use crate::record::{McapRecorder, RecorderOptions};
+use uavtrack_recorder::{McapRecorder, RecorderOptions};
 
 /// The `--set` keys, for `--help`.
 fn keys_help() -> String {

@@ -1,5 +1,5 @@
 //! `uavtrack sweep`: a grid over scenario keys, run in parallel through the FMUs, one row per
-//! run (see [`crate::sweep`]).
+//! run (see [`uavtrack_sweep`]).
 
 use std::io::IsTerminal as _;
 use std::path::PathBuf;
@@ -9,10 +9,10 @@ use std::time::Instant;
 use anyhow::Context as _;
 use uavtrack_master::{Scenario, SimOptions};
 
-use crate::analyze::AnalyzeOptions;
-use crate::sweep::run::{log_name, table_name};
-use crate::sweep::{Axis, Grid, Shard, SweepSpec, run_sweep, sweep_table};
-use crate::table::{TableFormat, write_table};
+use uavtrack_analyzer::analyze::AnalyzeOptions;
+use uavtrack_analyzer::table::{TableFormat, write_table};
+use uavtrack_sweep::run::{log_name, table_name};
+use uavtrack_sweep::{Axis, Grid, Shard, SweepSpec, run_sweep, sweep_table};
 
 const AFTER_HELP: &str = "\
 Examples:
@@ -187,7 +187,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         written.push(format!("{}/{}…", spec.log_dir.display(), log_name(0)));
     }
     if !args.no_plots && spec.shard == Shard::ALL {
-        let plots = crate::sweep::plot::write_sweep_plots(&table, &args.out.join("plots"))
+        let plots = uavtrack_sweep::plot::write_sweep_plots(&table, &args.out.join("plots"))
             .map_err(anyhow::Error::msg)?;
         if !plots.is_empty() {
             written.push(format!("{} plots in {}/plots", plots.len(), args.out.display()));

@@ -3,7 +3,7 @@
 //! pinhole intrinsics derived from its field of view, projection through K and the ground
 //! footprint.
 //!
-//! Frames (see [`crate::format`]): world z up, x east, y north; the vehicle (body) frame is
+//! Frames (see [`uavtrack_flightlog`]): world z up, x east, y north; the vehicle (body) frame is
 //! reached from world by pitch θ about world y, then roll φ about body x, so
 //! `world_from_vehicle` = R_y(θ) R_x(φ) (yaw is zero). The models' camera frame C has the
 //! boresight along −z, image right +x and image up +y
@@ -18,7 +18,7 @@
 //! c_y / tan(fov_y/2). A point is then in view (models: depth > 0, |u| ≤ tan(fov_x/2), |v| ≤
 //! tan(fov_y/2)) exactly when its optical-frame z > 0 and its pixel lies in [0, W] × [0, H].
 
-use crate::format::{Quaternion, Vector3};
+use uavtrack_flightlog::{Quaternion, Vector3};
 
 /// A 3×3 matrix, row-major: `m[row][col]`.
 pub type Mat3 = [[f64; 3]; 3];

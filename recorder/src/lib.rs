@@ -1,12 +1,12 @@
 //! The MCAP flight-log recorder: a [`Sink`] of the co-simulation master that writes the
-//! log of `docs/flight-log.md` in the format of [`crate::format`].
+//! log of `docs/flight-log.md` in the format of [`uavtrack_flightlog`].
 //!
 //! The file: chunked, zstd-compressed (single-threaded, so the bytes do not depend on the
 //! machine), with message indexes, chunk indexes, statistics and a summary section. One
 //! channel per topic of the run kind, JSON-encoded with the `jsonschema` of its message type
-//! ([`crate::format::schema_json`]); log time = publish time = nanoseconds of simulation
+//! ([`uavtrack_flightlog::schema_json`]); log time = publish time = nanoseconds of simulation
 //! time since the start. Before the first message: the run's metadata record, one metadata
-//! record per FMU instance ([`crate::format::records`]) and the resolved scenario as the
+//! record per FMU instance ([`uavtrack_flightlog::records`]) and the resolved scenario as the
 //! attachment `scenario.toml`.
 //!
 //! Determinism: nothing reads the wall clock (attachment times are 0), every map is ordered,
@@ -43,9 +43,9 @@ use std::path::Path;
 
 use uavtrack_master::{FmuInfo, RunInfo, Sink, SinkError, Snapshot, Value};
 
-use crate::format::{self, Message, Timestamp};
+use uavtrack_flightlog::{self as format, Message, Timestamp};
 
-pub use crate::format::records::RUN_END_METADATA;
+pub use uavtrack_flightlog::records::RUN_END_METADATA;
 
 /// What can go wrong while recording.
 #[derive(Debug, thiserror::Error)]
@@ -572,7 +572,7 @@ impl<W: Write + Seek> Sink for McapRecorder<W> {
 
 /// Colors used in the scene and the image annotations.
 pub mod colors {
-    use crate::format::Color;
+    use uavtrack_flightlog::Color;
 
     /// A target in view.
     pub const IN_VIEW: Color = Color { r: 0.1, g: 0.8, b: 0.2, a: 1.0 };

@@ -12,10 +12,11 @@
 
 use super::tracking::Every;
 use super::{Batch, ChannelSpec, Outputs, Params, RecordError, RecorderOptions, colors};
-use crate::format::{
-    self, CameraCalibration, CircleAnnotation, FrameTransform, FrameTransforms, ImageAnnotations,
-    Intrinsics, Point2, PointsAnnotation, Pose, PoseInFrame, Quaternion, ServoCalibration,
-    ServoFeature, ServoFeatures, ServoState, TextAnnotation, Timestamp, Vector3, topics,
+use uavtrack_flightlog::{
+    self as format, CameraCalibration, CircleAnnotation, FrameTransform, FrameTransforms,
+    ImageAnnotations, Intrinsics, Point2, PointsAnnotation, Pose, PoseInFrame, Quaternion,
+    ServoCalibration, ServoFeature, ServoFeatures, ServoState, TextAnnotation, Timestamp, Vector3,
+    topics,
 };
 use uavtrack_master::{FmuInfo, RunInfo};
 

@@ -17,11 +17,11 @@
 
 use super::geometry::{self, Mount, PlacedCamera, TrackingIntrinsics};
 use super::{Batch, ChannelSpec, Outputs, Params, RecordError, RecorderOptions, colors, one_of};
-use crate::format::{
-    self, CameraCalibration, FrameTransform, FrameTransforms, KeyValuePair, LinePrimitive, Point3,
-    Pose, PoseInFrame, SceneEntity, SceneEntityDeletion, SceneUpdate, SpherePrimitive,
-    TargetMeasurement, TargetMeasurements, TargetTruth, Targets, TextPrimitive, Timestamp,
-    TrackerStatus, Vector3, VehicleState, topics,
+use uavtrack_flightlog::{
+    self as format, CameraCalibration, FrameTransform, FrameTransforms, KeyValuePair,
+    LinePrimitive, Point3, Pose, PoseInFrame, SceneEntity, SceneEntityDeletion, SceneUpdate,
+    SpherePrimitive, TargetMeasurement, TargetMeasurements, TargetTruth, Targets, TextPrimitive,
+    Timestamp, TrackerStatus, Vector3, VehicleState, topics,
 };
 use uavtrack_master::RunInfo;
 

@@ -11,8 +11,8 @@ use record_support::{
     Camera, Gen, TrackingSample, messages, record, tracking_info, tracking_snapshot,
 };
 use serde_json::Value as Json;
-use uavtrack_analyzer::record::RecorderOptions;
 use uavtrack_models::tracking::camera::{CameraModel, CameraMount, CameraPose};
+use uavtrack_recorder::RecorderOptions;
 
 fn v3(j: &Json) -> [f64; 3] {
     [j["x"].as_f64().unwrap(), j["y"].as_f64().unwrap(), j["z"].as_f64().unwrap()]

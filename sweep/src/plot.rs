@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 
 use plotters::prelude::*;
 
-use crate::table::Table;
+use uavtrack_analyzer::table::Table;
 
 /// The scores plotted when the table has them: (column, axis label).
 pub const METRICS: &[(&str, &str)] = &[
@@ -46,7 +46,7 @@ type Line = BTreeMap<usize, (f64, f64, f64, usize)>;
 /// # Errors
 /// The folder or a file cannot be written.
 pub fn write_sweep_plots(table: &Table, dir: &Path) -> Result<Vec<PathBuf>, String> {
-    crate::plot::register_font();
+    uavtrack_analyzer::plot::register_font();
     let keys = grid_keys(table);
     let Some(x_key) = keys.iter().find(|k| !is_seed(k)).cloned() else {
         return Ok(Vec::new());

@@ -20,10 +20,10 @@ use std::time::Instant;
 use uavtrack_master::{Scenario, SimOptions};
 
 use super::grid::{Grid, GridPoint, Shard};
-use crate::analyze::report::Report;
-use crate::analyze::{AnalyzeOptions, analyze_file};
-use crate::record::{McapRecorder, RecorderOptions};
-use crate::table::{Column, ColumnType, Table, TableError};
+use uavtrack_analyzer::analyze::report::Report;
+use uavtrack_analyzer::analyze::{AnalyzeOptions, analyze_file};
+use uavtrack_analyzer::table::{Column, ColumnType, Table, TableError};
+use uavtrack_recorder::{McapRecorder, RecorderOptions};
 
 /// What a sweep runs.
 #[derive(Debug, Clone)]
@@ -67,14 +67,39 @@ pub fn log_name(run: u64) -> String {
     format!("run-{run:06}.mcap")
 }
 
-fn one_line(e: &anyhow::Error) -> String {
-    format!("error: {e:#}").replace(['\n', '\r'], " | ")
+/// Why one run of a sweep failed: the scenario, the recorder, the master or the analysis.
+#[derive(Debug, thiserror::Error)]
+enum RunError {
+    #[error(transparent)]
+    Scenario(#[from] uavtrack_master::ScenarioError),
+    #[error(transparent)]
+    Record(#[from] uavtrack_recorder::RecordError),
+    #[error(transparent)]
+    Master(#[from] uavtrack_master::MasterError),
+    #[error(transparent)]
+    Analyze(#[from] uavtrack_analyzer::analyze::AnalyzeError),
+}
+
+/// Why a sweep table could not be merged or read back.
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+pub struct TableFileError(String);
+
+/// `error: ` and the error with its causes, `: `-separated, on one line.
+fn one_line(e: &(dyn std::error::Error + 'static)) -> String {
+    let mut text = format!("error: {e}");
+    let mut cause = e.source();
+    while let Some(c) = cause {
+        text.push_str(&format!(": {c}"));
+        cause = c.source();
+    }
+    text.replace(['\n', '\r'], " | ")
 }
 
 fn run_one(spec: &SweepSpec, point: &GridPoint) -> RunResult {
     let started = Instant::now();
     let log = spec.log_dir.join(log_name(point.run));
-    let outcome = (|| -> anyhow::Result<(Report, f64)> {
+    let outcome = (|| -> Result<(Report, f64), RunError> {
         let mut scenario = spec.base.clone();
         for (k, v) in &point.settings {
             scenario.set(k, v)?;
@@ -176,7 +201,7 @@ pub fn sweep_table(
         .iter()
         .map(|r| r.report.clone().unwrap_or_else(|| Report::empty(String::new(), None)))
         .collect();
-    let mut metrics = crate::table::runs_table(&reports)?;
+    let mut metrics = uavtrack_analyzer::table::runs_table(&reports)?;
     metrics.rename("file", "log")?;
     let mut cols = vec![
         Column::required("run", results.iter().map(|r| r.point.run).collect::<Vec<u64>>()),
@@ -196,14 +221,15 @@ pub fn sweep_table(
 }
 
 /// Type and nullability of a column of a sweep table, by name: `run` and `grid_runs` are
-/// required `u64`, the analyzer's columns as in [`crate::table::runs_table`] (`file` is
+/// required `u64`, the analyzer's columns as in [`uavtrack_analyzer::table::runs_table`] (`file` is
 /// `log`), everything else (scenario, grid keys, status) a required string.
 #[must_use]
 pub fn sweep_column_type(name: &str) -> (ColumnType, bool) {
     if name == "run" || name == "grid_runs" {
         return (ColumnType::U64, false);
     }
-    let metrics = crate::table::runs_table(&[]).expect("the empty table is well formed");
+    let metrics =
+        uavtrack_analyzer::table::runs_table(&[]).expect("the empty table is well formed");
     let name = if name == "log" { "file" } else { name };
     metrics.column(name).map_or((ColumnType::Str, false), |c| (c.values.column_type(), c.nullable))
 }
@@ -227,16 +253,18 @@ pub fn table_name(shard: Shard, ext: &str) -> String {
 ///
 /// # Errors
 /// Unreadable files, different headers, a run in two files, or rows without a run index.
-pub fn merge_csv(paths: &[PathBuf]) -> anyhow::Result<(String, Vec<u64>)> {
-    use anyhow::{Context, bail};
+pub fn merge_csv(paths: &[PathBuf]) -> Result<(String, Vec<u64>), TableFileError> {
+    macro_rules! bail {
+        ($($t:tt)*) => { return Err(TableFileError(format!($($t)*))) };
+    }
     let mut header: Option<String> = None;
     let mut rows: Vec<(u64, String, String)> = Vec::new();
     let mut grid_runs: Option<u64> = None;
     for p in paths {
-        let text =
-            std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
+        let text = std::fs::read_to_string(p)
+            .map_err(|e| TableFileError(format!("reading {}: {e}", p.display())))?;
         let mut lines = text.lines();
-        let h = lines.next().with_context(|| format!("{} is empty", p.display()))?;
+        let Some(h) = lines.next() else { bail!("{} is empty", p.display()) };
         match &header {
             None => header = Some(h.to_owned()),
             Some(prev) if prev != h => {
@@ -253,14 +281,12 @@ pub fn merge_csv(paths: &[PathBuf]) -> anyhow::Result<(String, Vec<u64>)> {
                 continue;
             }
             let mut f = line.splitn(3, ',');
-            let run: u64 = f
-                .next()
-                .and_then(|v| v.parse().ok())
-                .with_context(|| format!("{} line {}: no run index", p.display(), n + 2))?;
-            let g: u64 = f
-                .next()
-                .and_then(|v| v.parse().ok())
-                .with_context(|| format!("{} line {}: no grid_runs", p.display(), n + 2))?;
+            let Some(run) = f.next().and_then(|v| v.parse::<u64>().ok()) else {
+                bail!("{} line {}: no run index", p.display(), n + 2)
+            };
+            let Some(g) = f.next().and_then(|v| v.parse::<u64>().ok()) else {
+                bail!("{} line {}: no grid_runs", p.display(), n + 2)
+            };
             if grid_runs.is_some_and(|x| x != g) {
                 bail!(
                     "{} line {}: tables of different grids ({g} runs vs {})",
@@ -297,19 +323,18 @@ pub fn merge_csv(paths: &[PathBuf]) -> anyhow::Result<(String, Vec<u64>)> {
 ///
 /// # Errors
 /// Unreadable file, malformed CSV, a value that does not fit its column.
-pub fn read_csv(path: &Path) -> anyhow::Result<Table> {
-    use anyhow::Context;
-    let text =
-        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
-    crate::table::csv::from_csv(&text, &|name: &str| sweep_column_type(name))
-        .with_context(|| format!("reading {}", path.display()))
+pub fn read_csv(path: &Path) -> Result<Table, TableFileError> {
+    let reading = |e: &dyn std::fmt::Display| format!("reading {}: {e}", path.display());
+    let text = std::fs::read_to_string(path).map_err(|e| TableFileError(reading(&e)))?;
+    uavtrack_analyzer::table::csv::from_csv(&text, &|name: &str| sweep_column_type(name))
+        .map_err(|e| TableFileError(reading(&e)))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sweep::grid::Axis;
-    use crate::table::csv::{from_csv, to_csv};
+    use crate::grid::Axis;
+    use uavtrack_analyzer::table::csv::{from_csv, to_csv};
 
     #[test]
     fn the_sweep_table_reads_back_as_written() {
@@ -361,7 +386,7 @@ mod tests {
             let text = std::fs::read_to_string(&path).unwrap();
             let table = read_csv(&path).unwrap();
             assert!(table.rows() > 0);
-            assert_eq!(crate::table::csv::to_csv(&table), text, "{}", path.display());
+            assert_eq!(uavtrack_analyzer::table::csv::to_csv(&table), text, "{}", path.display());
             n += 1;
         }
         assert!(n >= 5, "{n} tables in {}", dir.display());

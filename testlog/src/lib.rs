@@ -10,10 +10,10 @@ use std::io::{Seek, Write};
 
 use serde::Serialize;
 
-use crate::format::{
-    self, CameraCalibration, FrameTransform, FrameTransforms, Pose, PoseInFrame, Quaternion,
-    ServoCalibration, ServoFeature, ServoFeatures, ServoState, TargetTruth, Targets, Timestamp,
-    TrackerStatus, Vector3, topics,
+use uavtrack_flightlog::{
+    self as format, CameraCalibration, FrameTransform, FrameTransforms, Pose, PoseInFrame,
+    Quaternion, ServoCalibration, ServoFeature, ServoFeatures, ServoState, TargetTruth, Targets,
+    Timestamp, TrackerStatus, Vector3, topics,
 };
 
 /// Features (u, v, desired u, desired v) at a time.

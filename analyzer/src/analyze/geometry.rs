@@ -183,7 +183,7 @@ impl PoseSample {
 }
 
 /// Frame convention of the world and body frames of a log.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum FrameConvention {
     /// World x east, y north, z up; body x forward, y left, z up (the project's).

@@ -5,8 +5,8 @@
 use std::collections::BTreeMap;
 use std::io::Cursor;
 
-use uavtrack_analyzer::record::{McapRecorder, RecorderOptions};
 use uavtrack_master::{FmuInfo, RunInfo, Sink, Snapshot, Value};
+use uavtrack_recorder::{McapRecorder, RecorderOptions};
 
 /// splitmix64: a small deterministic generator for test inputs.
 pub struct Gen(pub u64);
