@@ -41,7 +41,7 @@ use std::fs::File;
 use std::io::{BufWriter, Seek, Write};
 use std::path::Path;
 
-use uavtrack_master::{FmuInfo, RunInfo, Sink, SinkError, Snapshot, Value};
+use uavtrack_master::{FmuInfo, RunInfo, ScenarioKind, Sink, SinkError, Snapshot, Value};
 
 use uavtrack_flightlog::{self as format, Message, Timestamp};
 
@@ -64,12 +64,6 @@ pub enum RecordError {
     /// The MCAP writer failed.
     #[error("MCAP writer: {0}")]
     Mcap(#[from] mcap::McapError),
-    /// The run kind is neither tracking nor servo.
-    #[error(
-        "scenario kind `{0}`: the recorder knows `tracking` (multirotor, targets, tracker) and \
-         `servo` (camera ×2, servo)"
-    )]
-    UnknownKind(String),
     /// A needed FMU is not part of the run.
     #[error("a {kind} run needs {what}; the run has {have}")]
     MissingFmu {
@@ -427,10 +421,11 @@ impl<W: Write + Seek> McapRecorder<W> {
 
     fn start_impl(&mut self, info: &RunInfo) -> Result<(), RecordError> {
         let w = self.pending.take().ok_or(RecordError::Order("start called twice"))?;
-        let layout = match info.scenario_kind.as_str() {
-            "tracking" => Layout::Tracking(tracking::TrackingLayout::new(info, &self.options)?),
-            "servo" => Layout::Servo(servo::ServoLayout::new(info, &self.options)?),
-            other => return Err(RecordError::UnknownKind(other.into())),
+        let layout = match info.scenario_kind {
+            ScenarioKind::Tracking => {
+                Layout::Tracking(tracking::TrackingLayout::new(info, &self.options)?)
+            }
+            ScenarioKind::Servo => Layout::Servo(servo::ServoLayout::new(info, &self.options)?),
         };
         let mut writer = self.write_options().create(w)?;
         writer.write_metadata(&mcap::records::Metadata {
@@ -526,7 +521,7 @@ fn run_metadata(info: &RunInfo) -> BTreeMap<String, String> {
     let fmus: Vec<&str> = info.fmus.iter().map(|f| f.instance.as_str()).collect();
     BTreeMap::from([
         ("scenario_name".into(), info.scenario_name.clone()),
-        ("scenario_kind".into(), info.scenario_kind.clone()),
+        ("scenario_kind".into(), info.scenario_kind.as_str().to_owned()),
         ("seed".into(), info.seed.to_string()),
         ("software_version".into(), info.software_version.clone()),
         ("fmi_version".into(), versions.join(",")),
@@ -545,7 +540,7 @@ fn fmu_metadata(fmu: &FmuInfo) -> BTreeMap<String, String> {
         .map_or_else(|| fmu.path.clone(), |n| n.to_string_lossy().into_owned());
     let mut m = BTreeMap::from([
         ("model_identifier".into(), fmu.model_identifier.clone()),
-        ("fmi_version".into(), fmu.fmi_version.clone()),
+        ("fmi_version".into(), fmu.fmi_version.as_str().to_owned()),
         ("instantiation_token".into(), fmu.instantiation_token.clone()),
         ("path".into(), file_name),
         ("step_s".into(), Value::Real(fmu.step_s).to_text()),

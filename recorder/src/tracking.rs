@@ -4,7 +4,7 @@
 //! |---|---|---|
 //! | `/tf` | world→vehicle: the multirotor's position and R_y(pitch) R_x(roll); vehicle→camera: the mount in the optical convention ([`geometry::Mount`]: the gimbal angles of the multirotor for `camera = gimbaled`, the tracker's `camera_tilt_*` for `fixed`), zero translation (the camera sits at the mass center) | every `state_period_s` |
 //! | `/vehicle/pose` | the vehicle pose in world | every `state_period_s` |
-//! | `/vehicle/state` | multirotor outputs, the tracker's commands, the wind (the scenario's constant `wind_*` inputs of the multirotor instance, else 0), gimbal angles (0 for a fixed camera) | every `state_period_s` |
+//! | `/vehicle/state` | multirotor outputs, the tracker's commands, the wind (the multirotor instance's `wind_*` inputs: the scenario's constants, else the FMU's start values; an error when connected), gimbal angles (0 for a fixed camera) | every `state_period_s` |
 //! | `/camera/calibration` | the pinhole derived from the tracker's `fov_x_rad`, `fov_y_rad` ([`geometry::TrackingIntrinsics`]) | first sample, then every whole second |
 //! | `/targets/truth` | every slot of the targets FMU (kind codes 0 walk, 1 bike, 2 car, 3 other) | every `targets_period_s` |
 //! | `/targets/measured` | the newest measurement of every slot | every `targets_period_s` |
@@ -23,7 +23,7 @@ use uavtrack_flightlog::{
     SpherePrimitive, TargetMeasurement, TargetMeasurements, TargetTruth, Targets, TextPrimitive,
     Timestamp, TrackerStatus, Vector3, VehicleState, topics,
 };
-use uavtrack_master::RunInfo;
+use uavtrack_master::{FmuInfo, InputSource, RunInfo};
 
 /// How the camera is mounted (from the tracker's `camera` parameter).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -132,7 +132,7 @@ impl TrackingLayout {
             tilt_max_rad: p.real("tilt_max_rad")?,
             thrust_min: p.real("thrust_min")?,
             thrust_max: p.real("thrust_max")?,
-            wind_m_s: scenario_wind(&info.scenario_toml, &vehicle.instance),
+            wind_m_s: run_wind(vehicle)?,
             calibration: Every::new(1.0),
             state_clock: Every::new(options.state_period_s),
             targets_clock: Every::new(options.targets_period_s),
@@ -473,34 +473,43 @@ pub fn mpc_status_text(code: i64) -> &'static str {
     }
 }
 
-/// The constant wind inputs (`wind_x_m_s`, `wind_y_m_s`, `wind_z_m_s`) of the multirotor
-/// instance in the scenario's `[instance.inputs]`; 0 where absent. The master hands outputs
-/// and parameters to sinks, not constant inputs, so the recorder reads them from the resolved
-/// scenario text.
-fn scenario_wind(scenario_toml: &str, instance: &str) -> [f64; 3] {
+/// The wind of the run: the multirotor instance's inputs `wind_x_m_s`, `wind_y_m_s`,
+/// `wind_z_m_s` as the master reports them ([`FmuInfo::inputs`]): a constant input of the
+/// scenario, else the FMU's start value.
+///
+/// # Errors
+/// An axis that is not an input of the instance, is driven by a connection (the log has one
+/// constant wind per run), or whose value is not a finite number.
+fn run_wind(vehicle: &FmuInfo) -> Result<[f64; 3], RecordError> {
     let mut wind = [0.0; 3];
-    let Ok(doc) = scenario_toml.parse::<toml::Table>() else { return wind };
-    let Some(list) = doc.get("instance").and_then(|v| v.as_array()) else { return wind };
-    for inst in list {
-        if inst.get("name").and_then(|n| n.as_str()) != Some(instance) {
-            continue;
-        }
-        if let Some(inputs) = inst.get("inputs").and_then(|i| i.as_table()) {
-            for (w, axis) in wind.iter_mut().zip(["wind_x_m_s", "wind_y_m_s", "wind_z_m_s"]) {
-                *w = inputs
-                    .get(axis)
-                    .and_then(|v| v.as_float().or_else(|| v.as_integer().map(|i| i as f64)))
-                    .filter(|x| x.is_finite())
-                    .unwrap_or(0.0);
+    for (w, axis) in wind.iter_mut().zip(["wind_x_m_s", "wind_y_m_s", "wind_z_m_s"]) {
+        let bad = |reason: String| RecordError::BadParameter {
+            instance: vehicle.instance.clone(),
+            variable: axis.into(),
+            reason,
+        };
+        let value = match vehicle.inputs.get(axis) {
+            None => return Err(bad("is not an input of the multirotor FMU".into())),
+            Some(InputSource::Constant(v)) => v.as_f64(),
+            Some(InputSource::Start(start)) => start.as_deref().and_then(|s| s.parse().ok()),
+            Some(InputSource::Connection(from)) => {
+                return Err(bad(format!(
+                    "is driven by {from}; the recorder logs a constant wind only"
+                )));
             }
-        }
+        };
+        *w = value
+            .filter(|x: &f64| x.is_finite())
+            .ok_or_else(|| bad("has no finite numeric value".into()))?;
     }
-    wind
+    Ok(wind)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::collections::BTreeMap;
+    use uavtrack_master::Value;
 
     #[test]
     fn clock_is_due_on_the_grid() {
@@ -513,10 +522,26 @@ mod tests {
 
     #[test]
     fn wind_comes_from_the_vehicle_instance_inputs() {
-        let toml = "[[instance]]\nname = \"tracker\"\n[[instance]]\nname = \"vehicle\"\n\
-                    [instance.inputs]\nwind_x_m_s = 2.0\nwind_y_m_s = 1\n";
-        assert_eq!(scenario_wind(toml, "vehicle"), [2.0, 1.0, 0.0]);
-        assert_eq!(scenario_wind(toml, "tracker"), [0.0; 3]);
-        assert_eq!(scenario_wind("not toml [", "vehicle"), [0.0; 3]);
+        let mut vehicle = FmuInfo {
+            instance: "vehicle".into(),
+            model_identifier: "multirotor".into(),
+            fmi_version: uavtrack_master::FmiVersion::V3,
+            instantiation_token: String::new(),
+            path: String::new(),
+            step_s: 0.01,
+            parameters: BTreeMap::new(),
+            inputs: BTreeMap::from([
+                ("wind_x_m_s".into(), InputSource::Constant(Value::Real(2.0))),
+                ("wind_y_m_s".into(), InputSource::Constant(Value::Int(1))),
+                ("wind_z_m_s".into(), InputSource::Start(Some("0.0".into()))),
+            ]),
+        };
+        assert_eq!(run_wind(&vehicle).unwrap(), [2.0, 1.0, 0.0]);
+        vehicle.inputs.insert("wind_z_m_s".into(), InputSource::Start(None));
+        assert!(run_wind(&vehicle).unwrap_err().to_string().contains("wind_z_m_s"));
+        vehicle.inputs.insert("wind_z_m_s".into(), InputSource::Connection("gust.w".into()));
+        assert!(run_wind(&vehicle).unwrap_err().to_string().contains("gust.w"));
+        vehicle.inputs.remove("wind_z_m_s");
+        assert!(run_wind(&vehicle).is_err());
     }
 }

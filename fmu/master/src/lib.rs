@@ -57,4 +57,4 @@ pub mod sink;
 pub use fmu::{FmiVersion, FmuError, LogMessage};
 pub use scenario::{BUILTINS, Builtin, KeyDoc, Scenario, ScenarioError, ScenarioKind, keys};
 pub use sim::{MasterError, RunSummary, SimOptions, Simulation, run};
-pub use sink::{FmuInfo, RunInfo, Sink, SinkError, Snapshot, Value};
+pub use sink::{FmuInfo, InputSource, RunInfo, Sink, SinkError, Snapshot, Value};

@@ -34,7 +34,7 @@ use std::path::PathBuf;
 use crate::fmu::{Causality, FmiVersion, FmuError, FmuInstance, LogMessage, VarType};
 use crate::locate::{self, NotFound};
 use crate::scenario::{Scenario, ScenarioError, derive_seed, is_seed_name};
-use crate::sink::{FmuInfo, RunInfo, Sink, SinkError, Snapshot, Value};
+use crate::sink::{FmuInfo, InputSource, RunInfo, Sink, SinkError, Snapshot, Value};
 
 /// The MPC state weights `tracker.mpc_weight_scale` multiplies.
 pub const MPC_STATE_WEIGHTS: [&str; 4] = ["q_xy", "q_z", "q_attitude", "q_footprint"];
@@ -325,14 +325,27 @@ impl Simulation {
                 let v = fmu.get_value(&n)?;
                 parameters.insert(n, v);
             }
+            let inputs = fmu
+                .variables()
+                .iter()
+                .filter(|(_, v)| v.causality == Causality::Input)
+                .map(|(n, v)| {
+                    let source = spec.inputs.get(n).map_or_else(
+                        || InputSource::Start(v.start.clone()),
+                        |c| InputSource::Constant(c.clone()),
+                    );
+                    (n.clone(), source)
+                })
+                .collect();
             infos.push(FmuInfo {
                 instance: spec.name.clone(),
                 model_identifier: fmu.model_identifier().to_owned(),
-                fmi_version: version.as_str().to_owned(),
+                fmi_version: version,
                 instantiation_token: fmu.instantiation_token().to_owned(),
                 path: path.display().to_string(),
                 step_s: spec.step_s,
                 parameters,
+                inputs,
             });
             let out_names: Vec<String> =
                 fmu.names(Causality::Output).into_iter().map(str::to_owned).collect();
@@ -397,6 +410,7 @@ impl Simulation {
                 if let Some(prev) = driven.insert((ts, b.clone()), format!("{fi}.{a}")) {
                     return Err(err(format!("{ti}.{b} is already driven by {prev}")));
                 }
+                infos[ts].inputs.insert(b.clone(), InputSource::Connection(format!("{fi}.{a}")));
                 let pos = slots[fs]
                     .out_names
                     .binary_search(&a)
@@ -408,7 +422,7 @@ impl Simulation {
         }
         let info = RunInfo {
             scenario_name: scenario.name.clone(),
-            scenario_kind: scenario.kind.as_str().to_owned(),
+            scenario_kind: scenario.kind,
             scenario_toml: scenario.to_toml(),
             seed: scenario.seed,
             start_time_s: 0.0,

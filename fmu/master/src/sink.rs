@@ -7,6 +7,9 @@
 
 use std::collections::BTreeMap;
 
+use crate::fmu::FmiVersion;
+use crate::scenario::ScenarioKind;
+
 /// One variable value as read from an FMU (FMI 3.0 Float64/Int32/Boolean/String, FMI 2.0
 /// Real/Integer/Boolean/String).
 #[derive(Clone, Debug, PartialEq)]
@@ -75,8 +78,8 @@ pub struct FmuInfo {
     pub instance: String,
     /// The FMU's model identifier / model name (e.g. `multirotor`).
     pub model_identifier: String,
-    /// `"3.0"` or `"2.0"`.
-    pub fmi_version: String,
+    /// The FMI version of the archive loaded.
+    pub fmi_version: FmiVersion,
     /// FMI 3.0 instantiationToken or FMI 2.0 guid.
     pub instantiation_token: String,
     /// Path of the `.fmu` archive that was loaded.
@@ -86,6 +89,20 @@ pub struct FmuInfo {
     /// Every parameter value set (and every parameter's start value otherwise), by name,
     /// after initialization.
     pub parameters: BTreeMap<String, Value>,
+    /// Every input variable, by name, with where its value comes from during the run.
+    pub inputs: BTreeMap<String, InputSource>,
+}
+
+/// Where an input of an instance gets its value during a run.
+#[derive(Clone, Debug, PartialEq)]
+pub enum InputSource {
+    /// A constant input of the scenario, set before initialization and never changed.
+    Constant(Value),
+    /// Driven by an output, `instance.variable`, at every step.
+    Connection(String),
+    /// Neither: the FMU keeps its start value, as the modelDescription writes it (`None`:
+    /// the modelDescription gives none).
+    Start(Option<String>),
 }
 
 /// What a sink learns before the first sample.
@@ -93,8 +110,8 @@ pub struct FmuInfo {
 pub struct RunInfo {
     /// Scenario name (built-in name or the file's stem).
     pub scenario_name: String,
-    /// Scenario kind, e.g. `tracking` or `servo` (tells the recorder which channels exist).
-    pub scenario_kind: String,
+    /// Scenario kind (tells the recorder which channels exist).
+    pub scenario_kind: ScenarioKind,
     /// The resolved scenario (after every `--set`) as TOML text; attached to the log.
     pub scenario_toml: String,
     /// Master seed of the scenario.

@@ -271,8 +271,8 @@ fn fmi2_and_fmi3_give_identical_snapshots() {
         let b = run(&scenario(name, &["duration_s=3", "fmi_version=2"]));
         assert_eq!(text(&a.snapshots), text(&b.snapshots), "{name}");
         let (ia, ib) = (a.info.unwrap(), b.info.unwrap());
-        assert_eq!(ia.fmus[0].fmi_version, "3.0");
-        assert_eq!(ib.fmus[0].fmi_version, "2.0");
+        assert_eq!(ia.fmus[0].fmi_version.as_str(), "3.0");
+        assert_eq!(ib.fmus[0].fmi_version.as_str(), "2.0");
         for (x, y) in ia.fmus.iter().zip(&ib.fmus) {
             assert_eq!(x.parameters, y.parameters, "{name}: {}", x.instance);
         }

@@ -5,7 +5,7 @@
 use std::collections::BTreeMap;
 use std::io::Cursor;
 
-use uavtrack_master::{FmuInfo, RunInfo, Sink, Snapshot, Value};
+use uavtrack_master::{FmuInfo, InputSource, RunInfo, Sink, Snapshot, Value};
 use uavtrack_recorder::{McapRecorder, RecorderOptions};
 
 /// splitmix64: a small deterministic generator for test inputs.
@@ -29,12 +29,24 @@ fn fmu(instance: &str, model: &str, params: &[(&str, Value)]) -> FmuInfo {
     FmuInfo {
         instance: instance.into(),
         model_identifier: model.into(),
-        fmi_version: "3.0".into(),
+        fmi_version: uavtrack_master::FmiVersion::V3,
         instantiation_token: format!("{{token-{model}}}"),
         path: format!("/somewhere/target/fmu/fmi3/{model}.fmu"),
         step_s: 0.01,
         parameters: params.iter().map(|(k, v)| ((*k).to_string(), v.clone())).collect(),
+        inputs: BTreeMap::new(),
     }
+}
+
+/// The multirotor instance: a constant 2 m/s east wind, the other axes at their start value.
+fn vehicle() -> FmuInfo {
+    let mut v = fmu("vehicle", "multirotor", &[]);
+    v.inputs = BTreeMap::from([
+        ("wind_x_m_s".to_string(), InputSource::Constant(Value::Real(2.0))),
+        ("wind_y_m_s".to_string(), InputSource::Start(Some("0.0".into()))),
+        ("wind_z_m_s".to_string(), InputSource::Start(Some("0.0".into()))),
+    ]);
+    v
 }
 
 /// The tracking camera of a test run.
@@ -65,7 +77,7 @@ pub fn tracking_info(c: &Camera) -> RunInfo {
     );
     RunInfo {
         scenario_name: "test-tracking".into(),
-        scenario_kind: "tracking".into(),
+        scenario_kind: uavtrack_master::ScenarioKind::Tracking,
         scenario_toml: "name = \"test-tracking\"\n[[instance]]\nname = \"vehicle\"\n\
                         [instance.inputs]\nwind_x_m_s = 2.0\n"
             .into(),
@@ -74,7 +86,7 @@ pub fn tracking_info(c: &Camera) -> RunInfo {
         stop_time_s: 1.0,
         step_s: 0.01,
         software_version: "test".into(),
-        fmus: vec![tracker, fmu("vehicle", "multirotor", &[]), fmu("targets", "targets", &[])],
+        fmus: vec![tracker, vehicle(), fmu("targets", "targets", &[])],
     }
 }
 

@@ -139,7 +139,18 @@ pub(super) fn parse(xml: &str) -> Result<Description, String> {
         let vr: u32 = vr.parse().map_err(|_| {
             format!("{}: valueReference=\"{vr}\" is not an unsigned 32-bit integer", at(&doc, n))
         })?;
-        let info = VarInfo { vr, ty, causality: causality(&doc, n, version)? };
+        // The start value as written: FMI 3.0 on the element (String: a <Start value>
+        // child), FMI 2.0 on the type element.
+        let start = match version {
+            FmiVersion::V3 => n.attribute("start").or_else(|| {
+                n.children().find(|c| c.has_tag_name("Start")).and_then(|c| c.attribute("value"))
+            }),
+            FmiVersion::V2 => {
+                n.children().find(Node::is_element).and_then(|t| t.attribute("start"))
+            }
+        }
+        .map(str::to_owned);
+        let info = VarInfo { vr, ty, causality: causality(&doc, n, version)?, start };
         let line = doc.text_pos_at(n.range().start).row;
         if let Some(first) = lines.insert(name.to_owned(), line) {
             return Err(format!(
@@ -183,8 +194,8 @@ mod tests {
   </ModelVariables>
 </fmiModelDescription>"#;
 
-    fn var(vr: u32, ty: VarType, causality: Causality) -> VarInfo {
-        VarInfo { vr, ty, causality }
+    fn var(vr: u32, ty: VarType, causality: Causality, start: Option<&str>) -> VarInfo {
+        VarInfo { vr, ty, causality, start: start.map(str::to_owned) }
     }
 
     #[test]
@@ -195,12 +206,12 @@ mod tests {
         assert_eq!(d.token, "{abc}");
         let names: Vec<&str> = d.vars.keys().map(String::as_str).collect();
         assert_eq!(names, ["b", "k", "n", "s", "time", "y"], "Float32 is left out");
-        assert_eq!(d.vars["k"], var(1, VarType::Float64, Causality::Parameter));
-        assert_eq!(d.vars["n"], var(2, VarType::Int32, Causality::Input));
-        assert_eq!(d.vars["b"], var(3, VarType::Boolean, Causality::Output));
-        assert_eq!(d.vars["s"], var(4, VarType::String, Causality::Parameter));
-        assert_eq!(d.vars["time"], var(0, VarType::Float64, Causality::Other));
-        assert_eq!(d.vars["y"], var(6, VarType::Float64, Causality::Other), "default local");
+        assert_eq!(d.vars["k"], var(1, VarType::Float64, Causality::Parameter, Some("1")));
+        assert_eq!(d.vars["n"], var(2, VarType::Int32, Causality::Input, Some("0")));
+        assert_eq!(d.vars["b"], var(3, VarType::Boolean, Causality::Output, None));
+        assert_eq!(d.vars["s"], var(4, VarType::String, Causality::Parameter, Some("")));
+        assert_eq!(d.vars["time"], var(0, VarType::Float64, Causality::Other, None));
+        assert_eq!(d.vars["y"], var(6, VarType::Float64, Causality::Other, None), "default local");
     }
 
     #[test]
@@ -208,11 +219,11 @@ mod tests {
         let d = parse(FMI2).unwrap();
         assert_eq!(d.version, FmiVersion::V2);
         assert_eq!((d.model_identifier.as_str(), d.token.as_str()), ("lag", "{g}"));
-        assert_eq!(d.vars["k"], var(1, VarType::Float64, Causality::Parameter));
-        assert_eq!(d.vars["n"], var(2, VarType::Int32, Causality::Input));
-        assert_eq!(d.vars["e"], var(3, VarType::Int32, Causality::Output));
-        assert_eq!(d.vars["b"], var(4, VarType::Boolean, Causality::Parameter));
-        assert_eq!(d.vars["s"], var(5, VarType::String, Causality::Other));
+        assert_eq!(d.vars["k"], var(1, VarType::Float64, Causality::Parameter, Some("1")));
+        assert_eq!(d.vars["n"], var(2, VarType::Int32, Causality::Input, Some("0")));
+        assert_eq!(d.vars["e"], var(3, VarType::Int32, Causality::Output, None));
+        assert_eq!(d.vars["b"], var(4, VarType::Boolean, Causality::Parameter, None));
+        assert_eq!(d.vars["s"], var(5, VarType::String, Causality::Other, Some("")));
     }
 
     #[test]

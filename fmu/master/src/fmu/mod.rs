@@ -131,6 +131,8 @@ pub struct VarInfo {
     pub ty: VarType,
     /// Causality.
     pub causality: Causality,
+    /// The start value as the modelDescription writes it (`None`: no start value).
+    pub start: Option<String>,
 }
 
 /// One log message of an FMU.
