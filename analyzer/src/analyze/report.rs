@@ -152,8 +152,6 @@ pub struct ControllerReport {
     pub saturation_time_s: Option<f64>,
     /// Steps per MPC status text.
     pub mpc_status_counts: BTreeMap<String, u64>,
-    /// Step compute time percentiles: not in the log format (always `null`).
-    pub step_compute_time_s: Option<Spread>,
 }
 
 /// Convergence of one servo error norm.

@@ -461,7 +461,6 @@ impl ControllerAcc {
             saturated_fraction: Some(self.saturated as f64 / self.steps as f64),
             saturation_time_s: self.intervals.quantile(0.5).map(|dt| dt * self.saturated as f64),
             mpc_status_counts: self.counts.clone(),
-            step_compute_time_s: None,
         })
     }
 }
