@@ -2,13 +2,17 @@
 what a master needs: the binary for this platform and a modelDescription whose units,
 ranges and descriptions come through."""
 
+import tomllib
 import zipfile
+from pathlib import Path
 
 import pytest
 from fmpy import read_model_description
 from fmpy.validation import validate_fmu
 
-NAMES = ["multirotor", "targets", "tracker", "demo", "camera", "servo"]
+# The FMU registry of the root Cargo.toml ([workspace.metadata.uavtrack] fmus), the one list.
+_MANIFEST = Path(__file__).resolve().parents[2] / "Cargo.toml"
+NAMES = [f["identifier"] for f in tomllib.loads(_MANIFEST.read_text())["workspace"]["metadata"]["uavtrack"]["fmus"]]
 
 
 @pytest.mark.parametrize("version", [3, 2])

@@ -20,8 +20,11 @@ use std::path::Path;
 
 use anyhow::{Context, Result, bail};
 
-/// The FMUs documented, in this order (the demo-model test FMU is left out).
-pub const DOC_FMUS: &[&str] = &["multirotor", "targets", "tracker", "camera", "servo"];
+/// The FMUs documented, in the registry's order (`documented = true` in the root
+/// `Cargo.toml`; the demo-model test FMU is not).
+pub fn doc_fmus() -> Vec<String> {
+    crate::fmus().into_iter().filter(|f| f.documented).map(|f| f.identifier).collect()
+}
 
 /// The README block between these markers holds the parameter tables.
 pub const README_BEGIN: &str = "<!-- fmu-parameters:begin -->";
@@ -244,7 +247,7 @@ fn write_table(out: &mut String, rows: &[Row]) {
 }
 
 fn read_docs(root: &Path) -> Result<Vec<FmuDoc>> {
-    DOC_FMUS
+    doc_fmus()
         .iter()
         .map(|id| {
             let path = root.join("modelDescription").join(format!("{id}.fmi3.xml"));
@@ -496,7 +499,7 @@ mod tests {
     #[test]
     fn committed_fmus_have_collapsed_tables() {
         let docs = read_docs(&crate::root()).unwrap();
-        assert_eq!(docs.len(), DOC_FMUS.len());
+        assert_eq!(docs.len(), doc_fmus().len());
         for d in &docs {
             assert!(!d.parameters.is_empty() && !d.outputs.is_empty(), "{}", d.id);
             assert!(!d.description.is_empty(), "{}", d.id);

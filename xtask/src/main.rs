@@ -24,24 +24,13 @@ use std::process::Command;
 use anyhow::{Context, Result, bail};
 use uavtrack_fmu_bundle::{Layout, bundle_fmu};
 
-/// One FMU: its crate, the shared library's file stem, its modelIdentifier.
-struct Fmu {
-    package: &'static str,
-    lib: &'static str,
-    identifier: &'static str,
+/// Every FMU, from the registry of the root `Cargo.toml` (`[workspace.metadata.uavtrack]
+/// fmus`, read by `uavtrack_fixtures::fmus`). Each crate has a `describe-<identifier>`
+/// binary printing its modelDescription (the FMU crates cannot be linked together: each
+/// exports the FMI symbols).
+fn fmus() -> Vec<uavtrack_fixtures::FmuEntry> {
+    uavtrack_fixtures::fmus()
 }
-
-/// Every FMU. Each crate has a `describe-<identifier>` binary printing its
-/// modelDescription (the FMU crates cannot be linked together: each exports the FMI
-/// symbols).
-const FMUS: &[Fmu] = &[
-    Fmu { package: "uavtrack-fmu-multirotor", lib: "multirotor", identifier: "multirotor" },
-    Fmu { package: "uavtrack-fmu-targets", lib: "targets", identifier: "targets" },
-    Fmu { package: "uavtrack-fmu-tracker", lib: "tracker", identifier: "tracker" },
-    Fmu { package: "uavtrack-fmu-demo", lib: "uavtrack_fmu_demo", identifier: "demo" },
-    Fmu { package: "uavtrack-fmu-camera", lib: "camera_fmu", identifier: "camera" },
-    Fmu { package: "uavtrack-fmu-servo", lib: "servo_fmu", identifier: "servo" },
-];
 
 /// The workspace root, normalized (printed paths carry no `xtask/..`).
 fn root() -> PathBuf {
@@ -70,15 +59,16 @@ fn build_fmus(release: bool, timings: bool) -> Result<()> {
     if timings {
         cmd.arg("--timings");
     }
-    for f in FMUS {
-        cmd.args(["-p", f.package]);
+    let fmus = fmus();
+    for f in &fmus {
+        cmd.args(["-p", f.package.as_str()]);
     }
     let status = cmd.status().context("running cargo build")?;
     if !status.success() {
         bail!("cargo build of the FMU crates failed");
     }
     let profile = if release { "release" } else { "debug" };
-    for f in FMUS {
+    for f in &fmus {
         let describe = target_dir().join(profile).join(format!("describe-{}", f.identifier));
         let xml = |version: &str| -> Result<String> {
             let out = Command::new(&describe)
@@ -101,7 +91,7 @@ fn build_fmus(release: bool, timings: bool) -> Result<()> {
             let out = target_dir().join("fmu").join(dir).join(format!("{}.fmu", f.identifier));
             bundle_fmu(
                 layout,
-                f.identifier,
+                &f.identifier,
                 &lib,
                 &xml,
                 &[],
@@ -109,7 +99,7 @@ fn build_fmus(release: bool, timings: bool) -> Result<()> {
                 &out,
             )
             .with_context(|| format!("bundling {}", out.display()))?;
-            std::fs::write(description_path(f.identifier, dir), &xml)?;
+            std::fs::write(description_path(&f.identifier, dir), &xml)?;
             println!("{}", out.display());
         }
     }

@@ -264,3 +264,28 @@ fn broken_archives_give_errors_naming_the_file_and_element() {
         assert!(messages.iter().any(|m| m.message.contains("does not match")), "{messages:?}");
     }
 }
+
+/// Every FMU of the registry (`uavtrack_fixtures::fmus`, the root `Cargo.toml`) loads through
+/// the master's importer in both versions, names its model identifier, and initializes and
+/// terminates with its start values.
+#[test]
+fn every_registered_fmu_loads_through_the_master() {
+    let fmus = uavtrack_fixtures::fmus();
+    assert!(fmus.iter().any(|f| f.identifier == "demo"), "the registry lists the demo FMU");
+    for v in BOTH {
+        for entry in &fmus {
+            let p = PathBuf::from(format!(
+                "{}/../../target/fmu/fmi{}/{}.fmu",
+                env!("CARGO_MANIFEST_DIR"),
+                v.major(),
+                entry.identifier
+            ));
+            assert!(p.is_file(), "{} is missing: run `cargo xtask fmu` first", p.display());
+            let mut f = FmuInstance::instantiate("x", &p, v).unwrap();
+            assert_eq!(f.model_identifier(), entry.identifier);
+            f.enter_initialization(0.0).unwrap();
+            f.exit_initialization().unwrap();
+            f.terminate().unwrap();
+        }
+    }
+}

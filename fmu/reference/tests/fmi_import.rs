@@ -34,20 +34,23 @@ fn fmu_dir(version: u32) -> PathBuf {
     dir
 }
 
+/// Every FMU of the registry (`uavtrack_fixtures::fmus`, the root `Cargo.toml`), each of
+/// which must be built.
 fn fmus(version: u32) -> Vec<PathBuf> {
-    let mut v: Vec<PathBuf> = std::fs::read_dir(fmu_dir(version))
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|e| e == "fmu"))
+    let dir = fmu_dir(version);
+    let mut v: Vec<PathBuf> = uavtrack_fixtures::fmus()
+        .iter()
+        .map(|f| {
+            let p = dir.join(format!("{}.fmu", f.identifier));
+            assert!(
+                p.is_file(),
+                "no {}.fmu in target/fmu/fmi{version}: run `cargo xtask fmu`",
+                f.identifier
+            );
+            p
+        })
         .collect();
     v.sort();
-    let names: Vec<String> = v.iter().map(|p| stem(p)).collect();
-    for needed in ["multirotor", "targets", "tracker"] {
-        assert!(
-            names.iter().any(|n| n == needed),
-            "no {needed}.fmu in target/fmu/fmi{version}: run `cargo xtask fmu`"
-        );
-    }
     v
 }
 
