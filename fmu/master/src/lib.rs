@@ -55,6 +55,8 @@ pub mod sim;
 pub mod sink;
 
 pub use fmu::{FmiVersion, FmuError, LogMessage};
-pub use scenario::{BUILTINS, Builtin, KeyDoc, Scenario, ScenarioError, ScenarioKind, keys};
+pub use scenario::{
+    BUILTINS, Builtin, KeyDoc, ParameterScale, Scenario, ScenarioError, ScenarioKind, keys,
+};
 pub use sim::{MasterError, RunSummary, SimOptions, Simulation, run};
 pub use sink::{FmuInfo, InputSource, RunInfo, Sink, SinkError, Snapshot, Value};

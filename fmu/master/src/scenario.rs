@@ -121,9 +121,9 @@ pub struct Scenario {
     pub seed: u64,
     /// FMI version of the archives loaded.
     pub fmi_version: FmiVersion,
-    /// Factor on the tracker's MPC state weights q_xy, q_z, q_attitude, q_footprint
-    /// (key `tracker.mpc_weight_scale`), default 1.
-    pub mpc_weight_scale: f64,
+    /// Parameters set relative to their value, applied when the simulation is built (the
+    /// master knows no parameter names; the keys that make these do).
+    pub scales: Vec<ParameterScale>,
     /// Instances in stepping order.
     pub instances: Vec<InstanceSpec>,
     /// Connections.
@@ -131,6 +131,25 @@ pub struct Scenario {
     /// Directory that relative `.fmu` paths are relative to (the scenario file's).
     pub base_dir: Option<PathBuf>,
 }
+
+/// A group of FMU parameters multiplied by one factor: each parameter's value in the
+/// scenario, else the FMU's start value, times `factor`, set when the simulation is built
+/// (only when `factor` is not 1). Made by a key (e.g. `tracker.mpc_weight_scale`), which is
+/// how the resolved TOML writes it back, in `[settings]`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParameterScale {
+    /// The key that set it, written back by [`Scenario::to_toml`].
+    pub key: String,
+    /// The instance whose parameters are scaled.
+    pub instance: String,
+    /// The parameters scaled.
+    pub parameters: Vec<String>,
+    /// The factor (> 0).
+    pub factor: f64,
+}
+
+/// The MPC state weights `tracker.mpc_weight_scale` multiplies.
+pub const MPC_STATE_WEIGHTS: [&str; 4] = ["q_xy", "q_z", "q_attitude", "q_footprint"];
 
 /// A bad scenario or key.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -639,7 +658,7 @@ impl Scenario {
             step_s,
             seed,
             fmi_version,
-            mpc_weight_scale: 1.0,
+            scales: Vec::new(),
             instances,
             connections,
             base_dir,
@@ -738,7 +757,14 @@ impl Scenario {
             }
             "tracker.mpc_weight_scale" => {
                 self.instance_index(key, "tracker")?;
-                self.mpc_weight_scale = parse_f64(key, raw, 0.0, 1e6, true)?;
+                let factor = parse_f64(key, raw, 0.0, 1e6, true)?;
+                self.scales.retain(|s| s.key != key);
+                self.scales.push(ParameterScale {
+                    key: key.to_owned(),
+                    instance: "tracker".to_owned(),
+                    parameters: MPC_STATE_WEIGHTS.iter().map(|q| (*q).to_owned()).collect(),
+                    factor,
+                });
             }
             _ => {
                 let Some((inst, var)) = key.split_once('.') else {
@@ -870,11 +896,10 @@ impl Scenario {
                 )));
             }
         }
-        if !(self.mpc_weight_scale.is_finite() && self.mpc_weight_scale > 0.0) {
-            return Err(inv(format!(
-                "tracker.mpc_weight_scale = {} must be > 0",
-                self.mpc_weight_scale
-            )));
+        for sc in &self.scales {
+            if !(sc.factor.is_finite() && sc.factor > 0.0) {
+                return Err(inv(format!("{} = {} must be > 0", sc.key, sc.factor)));
+            }
         }
         Ok(())
     }
@@ -914,9 +939,12 @@ impl Scenario {
         let _ = writeln!(s, "step_s = {}", real(self.step_s));
         let _ = writeln!(s, "seed = {}", self.seed);
         let _ = writeln!(s, "fmi_version = {}", self.fmi_version.major());
-        if self.mpc_weight_scale != 1.0 {
+        let scales: Vec<&ParameterScale> = self.scales.iter().filter(|s| s.factor != 1.0).collect();
+        if !scales.is_empty() {
             let _ = writeln!(s, "\n[settings]");
-            let _ = writeln!(s, "\"tracker.mpc_weight_scale\" = {}", real(self.mpc_weight_scale));
+            for sc in scales {
+                let _ = writeln!(s, "{} = {}", quote(&sc.key), real(sc.factor));
+            }
         }
         for i in &self.instances {
             let _ = writeln!(s, "\n[[instance]]");

@@ -4,9 +4,9 @@
 //!
 //! For each instance: resolve its archive ([`crate::locate`]), instantiate it for
 //! Co-Simulation (logging on), set its parameters — the scenario's, then
-//! [`derive_seed`] for every seed parameter the scenario leaves unset, then the tracker's
-//! q_xy, q_z, q_attitude, q_footprint multiplied by `tracker.mpc_weight_scale` (from the
-//! scenario's value or the FMU's start value; only when the scale is not 1) — set its
+//! [`derive_seed`] for every seed parameter the scenario leaves unset, then the scenario's
+//! [`ParameterScale`](crate::scenario::ParameterScale)s of the instance (each parameter's scenario value or FMU start value
+//! times the factor; only when the factor is not 1) — set its
 //! constant inputs, enter and leave initialization mode (start time 0). Then every
 //! parameter is read back for [`RunInfo`]. Connections are expanded (`[*]` over every slot
 //! index both variables exist for) and type-checked: output → input of the same type,
@@ -35,9 +35,6 @@ use crate::fmu::{Causality, FmiVersion, FmuError, FmuInstance, LogMessage, VarTy
 use crate::locate::{self, NotFound};
 use crate::scenario::{Scenario, ScenarioError, derive_seed, is_seed_name};
 use crate::sink::{FmuInfo, InputSource, RunInfo, Sink, SinkError, Snapshot, Value};
-
-/// The MPC state weights `tracker.mpc_weight_scale` multiplies.
-pub const MPC_STATE_WEIGHTS: [&str; 4] = ["q_xy", "q_z", "q_attitude", "q_footprint"];
 
 /// Options of a run that are not part of the scenario.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -288,17 +285,18 @@ impl Simulation {
                     params.insert(name.clone(), Value::Int(i64::from(s)));
                 }
             }
-            if spec.name == "tracker" && scenario.mpc_weight_scale != 1.0 {
-                for q in MPC_STATE_WEIGHTS {
+            for sc in scenario.scales.iter().filter(|s| s.instance == spec.name && s.factor != 1.0)
+            {
+                for q in &sc.parameters {
                     let base = match params.get(q) {
                         Some(v) => v.as_f64().ok_or_else(|| FmuError::BadValue {
                             instance: spec.name.clone(),
-                            variable: q.to_owned(),
+                            variable: q.clone(),
                             reason: format!("{} is not a number", v.to_text()),
                         })?,
                         None => fmu.get_value(q)?.as_f64().unwrap_or(f64::NAN),
                     };
-                    params.insert(q.to_owned(), Value::Real(base * scenario.mpc_weight_scale));
+                    params.insert(q.clone(), Value::Real(base * sc.factor));
                 }
             }
             for (name, v) in &params {
