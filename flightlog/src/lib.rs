@@ -1,6 +1,9 @@
 //! The flight-log format, defined once for the recorder and the analyzer: topics, schema
 //! names, frames and the message types (`docs/flight-log.md`).
 //!
+//! What it must not know: MCAP (no writer, no reader: `uavtrack-recorder` writes and
+//! `uavtrack-analyzer` reads these types), FMI, the master, the command line.
+//!
 //! Every channel is JSON-encoded (`message_encoding = "json"`) with a `jsonschema` schema
 //! generated from the Rust type below ([`schema_json`]), so a reader that has never seen the
 //! project can decode and validate every message. Foxglove's well-known schemas keep their

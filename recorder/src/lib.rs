@@ -1,6 +1,9 @@
 //! The MCAP flight-log recorder: a [`Sink`] of the co-simulation master that writes the
 //! log of `docs/flight-log.md` in the format of [`uavtrack_flightlog`].
 //!
+//! What it must not know: the analyzer, the command line, and the scenario's text (every
+//! parameter and input of the run comes from the master's [`RunInfo`], as data).
+//!
 //! The file: chunked, zstd-compressed (single-threaded, so the bytes do not depend on the
 //! machine), with message indexes, chunk indexes, statistics and a summary section. One
 //! channel per topic of the run kind, JSON-encoded with the `jsonschema` of its message type

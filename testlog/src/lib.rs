@@ -1,6 +1,9 @@
 //! Test support: writes known-answer flight logs in the project's format from given
 //! trajectories (closures of time), independent of the recorder. Used by the tests, the
-//! fuzz test and the memory benchmark; not part of the analyzer.
+//! fuzz test and the memory benchmark; not part of the analyzer (a dev-dependency only).
+//!
+//! What it must not know: the recorder (a second, independent writer is the point: a
+//! recorder bug cannot hide in a test log written by the same code) and the analyzer.
 //!
 //! Every message at step k has log time k·dt (integer nanoseconds); messages of one step are
 //! written in the order pose, tf, calibration (k = 0 only), truth, status.

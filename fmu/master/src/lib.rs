@@ -3,7 +3,7 @@
 //! Loads `.fmu` archives (FMI 3.0 or 2.0) exactly as any FMI master would, wires outputs to
 //! inputs from a scenario, sets parameters, steps each FMU at its own communication period and
 //! hands every sample to a [`Sink`]. It knows FMI, not MCAP: the flight-log recorder is a
-//! [`Sink`] provided by the analyzer crate. It never links an FMU crate.
+//! [`Sink`] provided by the `uavtrack-recorder` crate. It never links an FMU crate.
 //!
 //! - [`scenario`]: the TOML scenario format, the built-ins, `--set` keys ([`keys`]), seeds.
 //! - [`locate`]: where an instance's `.fmu` is found.

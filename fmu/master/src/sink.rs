@@ -1,5 +1,5 @@
 //! The contract between the master and whatever records a run (the MCAP recorder of the
-//! analyzer crate, a CSV writer, a test's collector).
+//! `uavtrack-recorder` crate, a CSV writer, a test's collector).
 //!
 //! Call order: [`Sink::start`] once after every FMU is initialized, then [`Sink::sample`] at
 //! t = 0 and after every macro step (strictly increasing times), then [`Sink::finish`] once.
