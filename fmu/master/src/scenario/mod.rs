@@ -60,6 +60,13 @@ use std::path::{Path, PathBuf};
 use crate::fmu::FmiVersion;
 use crate::sink::Value;
 
+mod builtins;
+mod keys;
+
+pub use builtins::{BUILTINS, Builtin, builtin_names};
+use keys::valid_keys;
+pub use keys::{KeyDoc, MPC_STATE_WEIGHTS, keys, keys_markdown};
+
 /// Scenario kind.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ScenarioKind {
@@ -148,9 +155,6 @@ pub struct ParameterScale {
     pub factor: f64,
 }
 
-/// The MPC state weights `tracker.mpc_weight_scale` multiplies.
-pub const MPC_STATE_WEIGHTS: [&str; 4] = ["q_xy", "q_z", "q_attitude", "q_footprint"];
-
 /// A bad scenario or key.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ScenarioError {
@@ -208,206 +212,6 @@ pub enum ScenarioError {
         /// Why.
         reason: String,
     },
-}
-
-/// A built-in scenario.
-#[derive(Clone, Copy, Debug)]
-pub struct Builtin {
-    /// Name (a contract: `uavtrack scenarios` lists these).
-    pub name: &'static str,
-    /// One-line description.
-    pub description: &'static str,
-    /// The TOML text.
-    pub toml: &'static str,
-}
-
-/// The built-in scenarios (`scenarios/<name>.toml`, embedded).
-pub const BUILTINS: &[Builtin] = &[
-    Builtin {
-        name: "tracking-gimbaled",
-        description: "5 walkers roaming within 20 m, gimbaled nadir camera, 2 m/s east + 1 m/s north wind, 120 s",
-        toml: include_str!("../scenarios/tracking-gimbaled.toml"),
-    },
-    Builtin {
-        name: "tracking-fixed",
-        description: "5 walkers roaming within 20 m, body-fixed nadir camera, 2 m/s east + 1 m/s north wind, 120 s",
-        toml: include_str!("../scenarios/tracking-fixed.toml"),
-    },
-    Builtin {
-        name: "tracking-rogue",
-        description: "5 walkers, one leaves at 5 m/s from 15 s; ceiling 70 m: the tracker rejects it, 90 s",
-        toml: include_str!("../scenarios/tracking-rogue.toml"),
-    },
-    Builtin {
-        name: "servo-calibrated",
-        description: "homography visual servo, regulation to the taught pose, exact calibration (A = A_d = guesses), 15 s",
-        toml: include_str!("../scenarios/servo-calibrated.toml"),
-    },
-    Builtin {
-        name: "servo-uncalibrated",
-        description: "homography visual servo, A != A_d, guesses with 20 % focal and 10 px principal-point errors, 15 s",
-        toml: include_str!("../scenarios/servo-uncalibrated.toml"),
-    },
-];
-
-/// Documentation of one key of `--set` / `[settings]`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct KeyDoc {
-    /// The key.
-    pub key: &'static str,
-    /// Valid values (type, range or choices).
-    pub values: &'static str,
-    /// Unit (`-` for none).
-    pub unit: &'static str,
-    /// Default (of the built-ins / the FMU).
-    pub default: &'static str,
-    /// What it sets.
-    pub description: &'static str,
-}
-
-const KEYS: &[KeyDoc] = &[
-    KeyDoc {
-        key: "duration_s",
-        values: "real > 0, a multiple of step_s",
-        unit: "s",
-        default: "per scenario (tracking 120, rogue 90, servo 15)",
-        description: "Stop time of the run (start is 0)",
-    },
-    KeyDoc {
-        key: "step_s",
-        values: "real > 0",
-        unit: "s",
-        default: "0.01",
-        description: "Macro step of the master; every instance's step_s must be a multiple",
-    },
-    KeyDoc {
-        key: "seed",
-        values: "integer >= 0",
-        unit: "-",
-        default: "42",
-        description: "Master seed; every FMU seed not set explicitly is derive_seed(seed, instance, parameter)",
-    },
-    KeyDoc {
-        key: "fmi_version",
-        values: "2 | 3",
-        unit: "-",
-        default: "3",
-        description: "Which archive of every FMU is loaded (target/fmu/fmiN/ID.fmu)",
-    },
-    KeyDoc {
-        key: "camera",
-        values: "gimbaled | fixed",
-        unit: "-",
-        default: "gimbaled",
-        description: "Camera mount of the tracker (tracker.camera)",
-    },
-    KeyDoc {
-        key: "targets.source",
-        values: "synthetic | group | csv",
-        unit: "-",
-        default: "synthetic",
-        description: "Where the targets come from (targets.source)",
-    },
-    KeyDoc {
-        key: "targets.path",
-        values: "file path",
-        unit: "-",
-        default: "\"\"",
-        description: "CSV t_s,target_id,x_m,y_m,kind replayed with targets.source=csv (targets.csv_path)",
-    },
-    KeyDoc {
-        key: "targets.ids",
-        values: "comma list of integers >= 0, or empty",
-        unit: "-",
-        default: "\"\" (the count longest present)",
-        description: "CSV: which target ids are replayed (targets.target_ids)",
-    },
-    KeyDoc {
-        key: "targets.count",
-        values: "integer 1..=16",
-        unit: "-",
-        default: "5",
-        description: "Number of synthetic targets; CSV: most targets replayed (targets.count)",
-    },
-    KeyDoc {
-        key: "targets.kind",
-        values: "walk | bike | car | mixed",
-        unit: "-",
-        default: "walk",
-        description: "Kind of the synthetic targets (targets.kind)",
-    },
-    KeyDoc {
-        key: "tracker.fov_deg",
-        values: "real in [1, 170]",
-        unit: "deg",
-        default: "60",
-        description: "Full square field of view (tracker.fov_x_rad = tracker.fov_y_rad)",
-    },
-    KeyDoc {
-        key: "tracker.buffer_m",
-        values: "real in [0, 1000]",
-        unit: "m",
-        default: "4",
-        description: "Buffer added around the target box (tracker.buffer_m)",
-    },
-    KeyDoc {
-        key: "tracker.ceiling_m",
-        values: "real in (0, 10000]",
-        unit: "m",
-        default: "120 (rogue: 70)",
-        description: "Highest reference altitude (tracker.z_ceiling_m)",
-    },
-    KeyDoc {
-        key: "tracker.rejection",
-        values: "on | off",
-        unit: "-",
-        default: "on",
-        description: "Rejection of rogue targets (tracker.rejection)",
-    },
-    KeyDoc {
-        key: "tracker.mpc_weight_scale",
-        values: "real > 0",
-        unit: "-",
-        default: "1",
-        description: "Factor on the MPC state weights q_xy, q_z, q_attitude, q_footprint (value in the scenario, else the FMU's start value), for sweeps",
-    },
-    KeyDoc {
-        key: "<instance>.<variable>",
-        values: "TOML literal of the variable's type (or a bare string)",
-        unit: "the variable's",
-        default: "the FMU's start value",
-        description: "Any FMU parameter of an instance, e.g. tracker.q_xy=2 or vehicle.tau_roll_s=0.2",
-    },
-];
-
-/// Every key of `--set` and `[settings]`, with unit and default (for docs and README
-/// generation).
-#[must_use]
-pub fn keys() -> &'static [KeyDoc] {
-    KEYS
-}
-
-/// The key list as a Markdown table (README generation).
-#[must_use]
-pub fn keys_markdown() -> String {
-    let mut s = String::from("| key | values | unit | default | sets |\n|---|---|---|---|---|\n");
-    let esc = |x: &str| x.replace('|', "\\|");
-    for k in KEYS {
-        let _ = writeln!(
-            s,
-            "| `{}` | {} | {} | {} | {} |",
-            k.key,
-            esc(k.values),
-            esc(k.unit),
-            esc(k.default),
-            esc(k.description)
-        );
-    }
-    s
-}
-
-fn valid_keys() -> String {
-    KEYS.iter().map(|k| k.key).collect::<Vec<_>>().join(", ")
 }
 
 /// Derived FMU seed: SplitMix64 of `master ^ FNV-1a-64("instance.parameter")`, top 31
@@ -699,73 +503,7 @@ impl Scenario {
                     _ => return Err(bad(key, raw, "2 or 3")),
                 };
             }
-            "camera" => {
-                let c = parse_choice(key, raw, &["gimbaled", "fixed"])?;
-                self.role_param(key, "tracker", "camera", Value::Str(c.to_owned()))?;
-            }
-            "targets.source" => {
-                let c = parse_choice(key, raw, &["synthetic", "group", "csv"])?;
-                self.role_param(key, "targets", "source", Value::Str(c.to_owned()))?;
-            }
-            "targets.path" => {
-                self.role_param(key, "targets", "csv_path", Value::Str(raw.to_owned()))?;
-            }
-            "targets.ids" => {
-                let mut ids = Vec::new();
-                for p in raw.split(',').map(str::trim).filter(|p| !p.is_empty()) {
-                    let id: u32 = p.parse().map_err(|_| {
-                        bad(key, raw, "a comma-separated list of integers >= 0 (or empty)")
-                    })?;
-                    ids.push(id.to_string());
-                }
-                self.role_param(key, "targets", "target_ids", Value::Str(ids.join(",")))?;
-            }
-            "targets.count" => {
-                let n: i64 = raw
-                    .trim()
-                    .parse()
-                    .ok()
-                    .filter(|n| (1..=16).contains(n))
-                    .ok_or_else(|| bad(key, raw, "an integer in 1..=16"))?;
-                self.role_param(key, "targets", "count", Value::Int(n))?;
-            }
-            "targets.kind" => {
-                let c = parse_choice(key, raw, &["walk", "bike", "car", "mixed"])?;
-                self.role_param(key, "targets", "kind", Value::Str(c.to_owned()))?;
-            }
-            "tracker.fov_deg" => {
-                let deg = parse_f64(key, raw, 1.0, 170.0, false)?;
-                let rad = deg.to_radians();
-                self.role_param(key, "tracker", "fov_x_rad", Value::Real(rad))?;
-                self.role_param(key, "tracker", "fov_y_rad", Value::Real(rad))?;
-            }
-            "tracker.buffer_m" => {
-                let x = parse_f64(key, raw, 0.0, 1000.0, false)?;
-                self.role_param(key, "tracker", "buffer_m", Value::Real(x))?;
-            }
-            "tracker.ceiling_m" => {
-                let x = parse_f64(key, raw, 0.0, 10000.0, true)?;
-                self.role_param(key, "tracker", "z_ceiling_m", Value::Real(x))?;
-            }
-            "tracker.rejection" => {
-                let on = match raw.trim() {
-                    "on" | "true" => true,
-                    "off" | "false" => false,
-                    _ => return Err(bad(key, raw, "on | off")),
-                };
-                self.role_param(key, "tracker", "rejection", Value::Bool(on))?;
-            }
-            "tracker.mpc_weight_scale" => {
-                self.instance_index(key, "tracker")?;
-                let factor = parse_f64(key, raw, 0.0, 1e6, true)?;
-                self.scales.retain(|s| s.key != key);
-                self.scales.push(ParameterScale {
-                    key: key.to_owned(),
-                    instance: "tracker".to_owned(),
-                    parameters: MPC_STATE_WEIGHTS.iter().map(|q| (*q).to_owned()).collect(),
-                    factor,
-                });
-            }
+            _ if keys::is_shortcut(key) => keys::apply_shortcut(self, key, raw)?,
             _ => {
                 let Some((inst, var)) = key.split_once('.') else {
                     return Err(ScenarioError::UnknownKey {
@@ -1026,12 +764,6 @@ fn check_keys(place: &str, t: &toml::Table, valid: &[&str]) -> Result<(), Scenar
     Ok(())
 }
 
-/// The built-in names, comma-separated.
-#[must_use]
-pub fn builtin_names() -> String {
-    BUILTINS.iter().map(|b| b.name).collect::<Vec<_>>().join(", ")
-}
-
 fn quote(s: &str) -> String {
     toml::Value::String(s.to_owned()).to_string()
 }
@@ -1065,35 +797,4 @@ fn value(v: &Value) -> String {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn builtins_parse_and_round_trip() {
-        for b in BUILTINS {
-            let s = Scenario::builtin(b.name).unwrap();
-            assert_eq!(s.name, b.name);
-            let back = Scenario::from_toml(&s.to_toml(), "round trip", None).unwrap();
-            assert_eq!(back, s, "{}", b.name);
-        }
-    }
-
-    #[test]
-    fn derived_seeds_are_stable_and_distinct() {
-        let a = derive_seed(42, "targets", "seed");
-        assert_eq!(a, derive_seed(42, "targets", "seed"));
-        assert_ne!(a, derive_seed(43, "targets", "seed"));
-        assert_ne!(a, derive_seed(42, "targets", "measurement_seed"));
-        assert_ne!(a, derive_seed(42, "tracker", "seed"));
-        assert!(a >= 0);
-    }
-
-    #[test]
-    fn literal_values() {
-        assert_eq!(parse_literal("1.5"), Value::Real(1.5));
-        assert_eq!(parse_literal("3"), Value::Int(3));
-        assert_eq!(parse_literal("true"), Value::Bool(true));
-        assert_eq!(parse_literal("\"x y\""), Value::Str("x y".to_owned()));
-        assert_eq!(parse_literal("walk"), Value::Str("walk".to_owned()));
-    }
-}
+mod tests;
