@@ -3,7 +3,7 @@
 
 use std::process::ExitCode;
 
-use uavtrack_master::BUILTINS;
+use uavtrack_scenarios::BUILTINS;
 
 /// Arguments of `uavtrack scenarios`.
 #[derive(Debug, clap::Args)]
@@ -21,8 +21,8 @@ pub struct Args {
 /// An unknown scenario name (the message lists the built-ins).
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     if args.keys {
-        let width = uavtrack_master::keys().iter().map(|k| k.key.len()).max().unwrap_or(0);
-        for k in uavtrack_master::keys() {
+        let width = uavtrack_scenarios::keys().iter().map(|k| k.key.len()).max().unwrap_or(0);
+        for k in uavtrack_scenarios::keys() {
             println!("{:<width$}  {}  (default {}; unit {})", k.key, k.values, k.default, k.unit);
             println!("{:<width$}  {}", "", k.description);
         }
@@ -39,7 +39,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             let b = BUILTINS.iter().find(|b| b.name == name).ok_or_else(|| {
                 anyhow::anyhow!(
                     "no built-in scenario `{name}`; the built-ins are: {}",
-                    uavtrack_master::scenario::builtin_names()
+                    uavtrack_scenarios::builtin_names()
                 )
             })?;
             print!("{}", b.toml);

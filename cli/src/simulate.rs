@@ -12,14 +12,14 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use anyhow::Context as _;
-use uavtrack_master::{Scenario, SimOptions, Simulation};
+use uavtrack_master::{SimOptions, Simulation};
 
 use uavtrack_recorder::{McapRecorder, RecorderOptions};
 
 /// The `--set` keys, for `--help`.
 fn keys_help() -> String {
     let mut s = String::from("Keys of --set (and of a scenario file's [settings] table):\n");
-    for k in uavtrack_master::keys() {
+    for k in uavtrack_scenarios::keys() {
         let unit = if k.unit == "-" { String::new() } else { format!(" [{}]", k.unit) };
         let _ = writeln!(
             s,
@@ -68,7 +68,7 @@ pub fn software_version() -> String {
 /// # Errors
 /// Unknown scenario or key, bad value, missing file or FMU, an FMU failure, a write error.
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
-    let mut scenario = Scenario::load(&args.scenario)?;
+    let mut scenario = uavtrack_scenarios::load(&args.scenario)?;
     if let Some(v) = &args.fmi {
         scenario.set("fmi_version", v)?;
     }

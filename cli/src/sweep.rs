@@ -7,7 +7,7 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use anyhow::Context as _;
-use uavtrack_master::{Scenario, SimOptions};
+use uavtrack_master::SimOptions;
 
 use uavtrack_analyzer::analyze::AnalyzeOptions;
 use uavtrack_analyzer::table::{TableFormat, write_table};
@@ -79,7 +79,7 @@ pub struct Args {
 /// # Errors
 /// Unknown scenario or key, bad grid or shard, a grid value the scenario refuses.
 pub fn spec_of(args: &Args) -> anyhow::Result<SweepSpec> {
-    let mut base = Scenario::load(&args.scenario)?;
+    let mut base = uavtrack_scenarios::load(&args.scenario)?;
     if let Some(v) = &args.fmi {
         base.set("fmi_version", v)?;
     }

@@ -1,4 +1,4 @@
-//! The built-in scenarios: the TOML files of `fmu/master/scenarios/`, embedded, with their
+//! The built-in scenarios: the TOML files of `scenarios/builtin/`, embedded, with their
 //! names and one-line descriptions. Project data, not master logic: the master reads them
 //! like any scenario file.
 
@@ -13,32 +13,32 @@ pub struct Builtin {
     pub toml: &'static str,
 }
 
-/// The built-in scenarios (`scenarios/<name>.toml`, embedded).
+/// The built-in scenarios (`scenarios/builtin/<name>.toml`, embedded).
 pub const BUILTINS: &[Builtin] = &[
     Builtin {
         name: "tracking-gimbaled",
         description: "5 walkers roaming within 20 m, gimbaled nadir camera, 2 m/s east + 1 m/s north wind, 120 s",
-        toml: include_str!("../../scenarios/tracking-gimbaled.toml"),
+        toml: include_str!("../builtin/tracking-gimbaled.toml"),
     },
     Builtin {
         name: "tracking-fixed",
         description: "5 walkers roaming within 20 m, body-fixed nadir camera, 2 m/s east + 1 m/s north wind, 120 s",
-        toml: include_str!("../../scenarios/tracking-fixed.toml"),
+        toml: include_str!("../builtin/tracking-fixed.toml"),
     },
     Builtin {
         name: "tracking-rogue",
         description: "5 walkers, one leaves at 5 m/s from 15 s; ceiling 70 m: the tracker rejects it, 90 s",
-        toml: include_str!("../../scenarios/tracking-rogue.toml"),
+        toml: include_str!("../builtin/tracking-rogue.toml"),
     },
     Builtin {
         name: "servo-calibrated",
         description: "homography visual servo, regulation to the taught pose, exact calibration (A = A_d = guesses), 15 s",
-        toml: include_str!("../../scenarios/servo-calibrated.toml"),
+        toml: include_str!("../builtin/servo-calibrated.toml"),
     },
     Builtin {
         name: "servo-uncalibrated",
         description: "homography visual servo, A != A_d, guesses with 20 % focal and 10 px principal-point errors, 15 s",
-        toml: include_str!("../../scenarios/servo-uncalibrated.toml"),
+        toml: include_str!("../builtin/servo-uncalibrated.toml"),
     },
 ];
 

@@ -3,13 +3,14 @@
 //! `vehicle`, and the table that documents every key ([`keys`], [`keys_markdown`]: the one
 //! list that validation, `uavtrack scenarios --keys` and the README table come from).
 //!
-//! This module is the one place of the master that knows the project's FMUs' parameter
-//! names; the rest of [`super`] is the generic scenario format.
+//! The one place that knows the project's FMUs' parameter names; the master's scenario
+//! format is generic and calls these keys through [`ProjectKeys`], its
+//! [`KeyHook`].
 
 use std::fmt::Write as _;
 
-use super::{ParameterScale, Scenario, ScenarioError, bad, parse_choice, parse_f64};
-use crate::sink::Value;
+use uavtrack_master::scenario::{KeyHook, bad, parse_choice, parse_f64};
+use uavtrack_master::{ParameterScale, Scenario, ScenarioError, Value};
 
 /// The MPC state weights `tracker.mpc_weight_scale` multiplies.
 pub const MPC_STATE_WEIGHTS: [&str; 4] = ["q_xy", "q_z", "q_attitude", "q_footprint"];
@@ -170,13 +171,23 @@ pub fn keys_markdown() -> String {
     s
 }
 
-pub(super) fn valid_keys() -> String {
-    KEYS.iter().map(|k| k.key).collect::<Vec<_>>().join(", ")
-}
+/// The project's shortcut keys as the master's [`KeyHook`].
+#[derive(Clone, Copy, Debug, Default)]
+pub struct ProjectKeys;
 
-/// Whether `key` is one of the shortcut keys [`apply_shortcut`] handles.
-pub(super) fn is_shortcut(key: &str) -> bool {
-    SHORTCUTS.contains(&key)
+impl KeyHook for ProjectKeys {
+    fn apply(
+        &self,
+        scenario: &mut Scenario,
+        key: &str,
+        raw: &str,
+    ) -> Option<Result<(), ScenarioError>> {
+        SHORTCUTS.contains(&key).then(|| apply_shortcut(scenario, key, raw))
+    }
+
+    fn valid_keys(&self) -> String {
+        KEYS.iter().map(|k| k.key).collect::<Vec<_>>().join(", ")
+    }
 }
 
 const SHORTCUTS: &[&str] = &[
@@ -194,18 +205,18 @@ const SHORTCUTS: &[&str] = &[
 ];
 
 /// Applies one shortcut key to `s` (see [`keys`]).
-pub(super) fn apply_shortcut(s: &mut Scenario, key: &str, raw: &str) -> Result<(), ScenarioError> {
+fn apply_shortcut(s: &mut Scenario, key: &str, raw: &str) -> Result<(), ScenarioError> {
     match key {
         "camera" => {
             let c = parse_choice(key, raw, &["gimbaled", "fixed"])?;
-            s.role_param(key, "tracker", "camera", Value::Str(c.to_owned()))?;
+            s.set_parameter(key, "tracker", "camera", Value::Str(c.to_owned()))?;
         }
         "targets.source" => {
             let c = parse_choice(key, raw, &["synthetic", "group", "csv"])?;
-            s.role_param(key, "targets", "source", Value::Str(c.to_owned()))?;
+            s.set_parameter(key, "targets", "source", Value::Str(c.to_owned()))?;
         }
         "targets.path" => {
-            s.role_param(key, "targets", "csv_path", Value::Str(raw.to_owned()))?;
+            s.set_parameter(key, "targets", "csv_path", Value::Str(raw.to_owned()))?;
         }
         "targets.ids" => {
             let mut ids = Vec::new();
@@ -215,7 +226,7 @@ pub(super) fn apply_shortcut(s: &mut Scenario, key: &str, raw: &str) -> Result<(
                 })?;
                 ids.push(id.to_string());
             }
-            s.role_param(key, "targets", "target_ids", Value::Str(ids.join(",")))?;
+            s.set_parameter(key, "targets", "target_ids", Value::Str(ids.join(",")))?;
         }
         "targets.count" => {
             let n: i64 = raw
@@ -224,25 +235,25 @@ pub(super) fn apply_shortcut(s: &mut Scenario, key: &str, raw: &str) -> Result<(
                 .ok()
                 .filter(|n| (1..=16).contains(n))
                 .ok_or_else(|| bad(key, raw, "an integer in 1..=16"))?;
-            s.role_param(key, "targets", "count", Value::Int(n))?;
+            s.set_parameter(key, "targets", "count", Value::Int(n))?;
         }
         "targets.kind" => {
             let c = parse_choice(key, raw, &["walk", "bike", "car", "mixed"])?;
-            s.role_param(key, "targets", "kind", Value::Str(c.to_owned()))?;
+            s.set_parameter(key, "targets", "kind", Value::Str(c.to_owned()))?;
         }
         "tracker.fov_deg" => {
             let deg = parse_f64(key, raw, 1.0, 170.0, false)?;
             let rad = deg.to_radians();
-            s.role_param(key, "tracker", "fov_x_rad", Value::Real(rad))?;
-            s.role_param(key, "tracker", "fov_y_rad", Value::Real(rad))?;
+            s.set_parameter(key, "tracker", "fov_x_rad", Value::Real(rad))?;
+            s.set_parameter(key, "tracker", "fov_y_rad", Value::Real(rad))?;
         }
         "tracker.buffer_m" => {
             let x = parse_f64(key, raw, 0.0, 1000.0, false)?;
-            s.role_param(key, "tracker", "buffer_m", Value::Real(x))?;
+            s.set_parameter(key, "tracker", "buffer_m", Value::Real(x))?;
         }
         "tracker.ceiling_m" => {
             let x = parse_f64(key, raw, 0.0, 10000.0, true)?;
-            s.role_param(key, "tracker", "z_ceiling_m", Value::Real(x))?;
+            s.set_parameter(key, "tracker", "z_ceiling_m", Value::Real(x))?;
         }
         "tracker.rejection" => {
             let on = match raw.trim() {
@@ -250,7 +261,7 @@ pub(super) fn apply_shortcut(s: &mut Scenario, key: &str, raw: &str) -> Result<(
                 "off" | "false" => false,
                 _ => return Err(bad(key, raw, "on | off")),
             };
-            s.role_param(key, "tracker", "rejection", Value::Bool(on))?;
+            s.set_parameter(key, "tracker", "rejection", Value::Bool(on))?;
         }
         "tracker.mpc_weight_scale" => {
             s.instance_index(key, "tracker")?;

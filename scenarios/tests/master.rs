@@ -1,18 +1,19 @@
-//! The master end to end through the real `.fmu` archives of `target/fmu` (built by
+//! The master end to end on the project's built-in scenarios through the real `.fmu` archives of `target/fmu` (built by
 //! `cargo xtask fmu`): every built-in runs, overrides reach the right FMU parameter,
 //! errors are clear, runs are deterministic, FMI 2.0 and 3.0 give identical snapshots.
 
 use std::path::PathBuf;
 
 use uavtrack_master::csv::CollectSink;
-use uavtrack_master::scenario::{self, derive_seed};
+use uavtrack_master::scenario::derive_seed;
 use uavtrack_master::{
-    BUILTINS, FmuError, MasterError, RunInfo, Scenario, ScenarioError, SimOptions, Simulation,
-    Snapshot, Value,
+    FmuError, MasterError, RunInfo, Scenario, ScenarioError, SimOptions, Simulation, Snapshot,
+    Value,
 };
+use uavtrack_scenarios::BUILTINS;
 
 fn fmu_dir() -> PathBuf {
-    let d = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../target/fmu"));
+    let d = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../target/fmu"));
     for v in ["fmi3", "fmi2"] {
         for id in ["multirotor", "targets", "tracker", "camera", "servo"] {
             let p = d.join(v).join(format!("{id}.fmu"));
@@ -27,7 +28,7 @@ fn opts() -> SimOptions {
 }
 
 fn scenario(name: &str, sets: &[&str]) -> Scenario {
-    let mut s = Scenario::load(name).unwrap();
+    let mut s = uavtrack_scenarios::load(name).unwrap();
     s.apply_sets(sets).unwrap();
     s
 }
@@ -107,7 +108,7 @@ fn every_builtin_runs_two_seconds() {
 #[test]
 fn builtin_descriptions_match_their_files() {
     for b in BUILTINS {
-        assert_eq!(Scenario::builtin(b.name).unwrap().description, b.description);
+        assert_eq!(uavtrack_scenarios::builtin(b.name).unwrap().description, b.description);
     }
 }
 
@@ -165,7 +166,7 @@ fn overrides_reach_the_right_fmu_parameters() {
 
 #[test]
 fn setting_keys_and_files_give_clear_errors() {
-    let mut s = Scenario::builtin("tracking-gimbaled").unwrap();
+    let mut s = uavtrack_scenarios::builtin("tracking-gimbaled").unwrap();
     let e = s.set("nonsense", "1").unwrap_err();
     let m = e.to_string();
     assert!(matches!(e, ScenarioError::UnknownKey { .. }));
@@ -193,28 +194,30 @@ fn setting_keys_and_files_give_clear_errors() {
     let e = s.apply_sets(&["no-equals-sign"]).unwrap_err().to_string();
     assert!(e.contains("key=value"), "{e}");
     // Tracking keys on a servo scenario.
-    let mut servo = Scenario::builtin("servo-calibrated").unwrap();
+    let mut servo = uavtrack_scenarios::builtin("servo-calibrated").unwrap();
     let e = servo.set("camera", "fixed").unwrap_err().to_string();
     assert!(e.contains("`tracker`") && e.contains("servo, live, teach"), "{e}");
     // Steps that do not fit.
-    let e = scenario::Scenario::builtin("tracking-gimbaled")
+    let e = uavtrack_scenarios::builtin("tracking-gimbaled")
         .map(|mut s| s.apply_sets(&["duration_s=1.005", "step_s=0.01"]))
         .unwrap()
         .unwrap_err()
         .to_string();
     assert!(e.contains("whole number"), "{e}");
     // Files: bad TOML, unknown key, missing field, not found.
-    let e = Scenario::from_toml("name = ", "x.toml", None).unwrap_err();
+    let e = uavtrack_scenarios::from_toml("name = ", "x.toml", None).unwrap_err();
     assert!(matches!(e, ScenarioError::Parse { .. }), "{e}");
-    let text = Scenario::builtin("servo-calibrated").unwrap().to_toml();
-    let e = Scenario::from_toml(&format!("bogus = 1\n{text}"), "x.toml", None).unwrap_err();
+    let text = uavtrack_scenarios::builtin("servo-calibrated").unwrap().to_toml();
+    let e =
+        uavtrack_scenarios::from_toml(&format!("bogus = 1\n{text}"), "x.toml", None).unwrap_err();
     assert!(
         e.to_string().contains("unknown key `bogus`") && e.to_string().contains("duration_s"),
         "{e}"
     );
-    let e = Scenario::from_toml(&text.replace("seed = 42\n", ""), "x.toml", None).unwrap_err();
+    let e = uavtrack_scenarios::from_toml(&text.replace("seed = 42\n", ""), "x.toml", None)
+        .unwrap_err();
     assert!(e.to_string().contains("missing `seed`"), "{e}");
-    let e = Scenario::load("no-such-scenario").unwrap_err().to_string();
+    let e = uavtrack_scenarios::load("no-such-scenario").unwrap_err().to_string();
     assert!(e.contains("tracking-gimbaled") && e.contains("no-such-scenario"), "{e}");
 }
 
@@ -230,7 +233,7 @@ fn build_errors_name_the_instance_variable_and_file() {
     let m = Simulation::new(&s, &opts()).unwrap_err().to_string();
     assert!(m.contains("bufer_m") && m.contains("buffer_m"), "{m}");
     // A missing FMU: which file, and how to build it.
-    let mut s = Scenario::builtin("servo-calibrated").unwrap();
+    let mut s = uavtrack_scenarios::builtin("servo-calibrated").unwrap();
     s.instances[0].fmu = "nosuchfmu".into();
     let e = Simulation::new(&s, &opts()).unwrap_err();
     let m = e.to_string();
@@ -247,7 +250,7 @@ fn build_errors_name_the_instance_variable_and_file() {
     assert_eq!(time_s, 0.0);
     assert!(!messages.is_empty(), "the FMU's log message is attached");
     // A connection of mismatched types.
-    let mut s = Scenario::builtin("tracking-gimbaled").unwrap();
+    let mut s = uavtrack_scenarios::builtin("tracking-gimbaled").unwrap();
     s.connections[0].from = "targets.valid_count".into();
     let m = Simulation::new(&s, &opts()).unwrap_err().to_string();
     assert!(m.contains("Int32") && m.contains("Float64"), "{m}");
@@ -306,7 +309,7 @@ fn multi_rate_instances_step_at_their_own_period() {
 #[test]
 fn crate_docs_list_every_key() {
     let lib = include_str!("../src/lib.rs");
-    for line in scenario::keys_markdown().lines() {
+    for line in uavtrack_scenarios::keys_markdown().lines() {
         assert!(lib.contains(&format!("//! {line}")), "src/lib.rs lacks the key line {line}");
     }
 }

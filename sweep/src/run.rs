@@ -338,7 +338,7 @@ mod tests {
 
     #[test]
     fn the_sweep_table_reads_back_as_written() {
-        let base = Scenario::builtin("tracking-gimbaled").unwrap();
+        let base = uavtrack_scenarios::builtin("tracking-gimbaled").unwrap();
         let grid = Grid::new(vec![
             Axis::parse("tracker.fov_deg=40,70").unwrap(),
             Axis::parse("camera=gimbaled,fixed").unwrap(),

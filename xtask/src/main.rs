@@ -6,7 +6,7 @@
 //!   `modelDescription/<name>.fmi3.xml` and `<name>.fmi2.xml`.
 //! - `cargo xtask docs [--check]`: writes `docs/fmus.md` (parameters, inputs, outputs of
 //!   every FMU) and the parameter tables of `README.md` from the committed
-//!   modelDescriptions, and the README's scenario key table from `uavtrack-master`;
+//!   modelDescriptions, and the README's scenario key table from `uavtrack-scenarios`;
 //!   `--check` only reports whether they are stale (module [`docs`]).
 //!
 //! - `cargo xtask demo [--out DIR] [--timings]`: the README's main job (module [`demo`]): builds the FMUs

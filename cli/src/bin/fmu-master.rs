@@ -16,7 +16,8 @@ use std::process::ExitCode;
 
 use anyhow::{Context as _, Result, bail};
 use uavtrack_master::csv::CsvSink;
-use uavtrack_master::{BUILTINS, Scenario, SimOptions, Simulation, scenario};
+use uavtrack_master::{Scenario, SimOptions, Simulation};
+use uavtrack_scenarios::BUILTINS;
 
 const USAGE: &str = "usage:
   fmu-master run <builtin|file.toml> [--set key=value]... [--fmi 2|3] [--fmu-dir DIR] --csv OUT.csv
@@ -61,7 +62,7 @@ fn parse(rest: &[String]) -> Result<Args, Usage> {
 }
 
 fn resolve(a: &Args) -> Result<Scenario> {
-    let mut s = Scenario::load(&a.scenario)?;
+    let mut s = uavtrack_scenarios::load(&a.scenario)?;
     s.apply_sets(&a.sets)?;
     if let Some(v) = &a.fmi {
         s.set("fmi_version", v)?;
@@ -109,7 +110,7 @@ fn main() -> ExitCode {
             Ok(())
         }
         "keys" => {
-            print!("{}", scenario::keys_markdown());
+            print!("{}", uavtrack_scenarios::keys_markdown());
             Ok(())
         }
         "run" | "show" => match parse(&args[1..]) {

@@ -38,14 +38,14 @@
 //!
 //! # Keys (`--set key=value` and `[settings]`)
 //!
-//! See [`keys`] for the list with units and defaults. High-level keys are folded into the
-//! FMU parameters of the instances named `tracker`, `targets` and `vehicle` as soon as they
-//! are applied (so the resolved TOML shows FMU parameters), except
-//! `tracker.mpc_weight_scale`, which needs the FMU's start values and is applied when the
-//! simulation is built (it stays in `[settings]`). Any other `instance.variable` key sets
-//! that FMU parameter directly; its value is read as a TOML literal (`1.5`, `3`, `true`,
-//! `"text"`), else as a bare string, and type-checked against the modelDescription when
-//! the simulation is built. Keys apply in order: the last write wins.
+//! The master's own keys are `duration_s`, `step_s`, `seed`, `fmi_version` and
+//! `<instance>.<variable>`: the latter sets that FMU parameter directly; its value is read
+//! as a TOML literal (`1.5`, `3`, `true`, `"text"`), else as a bare string, and type-checked
+//! against the modelDescription when the simulation is built. A project adds its own
+//! shortcut keys through a [`KeyHook`] given to [`Scenario::from_toml`] (e.g. one key that
+//! sets two FMU parameters, or a [`ParameterScale`], which needs the FMU's start values and
+//! is applied when the simulation is built, so it stays in `[settings]`). Keys apply in
+//! order: the last write wins.
 //!
 //! # Seeds
 //!
@@ -55,17 +55,45 @@
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use crate::fmu::FmiVersion;
 use crate::sink::Value;
 
-mod builtins;
-mod keys;
+/// The keys a project adds to `--set` and `[settings]`. The master knows only its own:
+/// `duration_s`, `step_s`, `seed`, `fmi_version` and `<instance>.<variable>`; shortcut keys
+/// that name FMU parameters (the project's are in `uavtrack-scenarios`) come from a hook.
+pub trait KeyHook: Sync {
+    /// Applies `key` if it is one of the hook's keys; `None` when it is not (the master then
+    /// tries its own).
+    fn apply(
+        &self,
+        scenario: &mut Scenario,
+        key: &str,
+        raw: &str,
+    ) -> Option<Result<(), ScenarioError>>;
+    /// Every valid key, comma-separated (the master's own included), for error messages.
+    fn valid_keys(&self) -> String;
+}
 
-pub use builtins::{BUILTINS, Builtin, builtin_names};
-use keys::valid_keys;
-pub use keys::{KeyDoc, MPC_STATE_WEIGHTS, keys, keys_markdown};
+/// A scenario's [`KeyHook`] (compared by the keys it accepts).
+#[derive(Clone, Copy)]
+pub struct Keys(pub &'static dyn KeyHook);
+
+impl std::fmt::Debug for Keys {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Keys({})", self.0.valid_keys())
+    }
+}
+
+impl PartialEq for Keys {
+    fn eq(&self, other: &Self) -> bool {
+        self.0.valid_keys() == other.0.valid_keys()
+    }
+}
+
+/// The master's own keys.
+const OWN_KEYS: &str = "duration_s, step_s, seed, fmi_version, <instance>.<variable>";
 
 /// Scenario kind.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -137,6 +165,8 @@ pub struct Scenario {
     pub connections: Vec<ConnectionSpec>,
     /// Directory that relative `.fmu` paths are relative to (the scenario file's).
     pub base_dir: Option<PathBuf>,
+    /// The project's keys, if any (see [`KeyHook`]).
+    pub keys: Option<Keys>,
 }
 
 /// A group of FMU parameters multiplied by one factor: each parameter's value in the
@@ -279,7 +309,9 @@ fn flatten(prefix: &str, t: &toml::Table, out: &mut Vec<(String, toml::Value)>) 
     }
 }
 
-fn bad(key: &str, value: &str, expected: &str) -> ScenarioError {
+/// A [`ScenarioError::BadValue`]: `value` of `key` is not `expected` (for [`KeyHook`]s).
+#[must_use]
+pub fn bad(key: &str, value: &str, expected: &str) -> ScenarioError {
     ScenarioError::BadValue {
         key: key.to_owned(),
         value: value.to_owned(),
@@ -287,7 +319,17 @@ fn bad(key: &str, value: &str, expected: &str) -> ScenarioError {
     }
 }
 
-fn parse_f64(key: &str, raw: &str, lo: f64, hi: f64, lo_open: bool) -> Result<f64, ScenarioError> {
+/// Parses a finite real in `[lo, hi]` (`(lo, hi]` when `lo_open`) for `key`.
+///
+/// # Errors
+/// [`ScenarioError::BadValue`] naming the range.
+pub fn parse_f64(
+    key: &str,
+    raw: &str,
+    lo: f64,
+    hi: f64,
+    lo_open: bool,
+) -> Result<f64, ScenarioError> {
     let expected =
         if lo_open { format!("a real in ({lo}, {hi}]") } else { format!("a real in [{lo}, {hi}]") };
     let x: f64 = raw.trim().parse().map_err(|_| bad(key, raw, &expected))?;
@@ -295,7 +337,15 @@ fn parse_f64(key: &str, raw: &str, lo: f64, hi: f64, lo_open: bool) -> Result<f6
     if ok { Ok(x) } else { Err(bad(key, raw, &expected)) }
 }
 
-fn parse_choice<'a>(key: &str, raw: &str, choices: &[&'a str]) -> Result<&'a str, ScenarioError> {
+/// Parses one of `choices` for `key`.
+///
+/// # Errors
+/// [`ScenarioError::BadValue`] listing the choices.
+pub fn parse_choice<'a>(
+    key: &str,
+    raw: &str,
+    choices: &[&'a str],
+) -> Result<&'a str, ScenarioError> {
     let t = raw.trim();
     choices
         .iter()
@@ -305,46 +355,8 @@ fn parse_choice<'a>(key: &str, raw: &str, choices: &[&'a str]) -> Result<&'a str
 }
 
 impl Scenario {
-    /// A built-in scenario by name.
-    ///
-    /// # Errors
-    /// [`ScenarioError::NotFound`] for an unknown name.
-    pub fn builtin(name: &str) -> Result<Self, ScenarioError> {
-        let b =
-            BUILTINS.iter().find(|b| b.name == name).ok_or_else(|| ScenarioError::NotFound {
-                name: name.to_owned(),
-                builtins: builtin_names(),
-                reason: "no such built-in".to_owned(),
-            })?;
-        let mut s = Self::from_toml(b.toml, &format!("built-in {name}"), None)?;
-        if s.description.is_empty() {
-            s.description = b.description.to_owned();
-        }
-        Ok(s)
-    }
-
-    /// A built-in by name, else a TOML file (relative `.fmu` paths in it are relative to its
-    /// directory).
-    ///
-    /// # Errors
-    /// Unknown name and unreadable file; parse and validation errors.
-    pub fn load(name_or_path: &str) -> Result<Self, ScenarioError> {
-        if BUILTINS.iter().any(|b| b.name == name_or_path) {
-            return Self::builtin(name_or_path);
-        }
-        let path = Path::new(name_or_path);
-        let text = std::fs::read_to_string(path).map_err(|e| ScenarioError::NotFound {
-            name: name_or_path.to_owned(),
-            builtins: builtin_names(),
-            reason: e.to_string(),
-        })?;
-        let base = path
-            .parent()
-            .map(|p| if p.as_os_str().is_empty() { PathBuf::from(".") } else { p.to_owned() });
-        Self::from_toml(&text, name_or_path, base)
-    }
-
-    /// Parses a scenario from TOML text; `origin` names it in errors. Applies `[settings]`.
+    /// Parses a scenario from TOML text; `origin` names it in errors. Applies `[settings]`
+    /// with the master's keys and those of `keys`.
     ///
     /// # Errors
     /// Parse errors, unknown keys, bad values, missing fields, an invalid scenario.
@@ -352,6 +364,7 @@ impl Scenario {
         text: &str,
         origin: &str,
         base_dir: Option<PathBuf>,
+        keys: Option<Keys>,
     ) -> Result<Self, ScenarioError> {
         let t: toml::Table = text.parse().map_err(|e: toml::de::Error| ScenarioError::Parse {
             origin: origin.to_owned(),
@@ -466,6 +479,7 @@ impl Scenario {
             instances,
             connections,
             base_dir,
+            keys,
         };
         match t.get("settings") {
             Some(toml::Value::Table(st)) => {
@@ -484,7 +498,8 @@ impl Scenario {
         Ok(s)
     }
 
-    /// Applies one `key=value` (see [`keys`]).
+    /// Applies one `key=value`: the master's own keys, then those of the scenario's
+    /// [`KeyHook`], then `<instance>.<variable>`.
     ///
     /// # Errors
     /// Unknown key (listing the valid keys), bad value, or a key that needs an instance this
@@ -503,13 +518,17 @@ impl Scenario {
                     _ => return Err(bad(key, raw, "2 or 3")),
                 };
             }
-            _ if keys::is_shortcut(key) => keys::apply_shortcut(self, key, raw)?,
             _ => {
+                if let Some(k) = self.keys
+                    && let Some(r) = k.0.apply(self, key, raw)
+                {
+                    return r;
+                }
                 let Some((inst, var)) = key.split_once('.') else {
                     return Err(ScenarioError::UnknownKey {
                         place: format!("scenario {}", self.name),
                         key: key.to_owned(),
-                        valid: valid_keys(),
+                        valid: self.valid_keys(),
                     });
                 };
                 if var.is_empty() || !self.instances.iter().any(|i| i.name == inst) {
@@ -518,7 +537,7 @@ impl Scenario {
                         key: key.to_owned(),
                         valid: format!(
                             "{}; or <instance>.<variable> with instance one of {}",
-                            valid_keys(),
+                            self.valid_keys(),
                             self.instance_names()
                         ),
                     });
@@ -545,11 +564,19 @@ impl Scenario {
         self.validate()
     }
 
+    fn valid_keys(&self) -> String {
+        self.keys.map_or_else(|| OWN_KEYS.to_owned(), |k| k.0.valid_keys())
+    }
+
     fn instance_names(&self) -> String {
         self.instances.iter().map(|i| i.name.as_str()).collect::<Vec<_>>().join(", ")
     }
 
-    fn instance_index(&self, key: &str, instance: &str) -> Result<usize, ScenarioError> {
+    /// The index of the instance named `instance`, which `key` needs.
+    ///
+    /// # Errors
+    /// [`ScenarioError::Invalid`] naming the key when there is no such instance.
+    pub fn instance_index(&self, key: &str, instance: &str) -> Result<usize, ScenarioError> {
         self.instances.iter().position(|i| i.name == instance).ok_or_else(|| {
             ScenarioError::Invalid {
                 scenario: self.name.clone(),
@@ -561,7 +588,11 @@ impl Scenario {
         })
     }
 
-    fn role_param(
+    /// Sets parameter `var` of the instance named `instance` (for `key`).
+    ///
+    /// # Errors
+    /// As [`Scenario::instance_index`].
+    pub fn set_parameter(
         &mut self,
         key: &str,
         instance: &str,

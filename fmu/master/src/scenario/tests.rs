@@ -2,14 +2,39 @@
 
 use super::*;
 
+const GENERIC: &str = r#"
+name = "generic"
+kind = "tracking"
+duration_s = 1.0
+step_s = 0.01
+seed = 7
+
+[settings]
+"a.gain" = 2.5
+
+[[instance]]
+name = "a"
+fmu = "demo"
+step_s = 0.01
+
+[[instance]]
+name = "b"
+fmu = "demo"
+step_s = 0.02
+
+[[connection]]
+from = "a.y"
+to = "b.u"
+"#;
+
 #[test]
-fn builtins_parse_and_round_trip() {
-    for b in BUILTINS {
-        let s = Scenario::builtin(b.name).unwrap();
-        assert_eq!(s.name, b.name);
-        let back = Scenario::from_toml(&s.to_toml(), "round trip", None).unwrap();
-        assert_eq!(back, s, "{}", b.name);
-    }
+fn generic_scenario_round_trips_without_project_keys() {
+    let s = Scenario::from_toml(GENERIC, "generic", None, None).unwrap();
+    assert_eq!(s.instances[0].parameters.get("gain"), Some(&Value::Real(2.5)));
+    let back = Scenario::from_toml(&s.to_toml(), "round trip", None, None).unwrap();
+    assert_eq!(back, s);
+    let e = s.clone().set("camera", "fixed");
+    assert!(matches!(e, Err(ScenarioError::UnknownKey { .. })), "{e:?}");
 }
 
 #[test]
