@@ -261,8 +261,9 @@ pub fn merge_csv(paths: &[PathBuf]) -> Result<(String, Vec<u64>), TableFileError
     let mut rows: Vec<(u64, String, String)> = Vec::new();
     let mut grid_runs: Option<u64> = None;
     for p in paths {
-        let text = std::fs::read_to_string(p)
-            .map_err(|e| TableFileError(format!("reading {}: {e}", p.display())))?;
+        let text =
+            uavtrack_io::read_to_string(p, "sweep table", uavtrack_io::limits::SWEEP_TABLE_BYTES)
+                .map_err(|e| TableFileError(e.to_string()))?;
         let mut lines = text.lines();
         let Some(h) = lines.next() else { bail!("{} is empty", p.display()) };
         match &header {

@@ -76,11 +76,16 @@ pub fn analyze_file(path: &Path, opts: &AnalyzeOptions) -> Result<Analysis, Anal
 fn targets_csv(opts: &AnalyzeOptions) -> Result<Option<CsvTruth>, AnalyzeError> {
     opts.validate()?;
     let Some(p) = &opts.mapping.targets_csv else { return Ok(None) };
-    let rows = crate::mapping::read_targets_csv(p).map_err(AnalyzeError::TargetsCsv)?;
+    let csv = crate::mapping::read_targets_csv(p, opts.mapping.targets_csv_max_rows)
+        .map_err(AnalyzeError::TargetsCsv)?;
     let mut out = CsvTruth::new();
-    for r in &rows {
-        let t =
-            TruthTarget { id: r.id, kind: r.kind.clone(), valid: true, pos_m: [r.x_m, r.y_m, 0.0] };
+    for r in &csv.rows {
+        let t = TruthTarget {
+            id: r.id,
+            kind: csv.kinds[usize::from(r.kind)].clone(),
+            valid: true,
+            pos_m: [r.x_m, r.y_m, 0.0],
+        };
         match out.back_mut() {
             Some((ts, v)) if *ts == r.t_s => v.push(t),
             _ => out.push_back((r.t_s, vec![t])),

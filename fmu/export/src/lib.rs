@@ -1,10 +1,13 @@
 //! The FMI 3.0 and FMI 2.0 export layer of uavtrack: the one crate of the workspace
-//! with `unsafe` FFI. A model author writes safe Rust — a variable table
-//! (`&'static [Variable]`) and an [`FmuModel`] implementation — and calls
+//! with `unsafe` FFI. A model author writes safe Rust — a field-bound variable table
+//! ([`FmuModel::FIELDS`], a `const` slice of [`Field`]s: name, explicit value
+//! reference, metadata and the accessor of the model field, see [`fields`]) and an
+//! [`FmuModel`] implementation without getters or setters of its own — and calls
 //! [`export_fmu!`] once in a cdylib crate; the shared library then exports every C
 //! function of FMI 3.0 *and* FMI 2.0 (Co-Simulation, and Model Exchange where the
 //! model offers it), and [`model_description_fmi3`] / [`model_description_fmi2`]
-//! generate the matching `modelDescription.xml` from the same table.
+//! generate the matching `modelDescription.xml` from the same table. Model calls fail
+//! with a [`ModelError`].
 //!
 //! This crate must not depend on the models (`uavtrack-models`) or on anything but
 //! the project's FMI C declarations (`uavtrack-fmi-abi`, checked against the official
@@ -45,7 +48,8 @@
 //!   an FMU-side running sum); variable step sizes are accepted.
 //! - FMU state: get/set clone the model and the layer state; serialization is a
 //!   versioned, checksummed byte format ([`Instance::serialize_snapshot`]); garbage
-//!   is refused with an Error, never a panic. A state belongs to the instance that
+//!   is refused with an Error, never a panic, and so is a state larger than
+//!   [`MAX_SERIALIZED_STATE_BYTES`] (1 GiB), before any of its bytes is read. A state belongs to the instance that
 //!   made it (a foreign or freed pointer is an Error, never dereferenced), and
 //!   `freeInstance` frees those the master did not.
 //! - No global state: many instances per process, on different threads. Nothing
@@ -68,6 +72,7 @@ mod export;
 pub mod ffi;
 pub mod ffi2;
 pub mod ffi3;
+pub mod fields;
 mod instance;
 #[cfg(feature = "leak-check")]
 pub mod leakcheck;
@@ -81,12 +86,15 @@ pub use description::{
     model_description_fmi3, xml_escape,
 };
 pub use ffi::decode_file_uri;
-pub use instance::{Instance, Snapshot, State, StateSet, TIME_TOLERANCE, panic_message};
+pub use fields::{Access, Array, Field};
+pub use instance::{
+    Instance, MAX_SERIALIZED_STATE_BYTES, Snapshot, State, StateSet, TIME_TOLERANCE, panic_message,
+};
 pub use log::{LogRecord, Logger, Status};
 pub use model::{
     Causality, DefaultExperiment, FmiVersion, FmuModel, Initial, InstantiateContext, InterfaceType,
-    LogCategory, ModelInfo, STANDARD_LOG_CATEGORIES, Start, StepOutcome, ValueRef, VarType,
-    Variability, Variable,
+    LogCategory, ModelError, ModelInfo, STANDARD_LOG_CATEGORIES, Start, StepOutcome, ValueRef,
+    VarType, Variability, Variable,
 };
 pub use table::{KNOWN_UNITS, UnitDef, find_unit, validate_table};
 

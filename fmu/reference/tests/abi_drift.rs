@@ -266,8 +266,12 @@ fn structs_have_the_layout_of_the_headers() {
 /// The directory of the fmi-sys source (with the vendored official headers).
 fn fmi_sys_dir() -> PathBuf {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
+    // Filtered to the host: without it cargo metadata wants the sources of every
+    // platform's dependencies (e.g. Android's), which a fresh machine's offline registry
+    // cache does not hold.
+    let host = host_triple();
     let out = std::process::Command::new(&cargo)
-        .args(["metadata", "--format-version", "1", "--offline"])
+        .args(["metadata", "--format-version", "1", "--offline", "--filter-platform", &host])
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
         .unwrap_or_else(|e| panic!("running `{cargo} metadata`: {e}"));
@@ -280,6 +284,20 @@ fn fmi_sys_dir() -> PathBuf {
         .find(|p| p["name"] == "fmi-sys")
         .expect("fmi-sys in cargo metadata");
     PathBuf::from(package["manifest_path"].as_str().unwrap()).parent().unwrap().to_owned()
+}
+
+/// The host's target triple, from `rustc -vV`.
+fn host_triple() -> String {
+    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".to_owned());
+    let out = std::process::Command::new(&rustc)
+        .arg("-vV")
+        .output()
+        .unwrap_or_else(|e| panic!("running `{rustc} -vV`: {e}"));
+    let text = String::from_utf8_lossy(&out.stdout).into_owned();
+    text.lines()
+        .find_map(|l| l.strip_prefix("host: "))
+        .unwrap_or_else(|| panic!("no `host:` line in `{rustc} -vV`: {text}"))
+        .to_owned()
 }
 
 /// What a set of headers declares.

@@ -198,6 +198,10 @@ pub enum ScenarioError {
         /// The file error.
         reason: String,
     },
+    /// A scenario file that exists but is refused or cannot be read: not a regular file,
+    /// larger than [`uavtrack_io::limits::SCENARIO_BYTES`], not UTF-8, no permission.
+    #[error("{0}")]
+    Unreadable(String),
     /// Not TOML.
     #[error("{origin}: not valid TOML: {message}")]
     Parse {
