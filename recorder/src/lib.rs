@@ -44,7 +44,7 @@ use std::fs::File;
 use std::io::{BufWriter, Seek, Write};
 use std::path::Path;
 
-use uavtrack_master::{FmuInfo, RunInfo, ScenarioKind, Sink, SinkError, Snapshot, Value};
+use uavtrack_master::{FmuInfo, RunInfo, Sink, SinkError, Snapshot, Value};
 
 use uavtrack_flightlog::{self as format, Message, Timestamp};
 
@@ -67,6 +67,9 @@ pub enum RecordError {
     /// The MCAP writer failed.
     #[error("MCAP writer: {0}")]
     Mcap(#[from] mcap::McapError),
+    /// A scenario kind the recorder has no channel set for.
+    #[error("scenario kind `{0}`: the recorder writes `tracking` and `servo` runs")]
+    UnknownKind(String),
     /// A needed FMU is not part of the run.
     #[error("a {kind} run needs {what}; the run has {have}")]
     MissingFmu {
@@ -424,11 +427,10 @@ impl<W: Write + Seek> McapRecorder<W> {
 
     fn start_impl(&mut self, info: &RunInfo) -> Result<(), RecordError> {
         let w = self.pending.take().ok_or(RecordError::Order("start called twice"))?;
-        let layout = match info.scenario_kind {
-            ScenarioKind::Tracking => {
-                Layout::Tracking(tracking::TrackingLayout::new(info, &self.options)?)
-            }
-            ScenarioKind::Servo => Layout::Servo(servo::ServoLayout::new(info, &self.options)?),
+        let layout = match info.scenario_kind.as_str() {
+            "tracking" => Layout::Tracking(tracking::TrackingLayout::new(info, &self.options)?),
+            "servo" => Layout::Servo(servo::ServoLayout::new(info, &self.options)?),
+            other => return Err(RecordError::UnknownKind(other.to_owned())),
         };
         let mut writer = self.write_options().create(w)?;
         writer.write_metadata(&mcap::records::Metadata {
@@ -524,7 +526,7 @@ fn run_metadata(info: &RunInfo) -> BTreeMap<String, String> {
     let fmus: Vec<&str> = info.fmus.iter().map(|f| f.instance.as_str()).collect();
     BTreeMap::from([
         ("scenario_name".into(), info.scenario_name.clone()),
-        ("scenario_kind".into(), info.scenario_kind.as_str().to_owned()),
+        ("scenario_kind".into(), info.scenario_kind.clone()),
         ("seed".into(), info.seed.to_string()),
         ("software_version".into(), info.software_version.clone()),
         ("fmi_version".into(), versions.join(",")),

@@ -40,6 +40,6 @@ pub mod sim;
 pub mod sink;
 
 pub use fmu::{FmiVersion, FmuError, LogMessage};
-pub use scenario::{KeyHook, Keys, ParameterScale, Scenario, ScenarioError, ScenarioKind};
+pub use scenario::{KeyHook, Keys, ParameterScale, Scenario, ScenarioError};
 pub use sim::{MasterError, RunSummary, SimOptions, Simulation, run};
 pub use sink::{FmuInfo, InputSource, RunInfo, Sink, SinkError, Snapshot, Value};

@@ -420,7 +420,7 @@ impl Simulation {
         }
         let info = RunInfo {
             scenario_name: scenario.name.clone(),
-            scenario_kind: scenario.kind,
+            scenario_kind: scenario.kind.clone(),
             scenario_toml: scenario.to_toml(),
             seed: scenario.seed,
             start_time_s: 0.0,

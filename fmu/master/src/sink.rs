@@ -8,7 +8,6 @@
 use std::collections::BTreeMap;
 
 use crate::fmu::FmiVersion;
-use crate::scenario::ScenarioKind;
 
 /// One variable value as read from an FMU (FMI 3.0 Float64/Int32/Boolean/String, FMI 2.0
 /// Real/Integer/Boolean/String).
@@ -110,8 +109,9 @@ pub enum InputSource {
 pub struct RunInfo {
     /// Scenario name (built-in name or the file's stem).
     pub scenario_name: String,
-    /// Scenario kind (tells the recorder which channels exist).
-    pub scenario_kind: ScenarioKind,
+    /// Scenario kind, as the scenario names it (the master does not interpret it; a
+    /// recorder may choose its channels from it).
+    pub scenario_kind: String,
     /// The resolved scenario (after every `--set`) as TOML text; attached to the log.
     pub scenario_toml: String,
     /// Master seed of the scenario.

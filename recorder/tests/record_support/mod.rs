@@ -77,7 +77,7 @@ pub fn tracking_info(c: &Camera) -> RunInfo {
     );
     RunInfo {
         scenario_name: "test-tracking".into(),
-        scenario_kind: uavtrack_master::ScenarioKind::Tracking,
+        scenario_kind: "tracking".to_owned(),
         scenario_toml: "name = \"test-tracking\"\n[[instance]]\nname = \"vehicle\"\n\
                         [instance.inputs]\nwind_x_m_s = 2.0\n"
             .into(),

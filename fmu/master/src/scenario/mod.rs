@@ -5,7 +5,7 @@
 //! ```toml
 //! name = "tracking-gimbaled"          # required
 //! description = "one line"           # optional
-//! kind = "tracking"                  # tracking | servo (tells a recorder which channels exist)
+//! kind = "tracking"                  # a label for the sink (e.g. which channels a recorder writes)
 //! duration_s = 120.0                 # stop time, s (start is always 0)
 //! step_s = 0.01                      # macro step of the master, s
 //! seed = 42                          # master seed (see derive_seed)
@@ -47,6 +47,9 @@
 //! is applied when the simulation is built, so it stays in `[settings]`). Keys apply in
 //! order: the last write wins.
 //!
+//! Parsing and validation are here; applying keys is `keys.rs`, writing the resolved
+//! scenario back as TOML `write.rs`.
+//!
 //! # Seeds
 //!
 //! Every Int32 parameter named `seed` or ending in `_seed` that the scenario does not set
@@ -54,66 +57,15 @@
 //! FMU seeds; different instances and parameters get unrelated streams.
 
 use std::collections::BTreeMap;
-use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use crate::fmu::FmiVersion;
 use crate::sink::Value;
 
-/// The keys a project adds to `--set` and `[settings]`. The master knows only its own:
-/// `duration_s`, `step_s`, `seed`, `fmi_version` and `<instance>.<variable>`; shortcut keys
-/// that name FMU parameters (the project's are in `uavtrack-scenarios`) come from a hook.
-pub trait KeyHook: Sync {
-    /// Applies `key` if it is one of the hook's keys; `None` when it is not (the master then
-    /// tries its own).
-    fn apply(
-        &self,
-        scenario: &mut Scenario,
-        key: &str,
-        raw: &str,
-    ) -> Option<Result<(), ScenarioError>>;
-    /// Every valid key, comma-separated (the master's own included), for error messages.
-    fn valid_keys(&self) -> String;
-}
+mod keys;
+mod write;
 
-/// A scenario's [`KeyHook`] (compared by the keys it accepts).
-#[derive(Clone, Copy)]
-pub struct Keys(pub &'static dyn KeyHook);
-
-impl std::fmt::Debug for Keys {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Keys({})", self.0.valid_keys())
-    }
-}
-
-impl PartialEq for Keys {
-    fn eq(&self, other: &Self) -> bool {
-        self.0.valid_keys() == other.0.valid_keys()
-    }
-}
-
-/// The master's own keys.
-const OWN_KEYS: &str = "duration_s, step_s, seed, fmi_version, <instance>.<variable>";
-
-/// Scenario kind.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ScenarioKind {
-    /// Multi-target tracking: `tracker`, `vehicle` (multirotor), `targets`.
-    Tracking,
-    /// Homography visual servo: `servo`, `live` and `teach` cameras.
-    Servo,
-}
-
-impl ScenarioKind {
-    /// `tracking` or `servo`.
-    #[must_use]
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Self::Tracking => "tracking",
-            Self::Servo => "servo",
-        }
-    }
-}
+pub use keys::{KeyHook, Keys, bad, parse_choice, parse_f64};
 
 /// One FMU instance of a scenario.
 #[derive(Clone, Debug, PartialEq)]
@@ -146,8 +98,10 @@ pub struct Scenario {
     pub name: String,
     /// One-line description.
     pub description: String,
-    /// Kind.
-    pub kind: ScenarioKind,
+    /// Kind: a word the master does not interpret, handed to the sink in
+    /// [`RunInfo::scenario_kind`](crate::RunInfo::scenario_kind) (a recorder may choose its
+    /// channels from it).
+    pub kind: String,
     /// Stop time, s (start time is 0).
     pub duration_s: f64,
     /// Macro step, s.
@@ -313,51 +267,6 @@ fn flatten(prefix: &str, t: &toml::Table, out: &mut Vec<(String, toml::Value)>) 
     }
 }
 
-/// A [`ScenarioError::BadValue`]: `value` of `key` is not `expected` (for [`KeyHook`]s).
-#[must_use]
-pub fn bad(key: &str, value: &str, expected: &str) -> ScenarioError {
-    ScenarioError::BadValue {
-        key: key.to_owned(),
-        value: value.to_owned(),
-        expected: expected.to_owned(),
-    }
-}
-
-/// Parses a finite real in `[lo, hi]` (`(lo, hi]` when `lo_open`) for `key`.
-///
-/// # Errors
-/// [`ScenarioError::BadValue`] naming the range.
-pub fn parse_f64(
-    key: &str,
-    raw: &str,
-    lo: f64,
-    hi: f64,
-    lo_open: bool,
-) -> Result<f64, ScenarioError> {
-    let expected =
-        if lo_open { format!("a real in ({lo}, {hi}]") } else { format!("a real in [{lo}, {hi}]") };
-    let x: f64 = raw.trim().parse().map_err(|_| bad(key, raw, &expected))?;
-    let ok = x.is_finite() && x <= hi && if lo_open { x > lo } else { x >= lo };
-    if ok { Ok(x) } else { Err(bad(key, raw, &expected)) }
-}
-
-/// Parses one of `choices` for `key`.
-///
-/// # Errors
-/// [`ScenarioError::BadValue`] listing the choices.
-pub fn parse_choice<'a>(
-    key: &str,
-    raw: &str,
-    choices: &[&'a str],
-) -> Result<&'a str, ScenarioError> {
-    let t = raw.trim();
-    choices
-        .iter()
-        .find(|c| **c == t)
-        .copied()
-        .ok_or_else(|| bad(key, raw, &format!("one of {}", choices.join(" | "))))
-}
-
 impl Scenario {
     /// Parses a scenario from TOML text; `origin` names it in errors. Applies `[settings]`
     /// with the master's keys and those of `keys`.
@@ -414,13 +323,12 @@ impl Scenario {
         };
         let name = str_field("name", true)?;
         let description = str_field("description", false)?;
-        let kind = match str_field("kind", true)?.as_str() {
-            "tracking" => ScenarioKind::Tracking,
-            "servo" => ScenarioKind::Servo,
-            k => {
-                return Err(bad(&format!("{origin}: kind"), k, "tracking | servo"));
-            }
-        };
+        let kind = str_field("kind", true)?;
+        if kind.is_empty()
+            || !kind.bytes().all(|b| b.is_ascii_alphanumeric() || b == b'_' || b == b'-')
+        {
+            return Err(bad(&format!("{origin}: kind"), &kind, "a word (letters, digits, _ or -)"));
+        }
         let duration_s = num_field("duration_s")?;
         let step_s = num_field("step_s")?;
         let seed = match t.get("seed") {
@@ -500,112 +408,6 @@ impl Scenario {
         }
         s.validate()?;
         Ok(s)
-    }
-
-    /// Applies one `key=value`: the master's own keys, then those of the scenario's
-    /// [`KeyHook`], then `<instance>.<variable>`.
-    ///
-    /// # Errors
-    /// Unknown key (listing the valid keys), bad value, or a key that needs an instance this
-    /// scenario does not have.
-    pub fn set(&mut self, key: &str, raw: &str) -> Result<(), ScenarioError> {
-        match key {
-            "duration_s" => self.duration_s = parse_f64(key, raw, 0.0, 1e9, true)?,
-            "step_s" => self.step_s = parse_f64(key, raw, 0.0, 1e6, true)?,
-            "seed" => {
-                self.seed = raw.trim().parse().map_err(|_| bad(key, raw, "an integer >= 0"))?;
-            }
-            "fmi_version" => {
-                self.fmi_version = match raw.trim() {
-                    "2" | "2.0" => FmiVersion::V2,
-                    "3" | "3.0" => FmiVersion::V3,
-                    _ => return Err(bad(key, raw, "2 or 3")),
-                };
-            }
-            _ => {
-                if let Some(k) = self.keys
-                    && let Some(r) = k.0.apply(self, key, raw)
-                {
-                    return r;
-                }
-                let Some((inst, var)) = key.split_once('.') else {
-                    return Err(ScenarioError::UnknownKey {
-                        place: format!("scenario {}", self.name),
-                        key: key.to_owned(),
-                        valid: self.valid_keys(),
-                    });
-                };
-                if var.is_empty() || !self.instances.iter().any(|i| i.name == inst) {
-                    return Err(ScenarioError::UnknownKey {
-                        place: format!("scenario {}", self.name),
-                        key: key.to_owned(),
-                        valid: format!(
-                            "{}; or <instance>.<variable> with instance one of {}",
-                            self.valid_keys(),
-                            self.instance_names()
-                        ),
-                    });
-                }
-                let i = self.instance_index(key, inst)?;
-                self.instances[i].parameters.insert(var.to_owned(), parse_literal(raw));
-            }
-        }
-        Ok(())
-    }
-
-    /// Applies `key=value` strings in order (the CLI's `--set`).
-    ///
-    /// # Errors
-    /// A string without `=`; see [`Scenario::set`].
-    pub fn apply_sets<S: AsRef<str>>(&mut self, sets: &[S]) -> Result<(), ScenarioError> {
-        for kv in sets {
-            let kv = kv.as_ref();
-            let (k, v) = kv.split_once('=').ok_or_else(|| {
-                bad("--set", kv, "key=value (see `fmu-master keys` for the keys)")
-            })?;
-            self.set(k.trim(), v)?;
-        }
-        self.validate()
-    }
-
-    fn valid_keys(&self) -> String {
-        self.keys.map_or_else(|| OWN_KEYS.to_owned(), |k| k.0.valid_keys())
-    }
-
-    fn instance_names(&self) -> String {
-        self.instances.iter().map(|i| i.name.as_str()).collect::<Vec<_>>().join(", ")
-    }
-
-    /// The index of the instance named `instance`, which `key` needs.
-    ///
-    /// # Errors
-    /// [`ScenarioError::Invalid`] naming the key when there is no such instance.
-    pub fn instance_index(&self, key: &str, instance: &str) -> Result<usize, ScenarioError> {
-        self.instances.iter().position(|i| i.name == instance).ok_or_else(|| {
-            ScenarioError::Invalid {
-                scenario: self.name.clone(),
-                reason: format!(
-                    "key `{key}` needs an instance named `{instance}` (this scenario has: {})",
-                    self.instance_names()
-                ),
-            }
-        })
-    }
-
-    /// Sets parameter `var` of the instance named `instance` (for `key`).
-    ///
-    /// # Errors
-    /// As [`Scenario::instance_index`].
-    pub fn set_parameter(
-        &mut self,
-        key: &str,
-        instance: &str,
-        var: &str,
-        v: Value,
-    ) -> Result<(), ScenarioError> {
-        let i = self.instance_index(key, instance)?;
-        self.instances[i].parameters.insert(var.to_owned(), v);
-        Ok(())
     }
 
     /// Checks what can be checked without the FMUs: positive times, steps that are whole
@@ -697,50 +499,6 @@ impl Scenario {
         }
         Ok(r.round() as u64)
     }
-
-    /// The scenario as TOML (the resolved scenario after every `--set`; parses back to the
-    /// same scenario).
-    #[must_use]
-    pub fn to_toml(&self) -> String {
-        let mut s = String::new();
-        let _ = writeln!(s, "name = {}", quote(&self.name));
-        if !self.description.is_empty() {
-            let _ = writeln!(s, "description = {}", quote(&self.description));
-        }
-        let _ = writeln!(s, "kind = {}", quote(self.kind.as_str()));
-        let _ = writeln!(s, "duration_s = {}", real(self.duration_s));
-        let _ = writeln!(s, "step_s = {}", real(self.step_s));
-        let _ = writeln!(s, "seed = {}", self.seed);
-        let _ = writeln!(s, "fmi_version = {}", self.fmi_version.major());
-        let scales: Vec<&ParameterScale> = self.scales.iter().filter(|s| s.factor != 1.0).collect();
-        if !scales.is_empty() {
-            let _ = writeln!(s, "\n[settings]");
-            for sc in scales {
-                let _ = writeln!(s, "{} = {}", quote(&sc.key), real(sc.factor));
-            }
-        }
-        for i in &self.instances {
-            let _ = writeln!(s, "\n[[instance]]");
-            let _ = writeln!(s, "name = {}", quote(&i.name));
-            let _ = writeln!(s, "fmu = {}", quote(&i.fmu));
-            let _ = writeln!(s, "step_s = {}", real(i.step_s));
-            for (table, map) in [("parameters", &i.parameters), ("inputs", &i.inputs)] {
-                if map.is_empty() {
-                    continue;
-                }
-                let _ = writeln!(s, "[instance.{table}]");
-                for (k, v) in map {
-                    let _ = writeln!(s, "{} = {}", key(k), value(v));
-                }
-            }
-        }
-        for c in &self.connections {
-            let _ = writeln!(s, "\n[[connection]]");
-            let _ = writeln!(s, "from = {}", quote(&c.from));
-            let _ = writeln!(s, "to = {}", quote(&c.to));
-        }
-        s
-    }
 }
 
 fn parse_instance(place: &str, t: &toml::Table) -> Result<InstanceSpec, ScenarioError> {
@@ -797,38 +555,6 @@ fn check_keys(place: &str, t: &toml::Table, valid: &[&str]) -> Result<(), Scenar
         }
     }
     Ok(())
-}
-
-fn quote(s: &str) -> String {
-    toml::Value::String(s.to_owned()).to_string()
-}
-
-fn key(k: &str) -> String {
-    if !k.is_empty() && k.bytes().all(|b| b.is_ascii_alphanumeric() || b == b'_' || b == b'-') {
-        k.to_owned()
-    } else {
-        quote(k)
-    }
-}
-
-/// A real in TOML: shortest round-trip form, always with a '.' or exponent.
-fn real(x: f64) -> String {
-    if x.is_nan() {
-        "nan".to_owned()
-    } else if x.is_infinite() {
-        if x > 0.0 { "inf".to_owned() } else { "-inf".to_owned() }
-    } else {
-        format!("{x:?}")
-    }
-}
-
-fn value(v: &Value) -> String {
-    match v {
-        Value::Real(x) => real(*x),
-        Value::Int(i) => i.to_string(),
-        Value::Bool(b) => b.to_string(),
-        Value::Str(s) => quote(s),
-    }
 }
 
 #[cfg(test)]

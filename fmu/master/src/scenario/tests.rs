@@ -43,7 +43,7 @@ fn derived_seeds_are_stable_and_distinct() {
     assert_eq!(a, derive_seed(42, "targets", "seed"));
     assert_ne!(a, derive_seed(43, "targets", "seed"));
     assert_ne!(a, derive_seed(42, "targets", "measurement_seed"));
-    assert_ne!(a, derive_seed(42, "tracker", "seed"));
+    assert_ne!(a, derive_seed(42, "other", "seed"));
     assert!(a >= 0);
 }
 
