@@ -74,8 +74,10 @@ def spawn(*args):
 
 
 @pytest.fixture(scope="session")
-def bad(tmp_path_factory, built_fmus):
-    assert GOOD.is_file(), GOOD
+def bad(tmp_path_factory, built_fmus, shared_data):
+    # The good CSV is a recording of ../shared/data: skipped (or failed under
+    # UAVTRACK_REQUIRE_SHARED=1) through the one fixture that decides, when it is absent.
+    assert shared_data("targets/dut_roundabout_07_peds_cars.csv").resolve() == GOOD, GOOD
     return bad_inputs.make(tmp_path_factory.mktemp("bad-inputs"))
 
 

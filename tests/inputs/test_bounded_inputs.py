@@ -140,7 +140,7 @@ def bomb_scenario(fmus_built, tmp_path_factory, lie):
     d = tmp_path_factory.mktemp("zip-bomb")
     bomb = d / "bomb.fmu"
     zip_bomb(Path(fmus_built), bomb, lie)
-    scenario = (ROOT / "fmu/master/scenarios/tracking-gimbaled.toml").read_text()
+    scenario = (ROOT / "scenarios/builtin/tracking-gimbaled.toml").read_text()
     assert scenario.count('fmu = "targets"') == 1
     (d / "bomb.toml").write_text(scenario.replace('fmu = "targets"', f'fmu = "{bomb}"'))
     return bomb, d / "bomb.toml"
