@@ -35,7 +35,7 @@ pub struct TargetTruth {
 pub struct Targets {
     /// Time.
     pub timestamp: Timestamp,
-    /// Frame of the positions ([`FRAME_WORLD`]).
+    /// Frame of the positions ([`FRAME_WORLD`](crate::FRAME_WORLD)).
     pub frame_id: String,
     /// One entry per slot (valid or not).
     pub targets: Vec<TargetTruth>,
@@ -66,7 +66,7 @@ pub struct TargetMeasurement {
 pub struct TargetMeasurements {
     /// Time.
     pub timestamp: Timestamp,
-    /// Frame of the positions ([`FRAME_WORLD`]).
+    /// Frame of the positions ([`FRAME_WORLD`](crate::FRAME_WORLD)).
     pub frame_id: String,
     /// One entry per slot.
     pub targets: Vec<TargetMeasurement>,

@@ -11,9 +11,9 @@
 //! seed = 42                          # master seed (see derive_seed)
 //! fmi_version = 3                    # 3 or 2: which archive of every FMU is loaded
 //!
-//! [settings]                         # optional: high-level keys, exactly as with --set
-//! camera = "fixed"
-//! "tracker.fov_deg" = 50.0           # dotted keys may be quoted or nested tables
+//! [settings]                         # optional: keys exactly as with --set (the master's
+//! seed = 7                           # own, a project's KeyHook's, <instance>.<variable>)
+//! "tracker.buffer_m" = 5.0           # dotted keys may be quoted or nested tables
 //!
 //! [[instance]]                       # stepping order = declaration order
 //! name = "tracker"                   # instance name (unique, no '.')
