@@ -9,7 +9,7 @@
 //!   modelDescriptions are not rewritten then.
 //! - `cargo xtask docs [--check]`: writes `docs/fmus.md` (parameters, inputs, outputs of
 //!   every FMU) and the parameter tables of `README.md` from the committed
-//!   modelDescriptions, and the README's scenario key table from `uavtrack-master`;
+//!   modelDescriptions, and the README's scenario key table from `uavtrack-scenarios`;
 //!   `--check` only reports whether they are stale (module [`docs`]).
 //!
 //! - `cargo xtask demo [--out DIR] [--timings]`: the README's main job (module [`demo`]): builds the FMUs
@@ -27,24 +27,13 @@ use std::process::Command;
 use anyhow::{Context, Result, bail};
 use uavtrack_fmu_bundle::{Layout, bundle_fmu};
 
-/// One FMU: its crate, the shared library's file stem, its modelIdentifier.
-struct Fmu {
-    package: &'static str,
-    lib: &'static str,
-    identifier: &'static str,
+/// Every FMU, from the registry of the root `Cargo.toml` (`[workspace.metadata.uavtrack]
+/// fmus`, read by `uavtrack_fixtures::fmus`). Each crate has a `describe-<identifier>`
+/// binary printing its modelDescription (the FMU crates cannot be linked together: each
+/// exports the FMI symbols).
+fn fmus() -> Vec<uavtrack_fixtures::FmuEntry> {
+    uavtrack_fixtures::fmus()
 }
-
-/// Every FMU. Each crate has a `describe-<identifier>` binary printing its
-/// modelDescription (the FMU crates cannot be linked together: each exports the FMI
-/// symbols).
-const FMUS: &[Fmu] = &[
-    Fmu { package: "uavtrack-fmu-multirotor", lib: "multirotor", identifier: "multirotor" },
-    Fmu { package: "uavtrack-fmu-targets", lib: "targets", identifier: "targets" },
-    Fmu { package: "uavtrack-fmu-tracker", lib: "tracker", identifier: "tracker" },
-    Fmu { package: "uavtrack-fmu-demo", lib: "uavtrack_fmu_demo", identifier: "demo" },
-    Fmu { package: "uavtrack-fmu-camera", lib: "camera_fmu", identifier: "camera" },
-    Fmu { package: "uavtrack-fmu-servo", lib: "servo_fmu", identifier: "servo" },
-];
 
 /// The workspace root, normalized (printed paths carry no `xtask/..`).
 fn root() -> PathBuf {
@@ -79,12 +68,13 @@ fn build_fmus_with(release: bool, timings: bool, test_hooks: bool) -> Result<()>
     if timings {
         cmd.arg("--timings");
     }
-    for f in FMUS {
-        cmd.args(["-p", f.package]);
+    let fmus = fmus();
+    for f in &fmus {
+        cmd.args(["-p", f.package.as_str()]);
     }
     if test_hooks {
         let features: Vec<String> =
-            FMUS.iter().map(|f| format!("{}/test-hooks", f.package)).collect();
+            fmus.iter().map(|f| format!("{}/test-hooks", f.package)).collect();
         cmd.args(["--features", &features.join(",")]);
     }
     let status = cmd.status().context("running cargo build")?;
@@ -92,7 +82,7 @@ fn build_fmus_with(release: bool, timings: bool, test_hooks: bool) -> Result<()>
         bail!("cargo build of the FMU crates failed");
     }
     let profile = if release { "release" } else { "debug" };
-    for f in FMUS {
+    for f in &fmus {
         let describe = target_dir().join(profile).join(format!("describe-{}", f.identifier));
         let xml = |version: &str| -> Result<String> {
             let out = Command::new(&describe)
@@ -115,7 +105,7 @@ fn build_fmus_with(release: bool, timings: bool, test_hooks: bool) -> Result<()>
             let out = target_dir().join("fmu").join(dir).join(format!("{}.fmu", f.identifier));
             bundle_fmu(
                 layout,
-                f.identifier,
+                &f.identifier,
                 &lib,
                 &xml,
                 &[],
@@ -124,7 +114,7 @@ fn build_fmus_with(release: bool, timings: bool, test_hooks: bool) -> Result<()>
             )
             .with_context(|| format!("bundling {}", out.display()))?;
             if !test_hooks {
-                std::fs::write(description_path(f.identifier, dir), &xml)?;
+                std::fs::write(description_path(&f.identifier, dir), &xml)?;
             }
             println!("{}", out.display());
         }

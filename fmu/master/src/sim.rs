@@ -4,9 +4,9 @@
 //!
 //! For each instance: resolve its archive ([`crate::locate`]), instantiate it for
 //! Co-Simulation (logging on), set its parameters — the scenario's, then
-//! [`derive_seed`] for every seed parameter the scenario leaves unset, then the tracker's
-//! q_xy, q_z, q_attitude, q_footprint multiplied by `tracker.mpc_weight_scale` (from the
-//! scenario's value or the FMU's start value; only when the scale is not 1) — set its
+//! [`derive_seed`] for every seed parameter the scenario leaves unset, then the scenario's
+//! [`ParameterScale`](crate::scenario::ParameterScale)s of the instance (each parameter's scenario value or FMU start value
+//! times the factor; only when the factor is not 1) — set its
 //! constant inputs, enter and leave initialization mode (start time 0). Then every
 //! parameter is read back for [`RunInfo`]. Connections are expanded (`[*]` over every slot
 //! index both variables exist for) and type-checked: output → input of the same type,
@@ -34,10 +34,7 @@ use std::path::PathBuf;
 use crate::fmu::{Causality, FmiVersion, FmuError, FmuInstance, LogMessage, VarType};
 use crate::locate::{self, NotFound};
 use crate::scenario::{Scenario, ScenarioError, derive_seed, is_seed_name};
-use crate::sink::{FmuInfo, RunInfo, Sink, SinkError, Snapshot, Value};
-
-/// The MPC state weights `tracker.mpc_weight_scale` multiplies.
-pub const MPC_STATE_WEIGHTS: [&str; 4] = ["q_xy", "q_z", "q_attitude", "q_footprint"];
+use crate::sink::{FmuInfo, InputSource, RunInfo, Sink, SinkError, Snapshot, Value};
 
 /// Options of a run that are not part of the scenario.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -288,17 +285,18 @@ impl Simulation {
                     params.insert(name.clone(), Value::Int(i64::from(s)));
                 }
             }
-            if spec.name == "tracker" && scenario.mpc_weight_scale != 1.0 {
-                for q in MPC_STATE_WEIGHTS {
+            for sc in scenario.scales.iter().filter(|s| s.instance == spec.name && s.factor != 1.0)
+            {
+                for q in &sc.parameters {
                     let base = match params.get(q) {
                         Some(v) => v.as_f64().ok_or_else(|| FmuError::BadValue {
                             instance: spec.name.clone(),
-                            variable: q.to_owned(),
+                            variable: q.clone(),
                             reason: format!("{} is not a number", v.to_text()),
                         })?,
                         None => fmu.get_value(q)?.as_f64().unwrap_or(f64::NAN),
                     };
-                    params.insert(q.to_owned(), Value::Real(base * scenario.mpc_weight_scale));
+                    params.insert(q.clone(), Value::Real(base * sc.factor));
                 }
             }
             for (name, v) in &params {
@@ -325,14 +323,27 @@ impl Simulation {
                 let v = fmu.get_value(&n)?;
                 parameters.insert(n, v);
             }
+            let inputs = fmu
+                .variables()
+                .iter()
+                .filter(|(_, v)| v.causality == Causality::Input)
+                .map(|(n, v)| {
+                    let source = spec.inputs.get(n).map_or_else(
+                        || InputSource::Start(v.start.clone()),
+                        |c| InputSource::Constant(c.clone()),
+                    );
+                    (n.clone(), source)
+                })
+                .collect();
             infos.push(FmuInfo {
                 instance: spec.name.clone(),
                 model_identifier: fmu.model_identifier().to_owned(),
-                fmi_version: version.as_str().to_owned(),
+                fmi_version: version,
                 instantiation_token: fmu.instantiation_token().to_owned(),
                 path: path.display().to_string(),
                 step_s: spec.step_s,
                 parameters,
+                inputs,
             });
             let out_names: Vec<String> =
                 fmu.names(Causality::Output).into_iter().map(str::to_owned).collect();
@@ -397,6 +408,7 @@ impl Simulation {
                 if let Some(prev) = driven.insert((ts, b.clone()), format!("{fi}.{a}")) {
                     return Err(err(format!("{ti}.{b} is already driven by {prev}")));
                 }
+                infos[ts].inputs.insert(b.clone(), InputSource::Connection(format!("{fi}.{a}")));
                 let pos = slots[fs]
                     .out_names
                     .binary_search(&a)
@@ -408,7 +420,7 @@ impl Simulation {
         }
         let info = RunInfo {
             scenario_name: scenario.name.clone(),
-            scenario_kind: scenario.kind.as_str().to_owned(),
+            scenario_kind: scenario.kind.clone(),
             scenario_toml: scenario.to_toml(),
             seed: scenario.seed,
             start_time_s: 0.0,

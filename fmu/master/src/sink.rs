@@ -1,11 +1,13 @@
 //! The contract between the master and whatever records a run (the MCAP recorder of the
-//! analyzer crate, a CSV writer, a test's collector).
+//! `uavtrack-recorder` crate, a CSV writer, a test's collector).
 //!
 //! Call order: [`Sink::start`] once after every FMU is initialized, then [`Sink::sample`] at
 //! t = 0 and after every macro step (strictly increasing times), then [`Sink::finish`] once.
 //! An error from the sink stops the run and is reported with the time it happened.
 
 use std::collections::BTreeMap;
+
+use crate::fmu::FmiVersion;
 
 /// One variable value as read from an FMU (FMI 3.0 Float64/Int32/Boolean/String, FMI 2.0
 /// Real/Integer/Boolean/String).
@@ -75,8 +77,8 @@ pub struct FmuInfo {
     pub instance: String,
     /// The FMU's model identifier / model name (e.g. `multirotor`).
     pub model_identifier: String,
-    /// `"3.0"` or `"2.0"`.
-    pub fmi_version: String,
+    /// The FMI version of the archive loaded.
+    pub fmi_version: FmiVersion,
     /// FMI 3.0 instantiationToken or FMI 2.0 guid.
     pub instantiation_token: String,
     /// Path of the `.fmu` archive that was loaded.
@@ -86,6 +88,20 @@ pub struct FmuInfo {
     /// Every parameter value set (and every parameter's start value otherwise), by name,
     /// after initialization.
     pub parameters: BTreeMap<String, Value>,
+    /// Every input variable, by name, with where its value comes from during the run.
+    pub inputs: BTreeMap<String, InputSource>,
+}
+
+/// Where an input of an instance gets its value during a run.
+#[derive(Clone, Debug, PartialEq)]
+pub enum InputSource {
+    /// A constant input of the scenario, set before initialization and never changed.
+    Constant(Value),
+    /// Driven by an output, `instance.variable`, at every step.
+    Connection(String),
+    /// Neither: the FMU keeps its start value, as the modelDescription writes it (`None`:
+    /// the modelDescription gives none).
+    Start(Option<String>),
 }
 
 /// What a sink learns before the first sample.
@@ -93,7 +109,8 @@ pub struct FmuInfo {
 pub struct RunInfo {
     /// Scenario name (built-in name or the file's stem).
     pub scenario_name: String,
-    /// Scenario kind, e.g. `tracking` or `servo` (tells the recorder which channels exist).
+    /// Scenario kind, as the scenario names it (the master does not interpret it; a
+    /// recorder may choose its channels from it).
     pub scenario_kind: String,
     /// The resolved scenario (after every `--set`) as TOML text; attached to the log.
     pub scenario_toml: String,

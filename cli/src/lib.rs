@@ -1,0 +1,57 @@
+//! The `uavtrack` command line: every subcommand (`simulate`, `scenarios`, `analyze`, `info`,
+//! `sweep`, `merge`), one module each with its clap `Args` and `run`.
+//!
+//! The only crate that depends on clap, anyhow and indicatif; the libraries below it report
+//! typed errors and draw no progress. It adds no behaviour of its own beyond parsing
+//! arguments, printing and exit codes.
+
+pub mod analyze;
+pub mod info;
+pub mod merge;
+pub mod scenarios;
+pub mod simulate;
+pub mod sweep;
+
+use clap::{Parser, Subcommand};
+
+/// uavtrack: multi-target tracking and homography visual servoing as FMUs, co-simulation,
+/// flight logs and their analysis.
+#[derive(Debug, Parser)]
+#[command(name = "uavtrack", version, about, long_about = None)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Run a scenario through the FMUs and write an MCAP flight log.
+    Simulate(simulate::Args),
+    /// List the built-in scenarios (or print one as TOML).
+    Scenarios(scenarios::Args),
+    /// Score flight logs: field-of-view retention and servo convergence.
+    Analyze(analyze::Args),
+    /// Describe what an MCAP file contains.
+    Info(info::Args),
+    /// Run a grid of scenario variations in parallel, one row per run.
+    Sweep(sweep::Args),
+    /// Merge the per-shard tables of a sweep into one.
+    Merge(merge::Args),
+}
+
+/// Runs the parsed command line; the process exit code is the returned value.
+///
+/// # Errors
+/// Whatever the subcommand reports (printed by `main` with its causes).
+pub fn run(cli: Cli) -> anyhow::Result<std::process::ExitCode> {
+    match cli.command {
+        Command::Simulate(a) => simulate::run(a),
+        Command::Scenarios(a) => scenarios::run(a),
+        Command::Analyze(a) => analyze::run(a),
+        Command::Info(a) => info::run(a),
+        Command::Sweep(a) => sweep::run(a),
+        Command::Merge(a) => merge::run(a),
+    }
+}
