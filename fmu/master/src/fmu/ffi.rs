@@ -177,6 +177,11 @@ unsafe extern "C" {
     fn free(obj: *mut c_void);
 }
 
+/// `csrc/fmi2_logger.c` as an `fmi2CallbackLogger` (see [`super::fmi2_logger_shim`]).
+pub(super) fn fmi2_logger_shim() -> f2::fmi2CallbackLogger {
+    Some(uavtrack_fmi2_logger)
+}
+
 // ------------------------------------------------------------------ loading
 
 fn open(lib: &Path, shown: &str) -> Result<Library, Failure> {

@@ -349,8 +349,28 @@ pub fn peek_version(path: &Path) -> Result<FmiVersion, FmuError> {
     description::version(&xml).map_err(|e| load_error(path, format!("{MODEL_DESCRIPTION}: {e}")))
 }
 
+/// Extracts the `.fmu` archive at `path` into `dir`, within [`MAX_EXTRACTED_BYTES`] and
+/// [`MAX_ARCHIVE_ENTRIES`], no entry leaving `dir` (for other importers of the workspace,
+/// e.g. `uavtrack-fmu-check`).
+///
+/// # Errors
+/// [`FmuError::Load`] naming what failed.
+pub fn extract_archive(path: &Path, dir: &Path) -> Result<(), FmuError> {
+    extract_bounded(path, &mut open_archive(path)?, dir, MAX_EXTRACTED_BYTES)
+}
+
+/// The FMI 2.0 logger of the importer (`csrc/fmi2_logger.c`) as a plain C function
+/// pointer: it formats the message and calls the sink whose pointer is the first field of
+/// the component environment (`void (*)(void *env, const char *instance, unsigned status,
+/// const char *category, const char *message)`).
+#[must_use]
+pub fn fmi2_logger_shim() -> uavtrack_fmi_abi::fmi2::fmi2CallbackLogger {
+    ffi::fmi2_logger_shim()
+}
+
 /// The binary directory of this platform: FMI 3.0 `<arch>-<os>`, FMI 2.0 `<os><bits>`.
-fn platform_dir(version: FmiVersion) -> Option<String> {
+#[must_use]
+pub fn platform_dir(version: FmiVersion) -> Option<String> {
     let (os, arch) = (std::env::consts::OS, std::env::consts::ARCH);
     match version {
         FmiVersion::V3 => {
@@ -380,7 +400,8 @@ fn platform_dir(version: FmiVersion) -> Option<String> {
 
 /// `file://` URI of an absolute path (FMI 2.0 `fmuResourceLocation`): every byte but the
 /// unreserved characters and `/` percent-encoded.
-fn file_uri(path: &Path) -> String {
+#[must_use]
+pub fn file_uri(path: &Path) -> String {
     let mut s = String::from("file://");
     for &b in path.as_os_str().as_encoded_bytes() {
         if b.is_ascii_alphanumeric() || b"-._~/".contains(&b) {
