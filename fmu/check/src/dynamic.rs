@@ -24,6 +24,12 @@ pub const CHECKS: &[&str] = &[
 
 const TAG: &str = "\u{1e}FMUCHECK ";
 
+/// The most internal steps (`fixedInternalStepSize`) a default run may take.
+const MAX_INTERNAL_STEPS: f64 = 1e4;
+
+/// A state of the explicit Euler run beyond this magnitude: the integrator diverged.
+const DIVERGED: f64 = 1e100;
+
 /// Options of the dynamic checks.
 #[derive(Clone, Debug)]
 pub struct Options {
@@ -256,6 +262,8 @@ struct Ctx {
     out_dir: PathBuf,
     /// Recorded scalar outputs: (name, type, vr).
     rec: Vec<Var>,
+    /// Appended to the run messages (e.g. a shortened stop time).
+    note: String,
 }
 
 type Rows = Vec<Vec<f64>>;
@@ -280,7 +288,18 @@ impl Ctx {
         let cs = open(&m.cs)?;
         let me = open(&m.me)?;
         let start = m.start.unwrap_or(0.0);
-        let stop = opts.stop.or(m.stop).unwrap_or(start + 1.0);
+        let mut stop = opts.stop.or(m.stop).unwrap_or(start + 1.0);
+        // A default experiment far longer than the FMU's fixed internal step can cover in a
+        // check (Roberts: 1e8 s of 1e-3 s steps) is shortened to MAX_INTERNAL_STEPS steps.
+        let mut note = String::new();
+        if let (None, Some(f)) = (opts.stop, m.cs.as_ref().and_then(|c| c.fixed_internal_step)) {
+            if f > 0.0 && (stop - start) / f > MAX_INTERNAL_STEPS {
+                stop = start + MAX_INTERNAL_STEPS * f;
+                note = format!(
+                    "; stop time shortened to {stop} s ({MAX_INTERNAL_STEPS:e} internal steps of the fixedInternalStepSize {f} s; --stop-time overrides)"
+                );
+            }
+        }
         let h = opts.step.or(m.step).unwrap_or((stop - start) / 500.0);
         let n = if h > 0.0 { ((stop - start) / h).round().max(0.0) as usize } else { 0 };
         let rec = m
@@ -290,7 +309,7 @@ impl Ctx {
             .filter(|v| matches!(v.ty.as_str(), "Float64" | "Int32" | "Boolean") || (!m.v3 && v.ty == "Enumeration"))
             .cloned()
             .collect();
-        Ok(Self { m, fmu: fmu.to_owned(), dir, cs, me, start, stop, h, n, out_dir: opts.out_dir.clone(), rec })
+        Ok(Self { m, fmu: fmu.to_owned(), dir, cs, me, start, stop, h, n, out_dir: opts.out_dir.clone(), rec, note })
     }
 
     fn check(&self, id: &str) -> Check {
@@ -382,21 +401,32 @@ impl Ctx {
         self.start + k as f64 * self.h
     }
 
-    /// Steps `from..to` (step indices), sampling after each.
+    /// Steps `from..to` (step indices), sampling after each. When the FMU asks to terminate
+    /// the simulation (FMI 3.0 `terminateSimulation`; FMI 2.0 Discard with
+    /// `fmi2Terminated`), the rows stop there: fewer than `to - from` rows (FMI 3.0 includes
+    /// the row of the step that asked, which completed; FMI 2.0 does not).
     fn steps(&self, i: &mut Inst<'_>, from: usize, to: usize) -> Result<Rows, String> {
+        self.steps_t(i, from, to).map(|x| x.0)
+    }
+
+    /// [`Self::steps`], and whether the FMU asked to terminate.
+    fn steps_t(&self, i: &mut Inst<'_>, from: usize, to: usize) -> Result<(Rows, bool), String> {
         let mut rows = Vec::new();
         for k in from..to {
             let t = self.time(k);
             let r = i.do_step(t, self.h);
             if let Ok((s, true)) = r {
                 if st(s) {
-                    return Err(format!("{}({t}, {}) asked to terminate the simulation", self.f("DoStep", "DoStep"), self.h));
+                    rows.push(self.sample(i, self.time(k + 1))?);
+                }
+                if st(s) || s == 2 {
+                    return Ok((rows, true));
                 }
             }
             self.ok(i, r, &format!("{}({t}, {})", self.f("DoStep", "DoStep"), self.h))?;
             rows.push(self.sample(i, self.time(k + 1))?);
         }
-        Ok(rows)
+        Ok((rows, false))
     }
 
     fn full_cs(&self, i: &mut Inst<'_>) -> Result<Rows, String> {
@@ -443,11 +473,16 @@ impl Ctx {
         self.ok(&i, r, &self.f("Terminate", "Terminate"))?;
         let csv = self.write_csv("cs", &rows)?;
         self.finite(&rows)?;
+        let end = if rows.len() < self.n + 1 {
+            format!(" (the FMU terminated the simulation at t = {} s)", rows.last().map_or(self.start, |r| r[0]))
+        } else {
+            String::new()
+        };
         Ok((
             Status::Pass,
             format!(
-                "{} steps of {} s from {} to {} s, {} outputs finite; results: {}",
-                self.n, self.h, self.start, self.stop, self.rec.len(), csv.display()
+                "{} steps of {} s from {} to {} s{end}, {} outputs finite; results: {}{}",
+                self.n, self.h, self.start, self.stop, self.rec.len(), csv.display(), self.note
             ),
         ))
     }
@@ -492,6 +527,7 @@ impl Ctx {
         let r = i.get_indicators(&mut z);
         self.ok(&i, r, &self.f("GetEventIndicators", "GetEventIndicators"))?;
         let mut t = self.start;
+        let mut diverged = None::<f64>;
         let mut rows = vec![self.sample(&mut i, t)?];
         'grid: for k in 1..=self.n {
             let t_grid = self.time(k);
@@ -510,6 +546,10 @@ impl Ctx {
                     *xi += dt * di;
                 }
                 t = t_next;
+                if x.iter().any(|v| !(v.abs() < DIVERGED)) && dx.iter().all(|d| d.is_finite()) {
+                    diverged = Some(t);
+                    break 'grid;
+                }
                 let r = i.set_time(t);
                 self.ok(&i, r, &self.f("SetTime", "SetTime"))?;
                 let r = i.set_states(&x);
@@ -546,13 +586,22 @@ impl Ctx {
         let r = i.terminate();
         self.ok(&i, r, &self.f("Terminate", "Terminate"))?;
         let csv = self.write_csv("me", &rows)?;
+        if let Some(td) = diverged {
+            return Ok((
+                Status::Warn,
+                format!(
+                    "explicit Euler with a step of {} s diverged at t = {td} s (a state beyond {DIVERGED:e} while the derivatives were finite): the model is too stiff for this check's integrator at this step; rerun with a smaller --step; results up to there: {}{}",
+                    self.h, csv.display(), self.note
+                ),
+            ));
+        }
         self.finite(&rows)?;
         let end = if terminated { format!(" (the FMU terminated at t = {t} s)") } else { String::new() };
         Ok((
             Status::Pass,
             format!(
-                "explicit Euler, {} steps of {} s to {} s, {nx} states, {nz} event indicators, {events} events{end}, {} outputs finite; results: {}",
-                self.n, self.h, self.stop, self.rec.len(), csv.display()
+                "explicit Euler, {} steps of {} s to {} s, {nx} states, {nz} event indicators, {events} events{end}, {} outputs finite; results: {}{}",
+                self.n, self.h, self.stop, self.rec.len(), csv.display(), self.note
             ),
         ))
     }
@@ -619,7 +668,8 @@ impl Ctx {
         let (s, _) = if p.ty == "Float64" { i.set_real(&[p.vr], &[x])? } else {
             i.set_int(&[p.vr], &[x.clamp(f64::from(i32::MIN), f64::from(i32::MAX)) as i32])?
         };
-        let range = format!("[{:?}, {:?}]", p.min, p.max);
+        let bound = |b: Option<f64>| b.map_or("-".to_owned(), |x| x.to_string());
+        let range = format!("[{}, {}]", bound(p.min), bound(p.max));
         if !st(s) {
             return Ok((Status::Pass, format!("{:?} = {x} outside {range}: set returned {}", p.name, status_name(s))));
         }
@@ -803,8 +853,13 @@ impl Ctx {
         let mut b = self.start_cs(lib, "b")?;
         let (mut ra, mut rb) = (vec![self.sample(&mut a, self.start)?], vec![self.sample(&mut b, self.start)?]);
         for k in 0..self.n {
-            ra.extend(self.steps(&mut a, k, k + 1)?);
-            rb.extend(self.steps(&mut b, k, k + 1)?);
+            let ((sa, ta), (sb, tb)) = (self.steps_t(&mut a, k, k + 1)?, self.steps_t(&mut b, k, k + 1)?);
+            let done = ta || tb;
+            ra.extend(sa);
+            rb.extend(sb);
+            if done {
+                break;
+            }
         }
         if let Some(d) = first_diff(&single, &ra, &self.rec) {
             return Ok((Status::Fail, format!("instance a, stepped beside b, differs from a single instance: {d}")));
@@ -823,7 +878,14 @@ fn csv_field(s: &str) -> String {
 /// The first difference of two runs (bit for bit; NaN equal to the same NaN bits).
 fn first_diff(a: &Rows, b: &Rows, rec: &[Var]) -> Option<String> {
     if a.len() != b.len() {
-        return Some(format!("{} rows against {}", a.len(), b.len()));
+        let end = |r: &Rows| r.last().map_or("no row".to_owned(), |x| format!("t = {}", x[0]));
+        return Some(format!(
+            "{} rows (ending at {}) against {} (ending at {}): one of the runs was ended early by the FMU (terminateSimulation / Discard)",
+            a.len(),
+            end(a),
+            b.len(),
+            end(b)
+        ));
     }
     for (ra, rb) in a.iter().zip(b) {
         for (j, (x, y)) in ra.iter().zip(rb).enumerate().skip(1) {

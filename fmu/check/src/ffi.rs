@@ -285,7 +285,17 @@ impl<'a> Inst<'a> {
             Ok((s, term))
         } else {
             let f = sym!(self.lib, f2::fmi2DoStepTYPE, "fmi2DoStep");
-            Ok((unsafe { f(self.ptr, t, h, 1) }, false))
+            let s = unsafe { f(self.ptr, t, h, 1) };
+            // Discard: the slave may have terminated (FMI 2.0 §4.2.3); ask it.
+            let mut term = false;
+            if s == 2 && self.lib.has("fmi2GetBooleanStatus") {
+                let g = sym!(self.lib, f2::fmi2GetBooleanStatusTYPE, "fmi2GetBooleanStatus");
+                let mut b = 0;
+                if unsafe { g(self.ptr, f2::fmi2Terminated, &mut b) } == 0 {
+                    term = b != 0;
+                }
+            }
+            Ok((s, term))
         }
     }
 

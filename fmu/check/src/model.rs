@@ -20,6 +20,8 @@ pub struct Interface {
     pub adjoint: bool,
     /// FMI 3.0 CS `hasEventMode`.
     pub has_event_mode: bool,
+    /// FMI 3.0 CS `fixedInternalStepSize`.
+    pub fixed_internal_step: Option<f64>,
 }
 
 /// One variable (FMI 3.0 type names; FMI 2.0 Real → Float64, Integer → Int32,
@@ -88,6 +90,7 @@ fn iface(e: roxmltree::Node<'_, '_>) -> Interface {
         directional: flag(e, &["providesDirectionalDerivative", "providesDirectionalDerivatives"]),
         adjoint: flag(e, &["providesAdjointDerivatives"]),
         has_event_mode: flag(e, &["hasEventMode"]),
+        fixed_internal_step: e.attribute("fixedInternalStepSize").and_then(|s| s.trim().parse().ok()),
     }
 }
 
@@ -164,7 +167,10 @@ pub fn read(doc: &roxmltree::Document<'_>) -> Model {
                             .attribute("variability")
                             .unwrap_or(default_variability(&tyname))
                             .to_owned(),
-                        start: t.attribute("start").map(str::to_owned),
+                        start: t
+                            .attribute("start")
+                            .or_else(|| t.children().find(|c| c.has_tag_name("Start")).and_then(|c| c.attribute("value")))
+                            .map(str::to_owned),
                         min: num(t, "min"),
                         max: num(t, "max"),
                         array: v.children().any(|c| c.has_tag_name("Dimension")),

@@ -461,11 +461,16 @@ fn variables(out: &mut Out, doc: &roxmltree::Document<'_>, m: &Model) {
             }
         }
         let effective = initial.or(default);
-        let start = t.attribute("start");
+        // FMI 3.0 String and Binary start values are <Start value=…/> children.
+        let start = t.attribute("start").or_else(|| {
+            (v3 && (ty == "String" || ty == "Binary"))
+                .then(|| t.children().find(|c| c.has_tag_name("Start")).map(|c| c.attribute("value").unwrap_or("")))
+                .flatten()
+        });
         let needs_start = causality == "input" || matches!(effective, Some("exact" | "approx"));
         let forbids_start = causality == "independent" || effective == Some("calculated");
         match start {
-            None if needs_start && ty != "Binary" => {
+            None if needs_start => {
                 p_start.push(format!("{who} ({causality}, {variability}, initial {}) needs a start value", effective.unwrap_or("-")));
             }
             Some(_) if forbids_start => p_start.push(format!(
