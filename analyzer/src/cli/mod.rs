@@ -34,6 +34,21 @@ pub enum Command {
     Sweep(sweep::Args),
     /// Merge the per-shard tables of a sweep into one.
     Merge(merge::Args),
+    /// FMU tools: `uavtrack fmu check FILE.fmu...` (see `uavtrack fmu check --help`).
+    #[command(subcommand)]
+    Fmu(FmuCommand),
+}
+
+/// `uavtrack fmu …`.
+#[derive(Debug, Subcommand)]
+pub enum FmuCommand {
+    /// Compliance check of FMI 2.0 / 3.0 FMUs (static, binary, dynamic); `docs/fmu-check.md`.
+    #[command(disable_help_flag = true)]
+    Check {
+        /// Everything after `check`, as `fmu-check` takes it.
+        #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
+        args: Vec<std::ffi::OsString>,
+    },
 }
 
 /// Runs the parsed command line; the process exit code is the returned value.
@@ -48,5 +63,6 @@ pub fn run(cli: Cli) -> anyhow::Result<std::process::ExitCode> {
         Command::Info(a) => info::run(a),
         Command::Sweep(a) => sweep::run(a),
         Command::Merge(a) => merge::run(a),
+        Command::Fmu(FmuCommand::Check { args }) => Ok(uavtrack_fmu_check::cli_main(&args)),
     }
 }
