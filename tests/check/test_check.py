@@ -86,11 +86,11 @@ def compare_with_fmpy(fmu, kind, out_csv, h, stop):
     return worst, n, len(ours)
 
 
-def run_params(fmu):
+def run_params(fmu, stop=None):
     md = read_model_description(str(fmu))
     de = md.defaultExperiment
     start = float(de.startTime or 0)
-    stop = float(de.stopTime or start + 1)
+    stop = stop or float(de.stopTime or start + 1)
     h = float(de.stepSize) if de.stepSize else (stop - start) / 500
     return start, stop, h
 
@@ -98,9 +98,8 @@ def run_params(fmu):
 @pytest.mark.parametrize("version,fmu", [r for r in REFS if r[1].stem != "Clocks"],
                          ids=[i for i in IDS if not i.endswith("Clocks")])
 def test_run_results_equal_fmpy_simulate(fmu_check, tmp_path, version, fmu):
-    start, stop, h = run_params(fmu)
-    if fmu.stem == "Roberts":
-        stop = 10.0  # what the checker shortens it to (1e4 internal steps), said in the report
+    # Roberts: 10 s, what the checker shortens it to (1e4 internal steps), said in the report.
+    start, stop, h = run_params(fmu, 10.0 if fmu.stem == "Roberts" else None)
     rc, out = fmu_check("--only", "dynamic", "--json", "--out", tmp_path, "--stop-time", stop, fmu)
     checks = checks_of(out)
     results = []
