@@ -35,6 +35,11 @@ echo "== cargo clippy -D warnings"
 cargo clippy --workspace --all-targets --locked -- -D warnings
 echo "== build the FMUs (cargo xtask fmu)"
 cargo xtask fmu >/dev/null
+echo "== FMU compliance check of every built FMU, both versions (fmu-check; docs/fmu-check.md)"
+fmu_dir=${CARGO_TARGET_DIR:-target}/fmu
+cargo run --quiet --locked -p uavtrack-fmu-check --bin fmu-check -- \
+  --junit "$fmu_dir/fmu-check.xml" --out "$fmu_dir/fmu-check-results" \
+  "$fmu_dir"/fmi3/*.fmu "$fmu_dir"/fmi2/*.fmu
 echo "== Rust tests"
 if cargo nextest --version >/dev/null 2>&1; then
   cargo nextest run --workspace --locked --no-fail-fast

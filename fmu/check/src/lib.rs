@@ -2,7 +2,7 @@
 //! (Co-Simulation and Model Exchange), issue 18.
 //!
 //! Three groups of checks, each one line of the report with pass / warn / fail / skip and
-//! the clause of the standard it comes from (`docs/fmi.md`, "Compliance check", lists
+//! the clause of the standard it comes from (`docs/fmu-check.md` lists
 //! them all):
 //!
 //! - **static** ([`statics`]): the archive's layout, the modelDescription's well-formedness,

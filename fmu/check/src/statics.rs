@@ -355,24 +355,27 @@ fn variables(out: &mut Out, doc: &roxmltree::Document<'_>, m: &Model) {
             }
         }
     }
-    let check_unit = |node: roxmltree::Node<'_, '_>, who: &str, p: &mut Vec<String>| {
-        let unit = node.attribute("unit");
-        if let Some(u) = unit {
+    // `inherited`: the unit of the variable's declared type, when the variable has none.
+    let check_unit = |node: roxmltree::Node<'_, '_>, inherited: Option<&str>, who: &str, p: &mut Vec<String>| {
+        let own = node.attribute("unit");
+        if let Some(u) = own {
             if !units.contains_key(u) {
                 p.push(format!("{who}: unit {u:?} is not in <UnitDefinitions>"));
             }
         }
+        let unit = own.or(inherited);
         if let Some(d) = node.attribute("displayUnit") {
             match unit.and_then(|u| units.get(u)) {
                 Some(ds) if ds.contains(d) => {}
                 Some(_) => p.push(format!("{who}: displayUnit {d:?} is not a <DisplayUnit> of unit {:?}", unit.unwrap_or(""))),
-                None if unit.is_none() => {} // unit from the declared type, checked there
+                // No unit: a display unit needs one. An undeclared unit is reported above.
+                None if unit.is_none() => p.push(format!("{who}: displayUnit {d:?} without a unit")),
                 None => {}
             }
         }
     };
     for (name, (_, node)) in &types {
-        check_unit(*node, &format!("type {name}"), &mut unit_problems);
+        check_unit(*node, None, &format!("type {name}"), &mut unit_problems);
     }
 
     let mut names: BTreeMap<&str, usize> = BTreeMap::new();
@@ -418,7 +421,8 @@ fn variables(out: &mut Out, doc: &roxmltree::Document<'_>, m: &Model) {
                 _ => {}
             }
         }
-        check_unit(t, &who, &mut unit_problems);
+        let inherited = declared.and_then(|d| types.get(d)).and_then(|(_, n)| n.attribute("unit"));
+        check_unit(t, inherited, &who, &mut unit_problems);
         if let Some(vr) = v.attribute("valueReference").and_then(|s| s.trim().parse::<u32>().ok()) {
             // FMI 3.0: unique over all variables; FMI 2.0: per base type (same VR = alias).
             let key = if v3 { (String::new(), vr) } else { (ty.clone(), vr) };
@@ -650,16 +654,58 @@ fn structure(out: &mut Out, doc: &roxmltree::Document<'_>, m: &Model) {
             p.push(format!("{name:?} has a derivative attribute but is not listed as a ModelStructure derivative"));
         }
     }
+    // InitialUnknowns: the standard lists what it consists of — outputs and continuous states
+    // and derivatives with initial approx or calculated, and calculated parameters.
+    let mut w = Vec::new();
+    let key_of = |i: usize, e: roxmltree::Node<'_, '_>| {
+        if v3 { e.attribute("valueReference").unwrap_or("").trim().to_owned() } else { (i + 1).to_string() }
+    };
+    let derivs: BTreeSet<String> = listed.get("ContinuousStateDerivative").cloned().unwrap_or_default().into_iter().collect();
+    let states: BTreeSet<String> = elements
+        .iter()
+        .enumerate()
+        .filter(|(i, e)| derivs.contains(&key_of(*i, **e)))
+        .filter_map(|(_, e)| derivative_of(*e))
+        .map(|d| d.trim().to_owned())
+        .collect();
+    let initial_unknowns: BTreeSet<&String> = listed.get("InitialUnknown").map(|l| l.iter().collect()).unwrap_or_default();
+    for (i, e) in elements.iter().enumerate() {
+        let key = key_of(i, *e);
+        let causality = e.attribute("causality").unwrap_or("local");
+        let ty = if v3 { e.tag_name().name().to_owned() } else { model::type_child2(*e).map(|t| t.tag_name().name().to_owned()).unwrap_or_default() };
+        let variability = e.attribute("variability").unwrap_or(model::default_variability(if ty == "Real" { "Float64" } else { &ty }));
+        let initial = e.attribute("initial").or(match (causality, variability) {
+            (_, "constant") | ("parameter" | "structuralParameter", _) => Some("exact"),
+            ("input" | "independent", _) => None,
+            _ => Some("calculated"),
+        });
+        let not_exact = matches!(initial, Some("approx" | "calculated"));
+        let required = (causality == "output" && not_exact)
+            || causality == "calculatedParameter"
+            || ((states.contains(&key) || derivs.contains(&key)) && not_exact);
+        let name = e.attribute("name").unwrap_or("");
+        // Clocks and clocked variables (FMI 3.0 `clocks=`) are computed at clock ticks, not in
+        // Initialization Mode (the Reference FMU Clocks lists none of them).
+        if ty == "Clock" || e.attribute("clocks").is_some() {
+            continue;
+        }
+        if required && !initial_unknowns.contains(&key) {
+            p.push(format!("{name:?} ({causality}, initial {}) is not listed as an InitialUnknown", initial.unwrap_or("-")));
+        } else if !required && initial_unknowns.contains(&key) {
+            w.push(format!("{name:?} ({causality}, initial {}) is listed as an InitialUnknown but is none", initial.unwrap_or("-")));
+        }
+    }
     for (k, l) in &listed {
         let set: BTreeSet<&String> = l.iter().collect();
         if set.len() != l.len() {
             p.push(format!("a variable is listed twice among the {k} unknowns"));
         }
     }
-    out.add(
+    out.add_w(
         "model-structure",
         "structure",
         &p,
+        &w,
         &format!(
             "{} outputs, {} derivatives, {} initial unknowns consistent with the variables",
             listed.get("Output").map_or(0, Vec::len),
