@@ -450,9 +450,7 @@ impl RecordedTargets {
     /// No tracks ([`TargetsError::Empty`]); ids not strictly increasing, a track without
     /// samples, times and positions of different lengths, times not finite or not strictly
     /// increasing, positions not finite ([`TargetsError::InvalidTrack`]).
-    pub fn from_tracks(
-        tracks: Vec<OwnedTrack>,
-    ) -> Result<Self, TargetsError> {
+    pub fn from_tracks(tracks: Vec<OwnedTrack>) -> Result<Self, TargetsError> {
         if tracks.is_empty() {
             return Err(TargetsError::Empty);
         }
