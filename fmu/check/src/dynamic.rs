@@ -18,8 +18,17 @@ use crate::{Category, Check, Status};
 
 /// Every dynamic check, in the order they run.
 pub const CHECKS: &[&str] = &[
-    "run-cs", "run-me", "nan-inputs", "inf-inputs", "param-range", "call-order", "bad-vr",
-    "wrong-type", "state", "reset", "two-instances",
+    "run-cs",
+    "run-me",
+    "nan-inputs",
+    "inf-inputs",
+    "param-range",
+    "call-order",
+    "bad-vr",
+    "wrong-type",
+    "state",
+    "reset",
+    "two-instances",
 ];
 
 const TAG: &str = "\u{1e}FMUCHECK ";
@@ -68,7 +77,13 @@ fn clause_of(v3: bool, id: &str) -> String {
 }
 
 fn mk(v3: bool, id: &str, status: Status, message: String) -> Check {
-    Check { id: format!("dynamic.{id}"), category: Category::Dynamic, status, clause: clause_of(v3, id), message }
+    Check {
+        id: format!("dynamic.{id}"),
+        category: Category::Dynamic,
+        status,
+        clause: clause_of(v3, id),
+        message,
+    }
 }
 
 // ------------------------------------------------------------------ parent
@@ -105,7 +120,12 @@ pub fn run(fmu: &Path, m: &Model, opts: &Options, child: &ChildCommand) -> Vec<C
             }
             None => {
                 for r in remaining.drain(..) {
-                    out.push(mk(m.v3, r, Status::Fail, "the child process ended without reporting this check".into()));
+                    out.push(mk(
+                        m.v3,
+                        r,
+                        Status::Fail,
+                        "the child process ended without reporting this check".into(),
+                    ));
                 }
             }
         }
@@ -116,14 +136,20 @@ pub fn run(fmu: &Path, m: &Model, opts: &Options, child: &ChildCommand) -> Vec<C
             category: Category::Dynamic,
             status: Status::Skip,
             clause: clause(true, "clocks"),
-            message: "unsupported: clocks are never activated (instantiated without event mode)".into(),
+            message: "unsupported: clocks are never activated (instantiated without event mode)"
+                .into(),
         });
     }
     out
 }
 
 /// One child: the checks it reported, and (the check it was in, why) if it died.
-fn run_child(fmu: &Path, ids: &[&str], opts: &Options, child: &ChildCommand) -> (Vec<Check>, Option<(Option<String>, String)>) {
+fn run_child(
+    fmu: &Path,
+    ids: &[&str],
+    opts: &Options,
+    child: &ChildCommand,
+) -> (Vec<Check>, Option<(Option<String>, String)>) {
     let mut cmd = Command::new(&child.program);
     cmd.args(&child.prefix).arg("--dynamic-child").arg(fmu).arg(ids.join(","));
     cmd.arg(opts.stop.map_or("-".into(), |x| x.to_string()));
@@ -132,7 +158,15 @@ fn run_child(fmu: &Path, ids: &[&str], opts: &Options, child: &ChildCommand) -> 
     cmd.stdin(Stdio::null()).stdout(Stdio::piped()).stderr(Stdio::piped());
     let mut proc = match cmd.spawn() {
         Ok(p) => p,
-        Err(e) => return (Vec::new(), Some((None, format!("cannot start the child process {}: {e}", child.program.display())))),
+        Err(e) => {
+            return (
+                Vec::new(),
+                Some((
+                    None,
+                    format!("cannot start the child process {}: {e}", child.program.display()),
+                )),
+            );
+        }
     };
     let stdout = proc.stdout.take().expect("piped");
     let stderr = proc.stderr.take().expect("piped");
@@ -176,17 +210,34 @@ fn run_child(fmu: &Path, ids: &[&str], opts: &Options, child: &ChildCommand) -> 
     let status = proc.wait();
     let _ = reader.join();
     let err = err_reader.join().unwrap_or_default();
-    let tail: String = err.lines().rev().take(3).collect::<Vec<_>>().into_iter().rev().collect::<Vec<_>>().join(" | ");
+    let tail: String = err
+        .lines()
+        .rev()
+        .take(3)
+        .collect::<Vec<_>>()
+        .into_iter()
+        .rev()
+        .collect::<Vec<_>>()
+        .join(" | ");
     let tail = if tail.is_empty() { String::new() } else { format!("; stderr: {tail}") };
     if timed_out {
-        return (got, Some((current, format!("the FMU did not finish within {} s (child killed){tail}", opts.timeout_s))));
+        return (
+            got,
+            Some((
+                current,
+                format!("the FMU did not finish within {} s (child killed){tail}", opts.timeout_s),
+            )),
+        );
     }
     match status {
         Ok(s) if s.success() => (got, None),
         Ok(s) => {
             let why = describe_exit(s);
             let what = current.as_deref().map_or(String::new(), |c| format!(" during dynamic.{c}"));
-            (got, Some((current.clone(), format!("the FMU crashed the process{what}: {why}{tail}"))))
+            (
+                got,
+                Some((current.clone(), format!("the FMU crashed the process{what}: {why}{tail}"))),
+            )
         }
         Err(e) => (got, Some((current, format!("waiting for the child: {e}")))),
     }
@@ -222,7 +273,8 @@ pub fn child_main(args: &[std::ffi::OsString]) -> ExitCode {
         return ExitCode::from(2);
     };
     let num = |s: &std::ffi::OsString| s.to_str().and_then(|s| s.parse::<f64>().ok());
-    let opts = Options { stop: num(stop), step: num(step), out_dir: PathBuf::from(out), timeout_s: 0.0 };
+    let opts =
+        Options { stop: num(stop), step: num(step), out_dir: PathBuf::from(out), timeout_s: 0.0 };
     let fmu = PathBuf::from(fmu);
     let ids: Vec<String> = ids.to_string_lossy().split(',').map(str::to_owned).collect();
     let ctx = match Ctx::load(&fmu, &opts) {
@@ -276,7 +328,8 @@ impl Ctx {
     fn load(fmu: &Path, opts: &Options) -> Result<Self, String> {
         let dir = tempfile::tempdir().map_err(|e| e.to_string())?;
         uavtrack_master::fmu::extract_archive(fmu, dir.path()).map_err(|e| e.to_string())?;
-        let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml")).map_err(|e| e.to_string())?;
+        let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml"))
+            .map_err(|e| e.to_string())?;
         let doc = roxmltree::Document::parse(&xml).map_err(|e| e.to_string())?;
         let m = crate::model::read(&doc);
         let open = |i: &Option<crate::model::Interface>| -> Result<Option<Lib>, String> {
@@ -306,10 +359,26 @@ impl Ctx {
             .vars
             .iter()
             .filter(|v| v.causality == "output" && !v.array)
-            .filter(|v| matches!(v.ty.as_str(), "Float64" | "Int32" | "Boolean") || (!m.v3 && v.ty == "Enumeration"))
+            .filter(|v| {
+                matches!(v.ty.as_str(), "Float64" | "Int32" | "Boolean")
+                    || (!m.v3 && v.ty == "Enumeration")
+            })
             .cloned()
             .collect();
-        Ok(Self { m, fmu: fmu.to_owned(), dir, cs, me, start, stop, h, n, out_dir: opts.out_dir.clone(), rec, note })
+        Ok(Self {
+            m,
+            fmu: fmu.to_owned(),
+            dir,
+            cs,
+            me,
+            start,
+            stop,
+            h,
+            n,
+            out_dir: opts.out_dir.clone(),
+            rec,
+            note,
+        })
     }
 
     fn check(&self, id: &str) -> Check {
@@ -348,7 +417,11 @@ impl Ctx {
             Ok((s, _)) if st(s) => Ok(()),
             Ok((s, _)) => {
                 let log = inst.take_log();
-                let log = if log.is_empty() { String::new() } else { format!("; the FMU logged: {}", log.join(" ")) };
+                let log = if log.is_empty() {
+                    String::new()
+                } else {
+                    format!("; the FMU logged: {}", log.join(" "))
+                };
                 Err(format!("{call} returned {}{log}", status_name(s)))
             }
         }
@@ -363,7 +436,11 @@ impl Ctx {
 
     fn init(&self, i: &mut Inst<'_>) -> Result<(), String> {
         let r = i.enter_init(self.start, Some(self.stop));
-        self.ok(i, r, &self.f("EnterInitializationMode", "SetupExperiment/EnterInitializationMode"))?;
+        self.ok(
+            i,
+            r,
+            &self.f("EnterInitializationMode", "SetupExperiment/EnterInitializationMode"),
+        )?;
         let r = i.exit_init();
         self.ok(i, r, &self.f("ExitInitializationMode", "ExitInitializationMode"))
     }
@@ -436,9 +513,11 @@ impl Ctx {
     }
 
     fn write_csv(&self, kind: &str, rows: &Rows) -> Result<PathBuf, String> {
-        std::fs::create_dir_all(&self.out_dir).map_err(|e| format!("{}: {e}", self.out_dir.display()))?;
+        std::fs::create_dir_all(&self.out_dir)
+            .map_err(|e| format!("{}: {e}", self.out_dir.display()))?;
         let stem = self.fmu.file_stem().map_or("fmu".into(), |s| s.to_string_lossy().into_owned());
-        let p = self.out_dir.join(format!("{stem}.fmi{}.{kind}.csv", if self.m.v3 { 3 } else { 2 }));
+        let p =
+            self.out_dir.join(format!("{stem}.fmi{}.{kind}.csv", if self.m.v3 { 3 } else { 2 }));
         let mut s = String::from("time");
         for v in &self.rec {
             s.push(',');
@@ -458,7 +537,11 @@ impl Ctx {
         for r in rows {
             for (j, x) in r.iter().enumerate().skip(1) {
                 if !x.is_finite() {
-                    return Err(format!("output {:?} is {x} at t = {}", self.rec[j - 1].name, r[0]));
+                    return Err(format!(
+                        "output {:?} is {x} at t = {}",
+                        self.rec[j - 1].name,
+                        r[0]
+                    ));
                 }
             }
         }
@@ -466,7 +549,9 @@ impl Ctx {
     }
 
     fn run_cs(&self) -> Result<(Status, String), String> {
-        let Some(lib) = &self.cs else { return Ok((Status::Skip, "not applicable: no Co-Simulation interface".into())) };
+        let Some(lib) = &self.cs else {
+            return Ok((Status::Skip, "not applicable: no Co-Simulation interface".into()));
+        };
         let mut i = self.start_cs(lib, "run")?;
         let rows = self.full_cs(&mut i)?;
         let r = i.terminate();
@@ -474,7 +559,10 @@ impl Ctx {
         let csv = self.write_csv("cs", &rows)?;
         self.finite(&rows)?;
         let end = if rows.len() < self.n + 1 {
-            format!(" (the FMU terminated the simulation at t = {} s)", rows.last().map_or(self.start, |r| r[0]))
+            format!(
+                " (the FMU terminated the simulation at t = {} s)",
+                rows.last().map_or(self.start, |r| r[0])
+            )
         } else {
             String::new()
         };
@@ -482,13 +570,21 @@ impl Ctx {
             Status::Pass,
             format!(
                 "{} steps of {} s from {} to {} s{end}, {} outputs finite; results: {}{}",
-                self.n, self.h, self.start, self.stop, self.rec.len(), csv.display(), self.note
+                self.n,
+                self.h,
+                self.start,
+                self.stop,
+                self.rec.len(),
+                csv.display(),
+                self.note
             ),
         ))
     }
 
     fn run_me(&self) -> Result<(Status, String), String> {
-        let Some(lib) = &self.me else { return Ok((Status::Skip, "not applicable: no Model Exchange interface".into())) };
+        let Some(lib) = &self.me else {
+            return Ok((Status::Skip, "not applicable: no Model Exchange interface".into()));
+        };
         let mut i = self.new_inst(lib, Kind::Me, "run-me")?;
         self.init(&mut i)?;
         let (nx, nz) = if self.m.v3 {
@@ -504,24 +600,26 @@ impl Ctx {
         let mut events = 0usize;
         // Event iteration (after initialization the FMU is in event mode).
         // (terminate, the continuous states changed)
-        let iterate = |i: &mut Inst<'_>, next_time: &mut Option<f64>| -> Result<(bool, bool), String> {
-            let mut changed = false;
-            for _ in 0..1000 {
-                let r = i.update_discrete();
-                let u = r.clone().map(|x| x.1).unwrap_or_default();
-                self.ok(i, r, &upd)?;
-                *next_time = u.next_time;
-                changed |= u.states_changed;
-                if u.terminate || !u.again {
-                    return Ok((u.terminate, changed));
+        let iterate =
+            |i: &mut Inst<'_>, next_time: &mut Option<f64>| -> Result<(bool, bool), String> {
+                let mut changed = false;
+                for _ in 0..1000 {
+                    let r = i.update_discrete();
+                    let u = r.clone().map(|x| x.1).unwrap_or_default();
+                    self.ok(i, r, &upd)?;
+                    *next_time = u.next_time;
+                    changed |= u.states_changed;
+                    if u.terminate || !u.again {
+                        return Ok((u.terminate, changed));
+                    }
                 }
-            }
-            Err(format!("{upd} asked for more than 1000 event iterations"))
-        };
+                Err(format!("{upd} asked for more than 1000 event iterations"))
+            };
         let mut terminated = iterate(&mut i, &mut next_time)?.0;
         let r = i.enter_ct();
         self.ok(&i, r, &self.f("EnterContinuousTimeMode", "EnterContinuousTimeMode"))?;
-        let (mut x, mut dx, mut z, mut z2) = (vec![0.0; nx], vec![0.0; nx], vec![0.0; nz], vec![0.0; nz]);
+        let (mut x, mut dx, mut z, mut z2) =
+            (vec![0.0; nx], vec![0.0; nx], vec![0.0; nz], vec![0.0; nz]);
         let r = i.get_states(&mut x);
         self.ok(&i, r, &self.f("GetContinuousStates", "GetContinuousStates"))?;
         let r = i.get_indicators(&mut z);
@@ -546,7 +644,9 @@ impl Ctx {
                     *xi += dt * di;
                 }
                 t = t_next;
-                if x.iter().any(|v| !(v.abs() < DIVERGED)) && dx.iter().all(|d| d.is_finite()) {
+                if x.iter().any(|v| v.is_nan() || v.abs() >= DIVERGED)
+                    && dx.iter().all(|d| d.is_finite())
+                {
                     diverged = Some(t);
                     break 'grid;
                 }
@@ -591,23 +691,34 @@ impl Ctx {
                 Status::Warn,
                 format!(
                     "explicit Euler with a step of {} s diverged at t = {td} s (a state beyond {DIVERGED:e} while the derivatives were finite): the model is too stiff for this check's integrator at this step; rerun with a smaller --step; results up to there: {}{}",
-                    self.h, csv.display(), self.note
+                    self.h,
+                    csv.display(),
+                    self.note
                 ),
             ));
         }
         self.finite(&rows)?;
-        let end = if terminated { format!(" (the FMU terminated at t = {t} s)") } else { String::new() };
+        let end =
+            if terminated { format!(" (the FMU terminated at t = {t} s)") } else { String::new() };
         Ok((
             Status::Pass,
             format!(
                 "explicit Euler, {} steps of {} s to {} s, {nx} states, {nz} event indicators, {events} events{end}, {} outputs finite; results: {}{}",
-                self.n, self.h, self.stop, self.rec.len(), csv.display(), self.note
+                self.n,
+                self.h,
+                self.stop,
+                self.rec.len(),
+                csv.display(),
+                self.note
             ),
         ))
     }
 
     fn cs_or_skip(&self) -> Result<&Lib, (Status, String)> {
-        self.cs.as_ref().ok_or((Status::Skip, "not run: the probes use Co-Simulation, which this FMU lacks".to_owned()))
+        self.cs.as_ref().ok_or((
+            Status::Skip,
+            "not run: the probes use Co-Simulation, which this FMU lacks".to_owned(),
+        ))
     }
 
     fn bad_inputs(&self, values: &[f64], what: &str) -> Result<(Status, String), String> {
@@ -615,7 +726,12 @@ impl Ctx {
             Ok(l) => l,
             Err(s) => return Ok(s),
         };
-        let inputs: Vec<&Var> = self.m.vars.iter().filter(|v| v.causality == "input" && v.ty == "Float64" && !v.array).collect();
+        let inputs: Vec<&Var> = self
+            .m
+            .vars
+            .iter()
+            .filter(|v| v.causality == "input" && v.ty == "Float64" && !v.array)
+            .collect();
         if inputs.is_empty() {
             return Ok((Status::Skip, "not applicable: no Float64 inputs".into()));
         }
@@ -626,12 +742,20 @@ impl Ctx {
             let r = i.set_real(&vrs, &vec![x; vrs.len()]);
             let (s, _) = r?;
             if !st(s) {
-                rejected.push(format!("{} of {x} returned {}", self.f("SetFloat64", "SetReal"), status_name(s)));
+                rejected.push(format!(
+                    "{} of {x} returned {}",
+                    self.f("SetFloat64", "SetReal"),
+                    status_name(s)
+                ));
                 continue;
             }
             let (s, _) = i.do_step(self.start, self.h)?;
             if !st(s) {
-                rejected.push(format!("{x}: {} returned {}", self.f("DoStep", "DoStep"), status_name(s)));
+                rejected.push(format!(
+                    "{x}: {} returned {}",
+                    self.f("DoStep", "DoStep"),
+                    status_name(s)
+                ));
                 continue;
             }
             let row = self.sample(&mut i, self.start + self.h).unwrap_or_default();
@@ -640,11 +764,17 @@ impl Ctx {
         }
         let n = inputs.len();
         if accepted.is_empty() {
-            Ok((Status::Pass, format!("{what} on all {n} Float64 inputs rejected: {}", rejected.join("; "))))
+            Ok((
+                Status::Pass,
+                format!("{what} on all {n} Float64 inputs rejected: {}", rejected.join("; ")),
+            ))
         } else {
             Ok((
                 Status::Warn,
-                format!("{what} on all {n} Float64 inputs accepted silently (status OK from set and doStep): {}", accepted.join(", ")),
+                format!(
+                    "{what} on all {n} Float64 inputs accepted silently (status OK from set and doStep): {}",
+                    accepted.join(", ")
+                ),
             ))
         }
     }
@@ -655,9 +785,15 @@ impl Ctx {
             Err(s) => return Ok(s),
         };
         let Some(p) = self.m.vars.iter().find(|v| {
-            v.causality == "parameter" && !v.array && matches!(v.ty.as_str(), "Float64" | "Int32") && (v.max.is_some() || v.min.is_some())
+            v.causality == "parameter"
+                && !v.array
+                && matches!(v.ty.as_str(), "Float64" | "Int32")
+                && (v.max.is_some() || v.min.is_some())
         }) else {
-            return Ok((Status::Skip, "not applicable: no Float64/Int32 parameter with min or max".into()));
+            return Ok((
+                Status::Skip,
+                "not applicable: no Float64/Int32 parameter with min or max".into(),
+            ));
         };
         let x = match (p.max, p.min) {
             (Some(hi), _) => hi + hi.abs().max(1.0),
@@ -665,20 +801,35 @@ impl Ctx {
             _ => unreachable!(),
         };
         let mut i = self.new_inst(lib, Kind::Cs, "probe")?;
-        let (s, _) = if p.ty == "Float64" { i.set_real(&[p.vr], &[x])? } else {
+        let (s, _) = if p.ty == "Float64" {
+            i.set_real(&[p.vr], &[x])?
+        } else {
             i.set_int(&[p.vr], &[x.clamp(f64::from(i32::MIN), f64::from(i32::MAX)) as i32])?
         };
         let bound = |b: Option<f64>| b.map_or("-".to_owned(), |x| x.to_string());
         let range = format!("[{}, {}]", bound(p.min), bound(p.max));
         if !st(s) {
-            return Ok((Status::Pass, format!("{:?} = {x} outside {range}: set returned {}", p.name, status_name(s))));
+            return Ok((
+                Status::Pass,
+                format!("{:?} = {x} outside {range}: set returned {}", p.name, status_name(s)),
+            ));
         }
         let (s1, _) = i.enter_init(self.start, Some(self.stop))?;
         let s2 = if st(s1) { i.exit_init()?.0 } else { s1 };
         if !st(s2) {
-            return Ok((Status::Pass, format!("{:?} = {x} outside {range}: initialization returned {}", p.name, status_name(s2))));
+            return Ok((
+                Status::Pass,
+                format!(
+                    "{:?} = {x} outside {range}: initialization returned {}",
+                    p.name,
+                    status_name(s2)
+                ),
+            ));
         }
-        Ok((Status::Warn, format!("{:?} = {x} outside {range} accepted (set and initialization OK)", p.name)))
+        Ok((
+            Status::Warn,
+            format!("{:?} = {x} outside {range} accepted (set and initialization OK)", p.name),
+        ))
     }
 
     fn call_order(&self) -> Result<(Status, String), String> {
@@ -697,7 +848,10 @@ impl Ctx {
         let (s, _) = i.exit_init()?;
         let exit = status_name(s);
         if st(s) {
-            accepted.push(format!("{} without entering it", self.f("ExitInitializationMode", "ExitInitializationMode")));
+            accepted.push(format!(
+                "{} without entering it",
+                self.f("ExitInitializationMode", "ExitInitializationMode")
+            ));
         }
         drop(i);
         let mut i = self.start_cs(lib, "probe")?;
@@ -708,8 +862,14 @@ impl Ctx {
         if st(s) {
             accepted.push(format!("{step} after Terminate"));
         }
-        let msg = format!("{step} before initialization: {before}; ExitInitializationMode first: {exit}; {step} after Terminate: {after}");
-        if accepted.is_empty() { Ok((Status::Pass, msg)) } else { Ok((Status::Warn, format!("accepted {}: {msg}", accepted.join(", ")))) }
+        let msg = format!(
+            "{step} before initialization: {before}; ExitInitializationMode first: {exit}; {step} after Terminate: {after}"
+        );
+        if accepted.is_empty() {
+            Ok((Status::Pass, msg))
+        } else {
+            Ok((Status::Warn, format!("accepted {}: {msg}", accepted.join(", "))))
+        }
     }
 
     fn bad_vr(&self) -> Result<(Status, String), String> {
@@ -718,16 +878,25 @@ impl Ctx {
             Err(s) => return Ok(s),
         };
         let used: std::collections::BTreeSet<u32> = self.m.vars.iter().map(|v| v.vr).collect();
-        let Some(bad) = (0..u32::MAX).rev().find(|r| !used.contains(r)) else { return Ok((Status::Skip, "no unused value reference".into())) };
+        let Some(bad) = (0..u32::MAX).rev().find(|r| !used.contains(r)) else {
+            return Ok((Status::Skip, "no unused value reference".into()));
+        };
         let mut i = self.start_cs(lib, "probe")?;
         let mut x = [0.0];
         let (g, _) = i.get_real(&[bad], &mut x)?;
         let (s, _) = i.set_real(&[bad], &[1.0])?;
         let msg = format!(
             "unknown valueReference {bad}: {} returned {}, {} returned {}",
-            self.f("GetFloat64", "GetReal"), status_name(g), self.f("SetFloat64", "SetReal"), status_name(s)
+            self.f("GetFloat64", "GetReal"),
+            status_name(g),
+            self.f("SetFloat64", "SetReal"),
+            status_name(s)
         );
-        if st(g) || st(s) { Ok((Status::Warn, format!("accepted an {msg}"))) } else { Ok((Status::Pass, msg)) }
+        if st(g) || st(s) {
+            Ok((Status::Warn, format!("accepted an {msg}")))
+        } else {
+            Ok((Status::Pass, msg))
+        }
     }
 
     fn wrong_type(&self) -> Result<(Status, String), String> {
@@ -737,14 +906,27 @@ impl Ctx {
         };
         let ints = crate::model::by_vr(&self.m);
         let Some(v) = self.m.vars.iter().find(|v| {
-            v.ty == "Float64" && !v.array && !ints.contains_key(&("Int32".to_owned(), v.vr)) && (self.m.v3 || !ints.contains_key(&("Enumeration".to_owned(), v.vr)))
+            v.ty == "Float64"
+                && !v.array
+                && !ints.contains_key(&("Int32".to_owned(), v.vr))
+                && (self.m.v3 || !ints.contains_key(&("Enumeration".to_owned(), v.vr)))
         }) else {
-            return Ok((Status::Skip, "not applicable: no Float64 variable without an Int32 of the same value reference".into()));
+            return Ok((
+                Status::Skip,
+                "not applicable: no Float64 variable without an Int32 of the same value reference"
+                    .into(),
+            ));
         };
         let mut i = self.start_cs(lib, "probe")?;
         let mut x = [0];
         let (s, _) = i.get_int(&[v.vr], &mut x)?;
-        let msg = format!("{} of the Float64 {:?} (vr {}) returned {}", self.f("GetInt32", "GetInteger"), v.name, v.vr, status_name(s));
+        let msg = format!(
+            "{} of the Float64 {:?} (vr {}) returned {}",
+            self.f("GetInt32", "GetInteger"),
+            v.name,
+            v.vr,
+            status_name(s)
+        );
         if st(s) { Ok((Status::Warn, format!("accepted: {msg}"))) } else { Ok((Status::Pass, msg)) }
     }
 
@@ -781,7 +963,13 @@ impl Ctx {
         let r = i.free_state(s);
         self.ok(&i, r, &self.f("FreeFMUState", "FreeFMUstate"))?;
         let Some(blob) = blob else {
-            return Ok((Status::Pass, format!("get/set state at step {mid} of {}: continuation bit-identical (serialization not declared)", self.n)));
+            return Ok((
+                Status::Pass,
+                format!(
+                    "get/set state at step {mid} of {}: continuation bit-identical (serialization not declared)",
+                    self.n
+                ),
+            ));
         };
         // The blob restored into the first instance and into a fresh one.
         let mut msgs = Vec::new();
@@ -795,16 +983,32 @@ impl Ctx {
             };
             let r = inst.deserialize(&blob);
             let s2 = r.clone().map(|x| x.1).unwrap_or(std::ptr::null_mut());
-            if let Err(e) = self.ok(inst, r, &self.f("DeserializeFMUState", "DeSerializeFMUstate")) {
-                return Ok((Status::Fail, format!("the serialized state ({} bytes) does not restore into {which}: {e}", blob.len())));
+            if let Err(e) = self.ok(inst, r, &self.f("DeserializeFMUState", "DeSerializeFMUstate"))
+            {
+                return Ok((
+                    Status::Fail,
+                    format!(
+                        "the serialized state ({} bytes) does not restore into {which}: {e}",
+                        blob.len()
+                    ),
+                ));
             }
             let r = inst.set_state(s2);
             if let Err(e) = self.ok(inst, r, &self.f("SetFMUState", "SetFMUstate")) {
-                return Ok((Status::Fail, format!("the deserialized state does not restore into {which}: {e}")));
+                return Ok((
+                    Status::Fail,
+                    format!("the deserialized state does not restore into {which}: {e}"),
+                ));
             }
             let c = self.steps(inst, mid, self.n)?;
             if let Some(d) = first_diff(&a, &c, &self.rec) {
-                return Ok((Status::Fail, format!("the serialized state ({} bytes) restored into {which}: the continuation differs: {d}", blob.len())));
+                return Ok((
+                    Status::Fail,
+                    format!(
+                        "the serialized state ({} bytes) restored into {which}: the continuation differs: {d}",
+                        blob.len()
+                    ),
+                ));
             }
             let _ = inst.free_state(s2);
             msgs.push(which);
@@ -832,8 +1036,13 @@ impl Ctx {
         self.init(&mut i)?;
         let b = self.full_cs(&mut i)?;
         match first_diff(&a, &b, &self.rec) {
-            Some(d) => Ok((Status::Fail, format!("the run after Reset differs from the first: {d}"))),
-            None => Ok((Status::Pass, format!("Reset, initialize and rerun: {} rows bit-identical", a.len()))),
+            Some(d) => {
+                Ok((Status::Fail, format!("the run after Reset differs from the first: {d}")))
+            }
+            None => Ok((
+                Status::Pass,
+                format!("Reset, initialize and rerun: {} rows bit-identical", a.len()),
+            )),
         }
     }
 
@@ -843,7 +1052,10 @@ impl Ctx {
             Err(s) => return Ok(s),
         };
         if self.m.cs.as_ref().is_some_and(|c| c.only_once_per_process) {
-            return Ok((Status::Skip, "not applicable: canBeInstantiatedOnlyOncePerProcess".into()));
+            return Ok((
+                Status::Skip,
+                "not applicable: canBeInstantiatedOnlyOncePerProcess".into(),
+            ));
         }
         let single = {
             let mut i = self.start_cs(lib, "single")?;
@@ -851,9 +1063,11 @@ impl Ctx {
         };
         let mut a = self.start_cs(lib, "a")?;
         let mut b = self.start_cs(lib, "b")?;
-        let (mut ra, mut rb) = (vec![self.sample(&mut a, self.start)?], vec![self.sample(&mut b, self.start)?]);
+        let (mut ra, mut rb) =
+            (vec![self.sample(&mut a, self.start)?], vec![self.sample(&mut b, self.start)?]);
         for k in 0..self.n {
-            let ((sa, ta), (sb, tb)) = (self.steps_t(&mut a, k, k + 1)?, self.steps_t(&mut b, k, k + 1)?);
+            let ((sa, ta), (sb, tb)) =
+                (self.steps_t(&mut a, k, k + 1)?, self.steps_t(&mut b, k, k + 1)?);
             let done = ta || tb;
             ra.extend(sa);
             rb.extend(sb);
@@ -862,17 +1076,33 @@ impl Ctx {
             }
         }
         if let Some(d) = first_diff(&single, &ra, &self.rec) {
-            return Ok((Status::Fail, format!("instance a, stepped beside b, differs from a single instance: {d}")));
+            return Ok((
+                Status::Fail,
+                format!("instance a, stepped beside b, differs from a single instance: {d}"),
+            ));
         }
         if let Some(d) = first_diff(&single, &rb, &self.rec) {
-            return Ok((Status::Fail, format!("instance b, stepped beside a, differs from a single instance: {d}")));
+            return Ok((
+                Status::Fail,
+                format!("instance b, stepped beside a, differs from a single instance: {d}"),
+            ));
         }
-        Ok((Status::Pass, format!("two instances stepped alternately: both bit-identical to a single instance ({} rows)", single.len())))
+        Ok((
+            Status::Pass,
+            format!(
+                "two instances stepped alternately: both bit-identical to a single instance ({} rows)",
+                single.len()
+            ),
+        ))
     }
 }
 
 fn csv_field(s: &str) -> String {
-    if s.contains([',', '"', '\n']) { format!("\"{}\"", s.replace('"', "\"\"")) } else { s.to_owned() }
+    if s.contains([',', '"', '\n']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_owned()
+    }
 }
 
 /// The first difference of two runs (bit for bit; NaN equal to the same NaN bits).
@@ -890,7 +1120,11 @@ fn first_diff(a: &Rows, b: &Rows, rec: &[Var]) -> Option<String> {
     for (ra, rb) in a.iter().zip(b) {
         for (j, (x, y)) in ra.iter().zip(rb).enumerate().skip(1) {
             if x.to_bits() != y.to_bits() {
-                return Some(format!("{:?} at t = {}: {x:?} against {y:?}", rec[j - 1].name, ra[0]));
+                return Some(format!(
+                    "{:?} at t = {}: {x:?} against {y:?}",
+                    rec[j - 1].name,
+                    ra[0]
+                ));
             }
         }
     }

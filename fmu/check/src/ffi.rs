@@ -210,17 +210,47 @@ impl<'a> Inst<'a> {
             let cres = CString::new(res).map_err(|e| e.to_string())?;
             match kind {
                 Kind::Cs => {
-                    let f = sym!(lib, f3::fmi3InstantiateCoSimulationTYPE, "fmi3InstantiateCoSimulation");
+                    let f = sym!(
+                        lib,
+                        f3::fmi3InstantiateCoSimulationTYPE,
+                        "fmi3InstantiateCoSimulation"
+                    );
                     // SAFETY: declared type; strings live for the call; env outlives the instance.
                     unsafe {
-                        f(cname.as_ptr(), ctoken.as_ptr(), cres.as_ptr(), false, true, false, false,
-                          std::ptr::null(), 0, envp, Some(log3), None)
+                        f(
+                            cname.as_ptr(),
+                            ctoken.as_ptr(),
+                            cres.as_ptr(),
+                            false,
+                            true,
+                            false,
+                            false,
+                            std::ptr::null(),
+                            0,
+                            envp,
+                            Some(log3),
+                            None,
+                        )
                     }
                 }
                 Kind::Me => {
-                    let f = sym!(lib, f3::fmi3InstantiateModelExchangeTYPE, "fmi3InstantiateModelExchange");
+                    let f = sym!(
+                        lib,
+                        f3::fmi3InstantiateModelExchangeTYPE,
+                        "fmi3InstantiateModelExchange"
+                    );
                     // SAFETY: as above.
-                    unsafe { f(cname.as_ptr(), ctoken.as_ptr(), cres.as_ptr(), false, true, envp, Some(log3)) }
+                    unsafe {
+                        f(
+                            cname.as_ptr(),
+                            ctoken.as_ptr(),
+                            cres.as_ptr(),
+                            false,
+                            true,
+                            envp,
+                            Some(log3),
+                        )
+                    }
                 }
             }
         } else {
@@ -243,7 +273,9 @@ impl<'a> Inst<'a> {
 
     /// The messages logged so far (and clears them).
     pub fn take_log(&self) -> Vec<String> {
-        std::mem::take(&mut *self.env.messages.lock().unwrap_or_else(std::sync::PoisonError::into_inner))
+        std::mem::take(
+            &mut *self.env.messages.lock().unwrap_or_else(std::sync::PoisonError::into_inner),
+        )
     }
 
     /// FMI 2.0 SetupExperiment + EnterInitializationMode, FMI 3.0 EnterInitializationMode.
@@ -252,7 +284,8 @@ impl<'a> Inst<'a> {
         // SAFETY (every call below): a live instance of this library, declared types,
         // out pointers to locals, arrays with the lengths passed.
         if self.lib.v3 {
-            let f = sym!(self.lib, f3::fmi3EnterInitializationModeTYPE, "fmi3EnterInitializationMode");
+            let f =
+                sym!(self.lib, f3::fmi3EnterInitializationModeTYPE, "fmi3EnterInitializationMode");
             Ok((unsafe { f(self.ptr, false, 0.0, start, sd, sv) }, ()))
         } else {
             let f = sym!(self.lib, f2::fmi2SetupExperimentTYPE, "fmi2SetupExperiment");
@@ -260,7 +293,8 @@ impl<'a> Inst<'a> {
             if s > 1 {
                 return Ok((s, ()));
             }
-            let f = sym!(self.lib, f2::fmi2EnterInitializationModeTYPE, "fmi2EnterInitializationMode");
+            let f =
+                sym!(self.lib, f2::fmi2EnterInitializationModeTYPE, "fmi2EnterInitializationMode");
             Ok((unsafe { f(self.ptr) }.max(s), ()))
         }
     }
@@ -268,10 +302,12 @@ impl<'a> Inst<'a> {
     /// ExitInitializationMode.
     pub fn exit_init(&mut self) -> R {
         if self.lib.v3 {
-            let f = sym!(self.lib, f3::fmi3ExitInitializationModeTYPE, "fmi3ExitInitializationMode");
+            let f =
+                sym!(self.lib, f3::fmi3ExitInitializationModeTYPE, "fmi3ExitInitializationMode");
             Ok((unsafe { f(self.ptr) }, ()))
         } else {
-            let f = sym!(self.lib, f2::fmi2ExitInitializationModeTYPE, "fmi2ExitInitializationMode");
+            let f =
+                sym!(self.lib, f2::fmi2ExitInitializationModeTYPE, "fmi2ExitInitializationMode");
             Ok((unsafe { f(self.ptr) }, ()))
         }
     }
@@ -409,7 +445,8 @@ impl<'a> Inst<'a> {
     pub fn serialize(&mut self, p: *mut c_void) -> R<Vec<u8>> {
         let mut n = 0usize;
         let (s, bytes) = if self.lib.v3 {
-            let f = sym!(self.lib, f3::fmi3SerializedFMUStateSizeTYPE, "fmi3SerializedFMUStateSize");
+            let f =
+                sym!(self.lib, f3::fmi3SerializedFMUStateSizeTYPE, "fmi3SerializedFMUStateSize");
             let s = unsafe { f(self.ptr, p, &mut n) };
             if s > 1 {
                 return Ok((s, Vec::new()));
@@ -418,7 +455,8 @@ impl<'a> Inst<'a> {
             let f = sym!(self.lib, f3::fmi3SerializeFMUStateTYPE, "fmi3SerializeFMUState");
             (unsafe { f(self.ptr, p, b.as_mut_ptr(), n) }, b)
         } else {
-            let f = sym!(self.lib, f2::fmi2SerializedFMUstateSizeTYPE, "fmi2SerializedFMUstateSize");
+            let f =
+                sym!(self.lib, f2::fmi2SerializedFMUstateSizeTYPE, "fmi2SerializedFMUstateSize");
             let s = unsafe { f(self.ptr, p, &mut n) };
             if s > 1 {
                 return Ok((s, Vec::new()));
@@ -482,7 +520,8 @@ impl<'a> Inst<'a> {
     pub fn update_discrete(&mut self) -> R<Update> {
         if self.lib.v3 {
             let f = sym!(self.lib, f3::fmi3UpdateDiscreteStatesTYPE, "fmi3UpdateDiscreteStates");
-            let (mut a, mut t, mut n, mut v, mut d, mut x) = (false, false, false, false, false, 0.0);
+            let (mut a, mut t, mut n, mut v, mut d, mut x) =
+                (false, false, false, false, false, 0.0);
             let s = unsafe { f(self.ptr, &mut a, &mut t, &mut n, &mut v, &mut d, &mut x) };
             Ok((s, Update { again: a, terminate: t, states_changed: v, next_time: d.then_some(x) }))
         } else {
@@ -504,10 +543,12 @@ impl<'a> Inst<'a> {
     /// EnterContinuousTimeMode.
     pub fn enter_ct(&mut self) -> R {
         if self.lib.v3 {
-            let f = sym!(self.lib, f3::fmi3EnterContinuousTimeModeTYPE, "fmi3EnterContinuousTimeMode");
+            let f =
+                sym!(self.lib, f3::fmi3EnterContinuousTimeModeTYPE, "fmi3EnterContinuousTimeMode");
             Ok((unsafe { f(self.ptr) }, ()))
         } else {
-            let f = sym!(self.lib, f2::fmi2EnterContinuousTimeModeTYPE, "fmi2EnterContinuousTimeMode");
+            let f =
+                sym!(self.lib, f2::fmi2EnterContinuousTimeModeTYPE, "fmi2EnterContinuousTimeMode");
             Ok((unsafe { f(self.ptr) }, ()))
         }
     }
@@ -548,7 +589,11 @@ impl<'a> Inst<'a> {
     /// GetContinuousStateDerivatives / GetDerivatives.
     pub fn get_derivatives(&mut self, dx: &mut [f64]) -> R {
         if self.lib.v3 {
-            let f = sym!(self.lib, f3::fmi3GetContinuousStateDerivativesTYPE, "fmi3GetContinuousStateDerivatives");
+            let f = sym!(
+                self.lib,
+                f3::fmi3GetContinuousStateDerivativesTYPE,
+                "fmi3GetContinuousStateDerivatives"
+            );
             Ok((unsafe { f(self.ptr, dx.as_mut_ptr(), dx.len()) }, ()))
         } else {
             let f = sym!(self.lib, f2::fmi2GetDerivativesTYPE, "fmi2GetDerivatives");
@@ -570,12 +615,14 @@ impl<'a> Inst<'a> {
     /// CompletedIntegratorStep: (enterEventMode, terminateSimulation).
     pub fn completed_step(&mut self) -> R<(bool, bool)> {
         if self.lib.v3 {
-            let f = sym!(self.lib, f3::fmi3CompletedIntegratorStepTYPE, "fmi3CompletedIntegratorStep");
+            let f =
+                sym!(self.lib, f3::fmi3CompletedIntegratorStepTYPE, "fmi3CompletedIntegratorStep");
             let (mut e, mut t) = (false, false);
             let s = unsafe { f(self.ptr, true, &mut e, &mut t) };
             Ok((s, (e, t)))
         } else {
-            let f = sym!(self.lib, f2::fmi2CompletedIntegratorStepTYPE, "fmi2CompletedIntegratorStep");
+            let f =
+                sym!(self.lib, f2::fmi2CompletedIntegratorStepTYPE, "fmi2CompletedIntegratorStep");
             let (mut e, mut t) = (0, 0);
             let s = unsafe { f(self.ptr, 1, &mut e, &mut t) };
             Ok((s, (e != 0, t != 0)))
@@ -584,8 +631,16 @@ impl<'a> Inst<'a> {
 
     /// FMI 3.0 GetNumberOfContinuousStates / GetNumberOfEventIndicators.
     pub fn counts3(&mut self) -> R<(usize, usize)> {
-        let f = sym!(self.lib, f3::fmi3GetNumberOfContinuousStatesTYPE, "fmi3GetNumberOfContinuousStates");
-        let g = sym!(self.lib, f3::fmi3GetNumberOfEventIndicatorsTYPE, "fmi3GetNumberOfEventIndicators");
+        let f = sym!(
+            self.lib,
+            f3::fmi3GetNumberOfContinuousStatesTYPE,
+            "fmi3GetNumberOfContinuousStates"
+        );
+        let g = sym!(
+            self.lib,
+            f3::fmi3GetNumberOfEventIndicatorsTYPE,
+            "fmi3GetNumberOfEventIndicators"
+        );
         let (mut n, mut m) = (0usize, 0usize);
         let s = unsafe { f(self.ptr, &mut n) };
         let s2 = unsafe { g(self.ptr, &mut m) };

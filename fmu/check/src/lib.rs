@@ -29,7 +29,9 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 /// Outcome of one check.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, serde::Serialize, serde::Deserialize)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, serde::Serialize, serde::Deserialize,
+)]
 #[serde(rename_all = "lowercase")]
 pub enum Status {
     /// Satisfies the standard.
@@ -139,7 +141,9 @@ pub fn check_fmu(path: &Path, opts: &Options) -> FmuReport {
     }
     let mut interfaces = Vec::new();
     if let Some(m) = &model {
-        for (n, i) in [("CoSimulation", &m.cs), ("ModelExchange", &m.me), ("ScheduledExecution", &m.se)] {
+        for (n, i) in
+            [("CoSimulation", &m.cs), ("ModelExchange", &m.me), ("ScheduledExecution", &m.se)]
+        {
             if i.is_some() {
                 interfaces.push(n.to_owned());
             }
@@ -166,7 +170,8 @@ pub fn check_fmu(path: &Path, opts: &Options) -> FmuReport {
                     message: format!("no temporary directory: {e}"),
                 }],
             };
-            let loads = bin.iter().all(|c| c.status != Status::Fail || c.message.contains("missing"));
+            let loads =
+                bin.iter().all(|c| c.status != Status::Fail || c.message.contains("missing"));
             if opts.only != Only::Dynamic {
                 checks.extend(bin);
             }
@@ -190,7 +195,8 @@ pub fn check_fmu(path: &Path, opts: &Options) -> FmuReport {
             category: Category::Binary,
             status: Status::Fail,
             clause: statics::clause(true, "xml"),
-            message: "not run: the modelDescription could not be read (see the static checks)".into(),
+            message: "not run: the modelDescription could not be read (see the static checks)"
+                .into(),
         });
     }
     FmuReport {
@@ -213,10 +219,20 @@ pub fn text_report(reports: &[FmuReport]) -> String {
             "{} (FMI {}, {})\n",
             r.path.display(),
             r.fmi_version.as_deref().unwrap_or("?"),
-            if r.interfaces.is_empty() { "no interface".to_owned() } else { r.interfaces.join(", ") }
+            if r.interfaces.is_empty() {
+                "no interface".to_owned()
+            } else {
+                r.interfaces.join(", ")
+            }
         ));
         for c in &r.checks {
-            s.push_str(&format!("  {} {:<44} [{}] {}\n", c.status.label(), c.id, c.clause, c.message));
+            s.push_str(&format!(
+                "  {} {:<44} [{}] {}\n",
+                c.status.label(),
+                c.id,
+                c.clause,
+                c.message
+            ));
         }
         let count = |st| r.checks.iter().filter(|c| c.status == st).count();
         s.push_str(&format!(
@@ -269,13 +285,19 @@ pub fn junit_report(reports: &[FmuReport]) -> String {
             r.seconds
         ));
         for c in &r.checks {
-            s.push_str(&format!("    <testcase classname=\"{}\" name=\"{}\">", xml_escape(&name), xml_escape(&c.id)));
+            s.push_str(&format!(
+                "    <testcase classname=\"{}\" name=\"{}\">",
+                xml_escape(&name),
+                xml_escape(&c.id)
+            ));
             let text = xml_escape(&format!("[{}] {}", c.clause, c.message));
             match c.status {
                 Status::Pass => s.push_str(&format!("<system-out>{text}</system-out>")),
                 Status::Warn => s.push_str(&format!("<system-out>WARNING: {text}</system-out>")),
                 Status::Skip => s.push_str(&format!("<skipped message=\"{text}\"/>")),
-                Status::Fail => s.push_str(&format!("<failure message=\"{text}\">{text}</failure>")),
+                Status::Fail => {
+                    s.push_str(&format!("<failure message=\"{text}\">{text}</failure>"))
+                }
             }
             s.push_str("</testcase>\n");
         }
@@ -320,7 +342,12 @@ pub fn cli_main(args: &[OsString]) -> ExitCode {
     }
     let mut files = Vec::new();
     let (mut json, mut junit, mut only) = (false, None::<PathBuf>, Only::All);
-    let mut dopts = dynamic::Options { stop: None, step: None, out_dir: PathBuf::from("fmu-check-results"), timeout_s: 120.0 };
+    let mut dopts = dynamic::Options {
+        stop: None,
+        step: None,
+        out_dir: PathBuf::from("fmu-check-results"),
+        timeout_s: 120.0,
+    };
     let mut it = args.iter();
     let fail = |m: String| {
         eprintln!("fmu-check: {m}\n\n{USAGE}");
@@ -328,10 +355,17 @@ pub fn cli_main(args: &[OsString]) -> ExitCode {
     };
     while let Some(a) = it.next() {
         let s = a.to_string_lossy();
-        let mut val = |what: &str| it.next().map(|v| v.to_string_lossy().into_owned()).ok_or(format!("{what} needs a value"));
+        let mut val = |what: &str| {
+            it.next()
+                .map(|v| v.to_string_lossy().into_owned())
+                .ok_or(format!("{what} needs a value"))
+        };
         let num = |v: Result<String, String>| -> Result<f64, String> {
             let v = v?;
-            v.parse::<f64>().ok().filter(|x| x.is_finite() && *x > 0.0).ok_or(format!("{v:?} is not a positive number"))
+            v.parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite() && *x > 0.0)
+                .ok_or(format!("{v:?} is not a positive number"))
         };
         match s.as_ref() {
             "-h" | "--help" => {

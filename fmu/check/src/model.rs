@@ -90,20 +90,37 @@ fn iface(e: roxmltree::Node<'_, '_>) -> Interface {
         directional: flag(e, &["providesDirectionalDerivative", "providesDirectionalDerivatives"]),
         adjoint: flag(e, &["providesAdjointDerivatives"]),
         has_event_mode: flag(e, &["hasEventMode"]),
-        fixed_internal_step: e.attribute("fixedInternalStepSize").and_then(|s| s.trim().parse().ok()),
+        fixed_internal_step: e
+            .attribute("fixedInternalStepSize")
+            .and_then(|s| s.trim().parse().ok()),
     }
 }
 
 /// FMI 3.0 variable element names.
 pub const TYPES3: &[&str] = &[
-    "Float32", "Float64", "Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64", "UInt64",
-    "Boolean", "String", "Binary", "Enumeration", "Clock",
+    "Float32",
+    "Float64",
+    "Int8",
+    "UInt8",
+    "Int16",
+    "UInt16",
+    "Int32",
+    "UInt32",
+    "Int64",
+    "UInt64",
+    "Boolean",
+    "String",
+    "Binary",
+    "Enumeration",
+    "Clock",
 ];
 
 /// The FMI 2.0 type child of a ScalarVariable, if exactly one.
 pub fn type_child2<'a, 'i>(sv: roxmltree::Node<'a, 'i>) -> Option<roxmltree::Node<'a, 'i>> {
     let mut it = sv.children().filter(|c| {
-        c.is_element() && ["Real", "Integer", "Boolean", "String", "Enumeration"].contains(&c.tag_name().name())
+        c.is_element()
+            && ["Real", "Integer", "Boolean", "String", "Enumeration"]
+                .contains(&c.tag_name().name())
     });
     let first = it.next()?;
     it.next().is_none().then_some(first)
@@ -129,7 +146,9 @@ pub fn read(doc: &roxmltree::Document<'_>) -> Model {
             .to_owned(),
         ..Model::default()
     };
-    let num = |e: roxmltree::Node<'_, '_>, a: &str| e.attribute(a).and_then(|s| s.trim().parse::<f64>().ok());
+    let num = |e: roxmltree::Node<'_, '_>, a: &str| {
+        e.attribute(a).and_then(|s| s.trim().parse::<f64>().ok())
+    };
     for e in root.children().filter(roxmltree::Node::is_element) {
         match e.tag_name().name() {
             "CoSimulation" => m.cs = Some(iface(e)),
@@ -156,7 +175,9 @@ pub fn read(doc: &roxmltree::Document<'_>) -> Model {
                     if tyname == "Clock" {
                         m.clocks = true;
                     }
-                    let Some(vr) = v.attribute("valueReference").and_then(|s| s.trim().parse().ok()) else {
+                    let Some(vr) =
+                        v.attribute("valueReference").and_then(|s| s.trim().parse().ok())
+                    else {
                         continue;
                     };
                     m.vars.push(Var {
@@ -169,7 +190,11 @@ pub fn read(doc: &roxmltree::Document<'_>) -> Model {
                             .to_owned(),
                         start: t
                             .attribute("start")
-                            .or_else(|| t.children().find(|c| c.has_tag_name("Start")).and_then(|c| c.attribute("value")))
+                            .or_else(|| {
+                                t.children()
+                                    .find(|c| c.has_tag_name("Start"))
+                                    .and_then(|c| c.attribute("value"))
+                            })
                             .map(str::to_owned),
                         min: num(t, "min"),
                         max: num(t, "max"),
@@ -181,7 +206,9 @@ pub fn read(doc: &roxmltree::Document<'_>) -> Model {
             "ModelStructure" => {
                 for c in e.children().filter(roxmltree::Node::is_element) {
                     match c.tag_name().name() {
-                        "Derivatives" => m.n_states = c.children().filter(|u| u.has_tag_name("Unknown")).count(),
+                        "Derivatives" => {
+                            m.n_states = c.children().filter(|u| u.has_tag_name("Unknown")).count()
+                        }
                         "ContinuousStateDerivative" => m.n_states += 1,
                         "EventIndicator" => m.n_indicators += 1,
                         _ => {}

@@ -18,7 +18,10 @@ pub(crate) fn clause(v3: bool, topic: &str) -> String {
         "types" => ("§2.4.3 type definitions", "§2.2.3 type definitions"),
         "experiment" => ("§2.4.5 default experiment", "§2.2.5 default experiment"),
         "vars" => ("§2.4.7 model variables", "§2.2.7 model variables"),
-        "combos" => ("§2.4.7.4 causality × variability × initial", "§2.2.7 causality × variability × initial"),
+        "combos" => (
+            "§2.4.7.4 causality × variability × initial",
+            "§2.2.7 causality × variability × initial",
+        ),
         "start" => ("§2.4.7.5 start values", "§2.2.7 start values"),
         "structure" => ("§2.4.8 model structure", "§2.2.8 model structure"),
         "api" => ("§2.3 API, §3 ME, §4 CS", "§2.1 API, §3.2 ME, §4.2 CS"),
@@ -78,7 +81,9 @@ fn read_archive(path: &Path) -> Result<(Vec<String>, Option<String>), String> {
     let xml = match z.by_name("modelDescription.xml") {
         Ok(e) => {
             let mut s = String::new();
-            e.take(64 << 20).read_to_string(&mut s).map_err(|e| format!("modelDescription.xml: {e}"))?;
+            e.take(64 << 20)
+                .read_to_string(&mut s)
+                .map_err(|e| format!("modelDescription.xml: {e}"))?;
             Some(s)
         }
         Err(_) => None,
@@ -99,7 +104,12 @@ pub fn run(path: &Path) -> (Vec<Check>, Option<Model>) {
         }
     };
     let Some(xml) = xml else {
-        out.add("archive", "archive", &["the archive has no modelDescription.xml at its root".into()], "");
+        out.add(
+            "archive",
+            "archive",
+            &["the archive has no modelDescription.xml at its root".into()],
+            "",
+        );
         return (out.checks, None);
     };
     let doc = match roxmltree::Document::parse_with_options(
@@ -110,7 +120,12 @@ pub fn run(path: &Path) -> (Vec<Check>, Option<Model>) {
         Err(e) => {
             out.v3 = !xml.contains("fmiVersion=\"2.0\"");
             archive_layout(&mut out, &names, None);
-            out.add("xml.well-formed", "xml", &[format!("modelDescription.xml is not well-formed XML: {e}")], "");
+            out.add(
+                "xml.well-formed",
+                "xml",
+                &[format!("modelDescription.xml is not well-formed XML: {e}")],
+                "",
+            );
             return (out.checks, None);
         }
     };
@@ -164,12 +179,18 @@ fn archive_layout(out: &mut Out, names: &[String], m: Option<&Model>) {
         } else {
             "so"
         };
-        for (what, i) in [("CoSimulation", &m.cs), ("ModelExchange", &m.me), ("ScheduledExecution", &m.se)] {
+        for (what, i) in
+            [("CoSimulation", &m.cs), ("ModelExchange", &m.me), ("ScheduledExecution", &m.se)]
+        {
             let Some(i) = i else { continue };
             let want = format!("binaries/{platform}/{}.{ext}", i.model_identifier);
             if !names.contains(&want) {
                 let msg = format!("{what}: no {want} (binaries for: {})", fmt_set(&bin_dirs));
-                if has_sources { warnings.push(format!("{msg}; sources/ present")) } else { problems.push(msg) }
+                if has_sources {
+                    warnings.push(format!("{msg}; sources/ present"))
+                } else {
+                    problems.push(msg)
+                }
             }
         }
     }
@@ -181,7 +202,11 @@ fn archive_layout(out: &mut Out, names: &[String], m: Option<&Model>) {
             problems.push(format!("entry {n:?} leaves the archive"));
         }
     }
-    let res = if names.iter().any(|n| n.starts_with("resources/")) { "resources/ present" } else { "no resources/" };
+    let res = if names.iter().any(|n| n.starts_with("resources/")) {
+        "resources/ present"
+    } else {
+        "no resources/"
+    };
     out.add_w(
         "archive",
         "archive",
@@ -206,7 +231,10 @@ fn schema(out: &mut Out, doc: &roxmltree::Document<'_>, version: &str) {
     let root = doc.root_element();
     let mut p = Vec::new();
     if root.tag_name().name() != "fmiModelDescription" {
-        p.push(format!("the root element is <{}>, not <fmiModelDescription>", root.tag_name().name()));
+        p.push(format!(
+            "the root element is <{}>, not <fmiModelDescription>",
+            root.tag_name().name()
+        ));
     }
     if !(version == "2.0" || version.starts_with("3.")) {
         p.push(format!("fmiVersion {version:?} is neither 2.0 nor 3.x"));
@@ -217,11 +245,30 @@ fn schema(out: &mut Out, doc: &roxmltree::Document<'_>, version: &str) {
         }
     }
     let allowed: &[&str] = if v3 {
-        &["ModelExchange", "CoSimulation", "ScheduledExecution", "UnitDefinitions", "TypeDefinitions",
-          "LogCategories", "DefaultExperiment", "Annotations", "ModelVariables", "ModelStructure"]
+        &[
+            "ModelExchange",
+            "CoSimulation",
+            "ScheduledExecution",
+            "UnitDefinitions",
+            "TypeDefinitions",
+            "LogCategories",
+            "DefaultExperiment",
+            "Annotations",
+            "ModelVariables",
+            "ModelStructure",
+        ]
     } else {
-        &["ModelExchange", "CoSimulation", "UnitDefinitions", "TypeDefinitions", "LogCategories",
-          "DefaultExperiment", "VendorAnnotations", "ModelVariables", "ModelStructure"]
+        &[
+            "ModelExchange",
+            "CoSimulation",
+            "UnitDefinitions",
+            "TypeDefinitions",
+            "LogCategories",
+            "DefaultExperiment",
+            "VendorAnnotations",
+            "ModelVariables",
+            "ModelStructure",
+        ]
     };
     let mut seen = BTreeMap::new();
     for c in root.children().filter(roxmltree::Node::is_element) {
@@ -241,7 +288,8 @@ fn schema(out: &mut Out, doc: &roxmltree::Document<'_>, version: &str) {
             p.push(format!("<{n}> appears {k} times (at most once)"));
         }
     }
-    if !["ModelExchange", "CoSimulation", "ScheduledExecution"].iter().any(|n| seen.contains_key(n)) {
+    if !["ModelExchange", "CoSimulation", "ScheduledExecution"].iter().any(|n| seen.contains_key(n))
+    {
         p.push("no interface element (ModelExchange, CoSimulation or ScheduledExecution)".into());
     }
     for req in ["ModelVariables", "ModelStructure"] {
@@ -251,7 +299,15 @@ fn schema(out: &mut Out, doc: &roxmltree::Document<'_>, version: &str) {
     }
     // Variables: element names, required attributes, enumerated attribute values.
     let causalities: &[&str] = if v3 {
-        &["parameter", "calculatedParameter", "structuralParameter", "input", "output", "local", "independent"]
+        &[
+            "parameter",
+            "calculatedParameter",
+            "structuralParameter",
+            "input",
+            "output",
+            "local",
+            "independent",
+        ]
     } else {
         &["parameter", "calculatedParameter", "input", "output", "local", "independent"]
     };
@@ -271,11 +327,17 @@ fn schema(out: &mut Out, doc: &roxmltree::Document<'_>, version: &str) {
             match v.attribute("valueReference") {
                 None => p.push(format!("<{tag}> without valueReference ({at})")),
                 Some(s) if s.trim().parse::<u32>().is_err() => {
-                    p.push(format!("valueReference {s:?} is not an unsigned 32-bit integer ({at})"));
+                    p.push(format!(
+                        "valueReference {s:?} is not an unsigned 32-bit integer ({at})"
+                    ));
                 }
                 _ => {}
             }
-            for (a, vals) in [("causality", causalities), ("variability", &variabilities[..]), ("initial", &initials[..])] {
+            for (a, vals) in [
+                ("causality", causalities),
+                ("variability", &variabilities[..]),
+                ("initial", &initials[..]),
+            ] {
                 if let Some(x) = v.attribute(a).filter(|x| !vals.contains(x)) {
                     p.push(format!("{a}=\"{x}\" is not one of {} ({at})", vals.join(", ")));
                 }
@@ -285,7 +347,12 @@ fn schema(out: &mut Out, doc: &roxmltree::Document<'_>, version: &str) {
             }
         }
     }
-    out.add("schema", "xml", &p, "elements, required attributes and attribute values as the schema says");
+    out.add(
+        "schema",
+        "xml",
+        &p,
+        "elements, required attributes and attribute values as the schema says",
+    );
 }
 
 fn parse_ok(ty: &str, s: &str) -> bool {
@@ -337,10 +404,17 @@ fn variables(out: &mut Out, doc: &roxmltree::Document<'_>, m: &Model) {
         for t in td.children().filter(roxmltree::Node::is_element) {
             let (name, base, node) = if v3 {
                 let tag = t.tag_name().name();
-                (t.attribute("name").unwrap_or(""), tag.strip_suffix("Type").unwrap_or(tag).to_owned(), t)
+                (
+                    t.attribute("name").unwrap_or(""),
+                    tag.strip_suffix("Type").unwrap_or(tag).to_owned(),
+                    t,
+                )
             } else {
                 let Some(c) = t.children().find(roxmltree::Node::is_element) else {
-                    type_problems.push(format!("SimpleType {:?} without a type element", t.attribute("name")));
+                    type_problems.push(format!(
+                        "SimpleType {:?} without a type element",
+                        t.attribute("name")
+                    ));
                     continue;
                 };
                 let b = match c.tag_name().name() {
@@ -356,31 +430,40 @@ fn variables(out: &mut Out, doc: &roxmltree::Document<'_>, m: &Model) {
         }
     }
     // `inherited`: the unit of the variable's declared type, when the variable has none.
-    let check_unit = |node: roxmltree::Node<'_, '_>, inherited: Option<&str>, who: &str, p: &mut Vec<String>| {
-        let own = node.attribute("unit");
-        if let Some(u) = own {
-            if !units.contains_key(u) {
-                p.push(format!("{who}: unit {u:?} is not in <UnitDefinitions>"));
+    let check_unit =
+        |node: roxmltree::Node<'_, '_>, inherited: Option<&str>, who: &str, p: &mut Vec<String>| {
+            let own = node.attribute("unit");
+            if let Some(u) = own {
+                if !units.contains_key(u) {
+                    p.push(format!("{who}: unit {u:?} is not in <UnitDefinitions>"));
+                }
             }
-        }
-        let unit = own.or(inherited);
-        if let Some(d) = node.attribute("displayUnit") {
-            match unit.and_then(|u| units.get(u)) {
-                Some(ds) if ds.contains(d) => {}
-                Some(_) => p.push(format!("{who}: displayUnit {d:?} is not a <DisplayUnit> of unit {:?}", unit.unwrap_or(""))),
-                // No unit: a display unit needs one. An undeclared unit is reported above.
-                None if unit.is_none() => p.push(format!("{who}: displayUnit {d:?} without a unit")),
-                None => {}
+            let unit = own.or(inherited);
+            if let Some(d) = node.attribute("displayUnit") {
+                match unit.and_then(|u| units.get(u)) {
+                    Some(ds) if ds.contains(d) => {}
+                    Some(_) => p.push(format!(
+                        "{who}: displayUnit {d:?} is not a <DisplayUnit> of unit {:?}",
+                        unit.unwrap_or("")
+                    )),
+                    // No unit: a display unit needs one. An undeclared unit is reported above.
+                    None if unit.is_none() => {
+                        p.push(format!("{who}: displayUnit {d:?} without a unit"))
+                    }
+                    None => {}
+                }
             }
-        }
-    };
+        };
     for (name, (_, node)) in &types {
         check_unit(*node, None, &format!("type {name}"), &mut unit_problems);
     }
 
     let mut names: BTreeMap<&str, usize> = BTreeMap::new();
-    let mut vrs: BTreeMap<(String, u32), Vec<(String, bool, String)>> = BTreeMap::new();
-    let (mut p_names, mut p_vr, mut p_combo, mut p_start, mut p_deriv) = (vec![], vec![], vec![], vec![], vec![]);
+    // (type, value reference) → the variables of it: (name, has a start, variability).
+    type Users = Vec<(String, bool, String)>;
+    let mut vrs: BTreeMap<(String, u32), Users> = BTreeMap::new();
+    let (mut p_names, mut p_vr, mut p_combo, mut p_start, mut p_deriv) =
+        (vec![], vec![], vec![], vec![], vec![]);
     let mut w_start = vec![];
     let elements: Vec<roxmltree::Node<'_, '_>> = root
         .children()
@@ -414,9 +497,12 @@ fn variables(out: &mut Out, doc: &roxmltree::Document<'_>, m: &Model) {
         let declared = t.attribute("declaredType");
         if let Some(d) = declared {
             match types.get(d) {
-                None => type_problems.push(format!("{who}: declaredType {d:?} is not in <TypeDefinitions>")),
+                None => type_problems
+                    .push(format!("{who}: declaredType {d:?} is not in <TypeDefinitions>")),
                 Some((base, _)) if *base != ty => {
-                    type_problems.push(format!("{who}: declaredType {d:?} is a {base} type, the variable is {ty}"));
+                    type_problems.push(format!(
+                        "{who}: declaredType {d:?} is a {base} type, the variable is {ty}"
+                    ));
                 }
                 _ => {}
             }
@@ -426,7 +512,11 @@ fn variables(out: &mut Out, doc: &roxmltree::Document<'_>, m: &Model) {
         if let Some(vr) = v.attribute("valueReference").and_then(|s| s.trim().parse::<u32>().ok()) {
             // FMI 3.0: unique over all variables; FMI 2.0: per base type (same VR = alias).
             let key = if v3 { (String::new(), vr) } else { (ty.clone(), vr) };
-            vrs.entry(key).or_default().push((name.to_owned(), t.attribute("start").is_some(), variability.to_owned()));
+            vrs.entry(key).or_default().push((
+                name.to_owned(),
+                t.attribute("start").is_some(),
+                variability.to_owned(),
+            ));
         }
         if ty == "Clock" {
             continue;
@@ -434,13 +524,18 @@ fn variables(out: &mut Out, doc: &roxmltree::Document<'_>, m: &Model) {
         // Causality × variability (the standard's table).
         let legal = match variability {
             "constant" => ["output", "local"].contains(&causality),
-            "fixed" | "tunable" => ["parameter", "calculatedParameter", "structuralParameter", "local"].contains(&causality),
+            "fixed" | "tunable" => {
+                ["parameter", "calculatedParameter", "structuralParameter", "local"]
+                    .contains(&causality)
+            }
             "discrete" => ["input", "output", "local"].contains(&causality),
             "continuous" => ["input", "output", "local", "independent"].contains(&causality),
             _ => true,
         };
         if !legal {
-            p_combo.push(format!("{who}: causality {causality} with variability {variability} is not allowed"));
+            p_combo.push(format!(
+                "{who}: causality {causality} with variability {variability} is not allowed"
+            ));
         }
         if variability == "continuous" && !ty.starts_with("Float") {
             p_combo.push(format!("{who}: a {ty} variable cannot be continuous"));
@@ -468,20 +563,29 @@ fn variables(out: &mut Out, doc: &roxmltree::Document<'_>, m: &Model) {
         // FMI 3.0 String and Binary start values are <Start value=…/> children.
         let start = t.attribute("start").or_else(|| {
             (v3 && (ty == "String" || ty == "Binary"))
-                .then(|| t.children().find(|c| c.has_tag_name("Start")).map(|c| c.attribute("value").unwrap_or("")))
+                .then(|| {
+                    t.children()
+                        .find(|c| c.has_tag_name("Start"))
+                        .map(|c| c.attribute("value").unwrap_or(""))
+                })
                 .flatten()
         });
         let needs_start = causality == "input" || matches!(effective, Some("exact" | "approx"));
         let forbids_start = causality == "independent" || effective == Some("calculated");
         match start {
             None if needs_start => {
-                p_start.push(format!("{who} ({causality}, {variability}, initial {}) needs a start value", effective.unwrap_or("-")));
+                p_start.push(format!(
+                    "{who} ({causality}, {variability}, initial {}) needs a start value",
+                    effective.unwrap_or("-")
+                ));
             }
             Some(_) if forbids_start => p_start.push(format!(
                 "{who} ({causality}, initial {}) must not have a start value",
                 effective.unwrap_or("-")
             )),
-            Some(s) if !parse_ok(&ty, s) => p_start.push(format!("{who}: start {s:?} is not a {ty} value")),
+            Some(s) if !parse_ok(&ty, s) => {
+                p_start.push(format!("{who}: start {s:?} is not a {ty} value"))
+            }
             Some(s) if ty.starts_with("Float") || ty.contains("Int") => {
                 let (lo, hi) = (
                     t.attribute("min").and_then(|x| x.parse::<f64>().ok()),
@@ -489,7 +593,9 @@ fn variables(out: &mut Out, doc: &roxmltree::Document<'_>, m: &Model) {
                 );
                 for x in s.split_whitespace().filter_map(|x| x.parse::<f64>().ok()) {
                     if lo.is_some_and(|lo| x < lo) || hi.is_some_and(|hi| x > hi) {
-                        p_start.push(format!("{who}: start {x} outside [min, max] = [{lo:?}, {hi:?}]"));
+                        p_start.push(format!(
+                            "{who}: start {x} outside [min, max] = [{lo:?}, {hi:?}]"
+                        ));
                     }
                 }
                 if let (Some(lo), Some(hi)) = (lo, hi) {
@@ -509,19 +615,32 @@ fn variables(out: &mut Out, doc: &roxmltree::Document<'_>, m: &Model) {
             let state = if v3 {
                 d.trim().parse::<u32>().ok().and_then(|r| by_vr3.get(&r).copied())
             } else {
-                d.trim().parse::<usize>().ok().filter(|k| *k >= 1).and_then(|k| elements.get(k - 1).copied())
+                d.trim()
+                    .parse::<usize>()
+                    .ok()
+                    .filter(|k| *k >= 1)
+                    .and_then(|k| elements.get(k - 1).copied())
             };
             match state {
                 None => p_deriv.push(format!("{who}: derivative=\"{d}\" names no variable")),
                 Some(s) => {
-                    let sty = if v3 { s.tag_name().name().to_owned() } else {
-                        model::type_child2(s).map(|c| c.tag_name().name().to_owned()).unwrap_or_default()
+                    let sty = if v3 {
+                        s.tag_name().name().to_owned()
+                    } else {
+                        model::type_child2(s)
+                            .map(|c| c.tag_name().name().to_owned())
+                            .unwrap_or_default()
                     };
                     if !(sty.starts_with("Float") || sty == "Real") {
-                        p_deriv.push(format!("{who}: derivative=\"{d}\" names a {sty} variable, not a float state"));
+                        p_deriv.push(format!(
+                            "{who}: derivative=\"{d}\" names a {sty} variable, not a float state"
+                        ));
                     }
                     if s.attribute("variability").is_some_and(|x| x != "continuous") {
-                        p_deriv.push(format!("{who}: its state {:?} is not continuous", s.attribute("name").unwrap_or("")));
+                        p_deriv.push(format!(
+                            "{who}: its state {:?} is not continuous",
+                            s.attribute("name").unwrap_or("")
+                        ));
                     }
                 }
             }
@@ -553,13 +672,47 @@ fn variables(out: &mut Out, doc: &roxmltree::Document<'_>, m: &Model) {
         }
     }
     let tag = if v3 { "over all variables" } else { "per type (aliases allowed)" };
-    out.add("variables.names", "vars", &p_names, &format!("{} variable names, all unique", names.len()));
+    out.add(
+        "variables.names",
+        "vars",
+        &p_names,
+        &format!("{} variable names, all unique", names.len()),
+    );
     out.add("variables.value-references", "vars", &p_vr, &format!("value references unique {tag}"));
-    out.add("variables.causality-variability-initial", "combos", &p_combo, "every combination allowed");
-    out.add_w("variables.start", "start", &p_start, &w_start, "start values present where required, absent where forbidden, parse, within [min, max]");
-    out.add("variables.units", "units", &unit_problems, &format!("{} units; every unit and displayUnit referenced is declared", units.len()));
-    out.add("variables.declared-types", "types", &type_problems, &format!("{} type definitions; every declaredType exists with the variable's type", types.len()));
-    out.add("variables.derivatives", "vars", &p_deriv, "every derivative attribute names a continuous float state");
+    out.add(
+        "variables.causality-variability-initial",
+        "combos",
+        &p_combo,
+        "every combination allowed",
+    );
+    out.add_w(
+        "variables.start",
+        "start",
+        &p_start,
+        &w_start,
+        "start values present where required, absent where forbidden, parse, within [min, max]",
+    );
+    out.add(
+        "variables.units",
+        "units",
+        &unit_problems,
+        &format!("{} units; every unit and displayUnit referenced is declared", units.len()),
+    );
+    out.add(
+        "variables.declared-types",
+        "types",
+        &type_problems,
+        &format!(
+            "{} type definitions; every declaredType exists with the variable's type",
+            types.len()
+        ),
+    );
+    out.add(
+        "variables.derivatives",
+        "vars",
+        &p_deriv,
+        "every derivative attribute names a continuous float state",
+    );
 }
 
 /// ModelStructure against the variables.
@@ -580,7 +733,12 @@ fn structure(out: &mut Out, doc: &roxmltree::Document<'_>, m: &Model) {
     let lookup = |key: &str| -> Option<roxmltree::Node<'_, '_>> {
         if v3 {
             let r: u32 = key.trim().parse().ok()?;
-            elements.iter().find(|e| e.attribute("valueReference").and_then(|s| s.trim().parse().ok()) == Some(r)).copied()
+            elements
+                .iter()
+                .find(|e| {
+                    e.attribute("valueReference").and_then(|s| s.trim().parse().ok()) == Some(r)
+                })
+                .copied()
         } else {
             let k: usize = key.trim().parse().ok()?;
             elements.get(k.checked_sub(1)?).copied()
@@ -588,13 +746,18 @@ fn structure(out: &mut Out, doc: &roxmltree::Document<'_>, m: &Model) {
     };
     let key_attr = if v3 { "valueReference" } else { "index" };
     let derivative_of = |e: roxmltree::Node<'_, '_>| -> Option<String> {
-        if v3 { e.attribute("derivative").map(str::to_owned) } else {
+        if v3 {
+            e.attribute("derivative").map(str::to_owned)
+        } else {
             model::type_child2(e).and_then(|t| t.attribute("derivative")).map(str::to_owned)
         }
     };
     let mut listed: BTreeMap<&str, Vec<String>> = BTreeMap::new();
     let unknowns: Vec<(&str, roxmltree::Node<'_, '_>)> = if v3 {
-        ms.children().filter(roxmltree::Node::is_element).map(|c| (c.tag_name().name(), c)).collect()
+        ms.children()
+            .filter(roxmltree::Node::is_element)
+            .map(|c| (c.tag_name().name(), c))
+            .collect()
     } else {
         ms.children()
             .filter(roxmltree::Node::is_element)
@@ -637,20 +800,29 @@ fn structure(out: &mut Out, doc: &roxmltree::Document<'_>, m: &Model) {
             }
             if let Some(kinds) = u.attribute("dependenciesKind") {
                 if kinds.split_whitespace().count() != deps.split_whitespace().count() {
-                    p.push(format!("{kind} {name:?}: dependenciesKind and dependencies differ in length"));
+                    p.push(format!(
+                        "{kind} {name:?}: dependenciesKind and dependencies differ in length"
+                    ));
                 }
             }
         }
     }
     // Every output listed, every derivative listed.
     for (i, e) in elements.iter().enumerate() {
-        let key = if v3 { e.attribute("valueReference").unwrap_or("").trim().to_owned() } else { (i + 1).to_string() };
+        let key = if v3 {
+            e.attribute("valueReference").unwrap_or("").trim().to_owned()
+        } else {
+            (i + 1).to_string()
+        };
         let name = e.attribute("name").unwrap_or("");
         let has = |k: &str| listed.get(k).is_some_and(|l| l.contains(&key));
         if e.attribute("causality") == Some("output") && !has("Output") {
             p.push(format!("output {name:?} is not listed as a ModelStructure Output"));
         }
-        if derivative_of(*e).is_some() && e.attribute("causality") != Some("independent") && !has("ContinuousStateDerivative") {
+        if derivative_of(*e).is_some()
+            && e.attribute("causality") != Some("independent")
+            && !has("ContinuousStateDerivative")
+        {
             p.push(format!("{name:?} has a derivative attribute but is not listed as a ModelStructure derivative"));
         }
     }
@@ -658,9 +830,14 @@ fn structure(out: &mut Out, doc: &roxmltree::Document<'_>, m: &Model) {
     // and derivatives with initial approx or calculated, and calculated parameters.
     let mut w = Vec::new();
     let key_of = |i: usize, e: roxmltree::Node<'_, '_>| {
-        if v3 { e.attribute("valueReference").unwrap_or("").trim().to_owned() } else { (i + 1).to_string() }
+        if v3 {
+            e.attribute("valueReference").unwrap_or("").trim().to_owned()
+        } else {
+            (i + 1).to_string()
+        }
     };
-    let derivs: BTreeSet<String> = listed.get("ContinuousStateDerivative").cloned().unwrap_or_default().into_iter().collect();
+    let derivs: BTreeSet<String> =
+        listed.get("ContinuousStateDerivative").cloned().unwrap_or_default().into_iter().collect();
     let states: BTreeSet<String> = elements
         .iter()
         .enumerate()
@@ -668,12 +845,19 @@ fn structure(out: &mut Out, doc: &roxmltree::Document<'_>, m: &Model) {
         .filter_map(|(_, e)| derivative_of(*e))
         .map(|d| d.trim().to_owned())
         .collect();
-    let initial_unknowns: BTreeSet<&String> = listed.get("InitialUnknown").map(|l| l.iter().collect()).unwrap_or_default();
+    let initial_unknowns: BTreeSet<&String> =
+        listed.get("InitialUnknown").map(|l| l.iter().collect()).unwrap_or_default();
     for (i, e) in elements.iter().enumerate() {
         let key = key_of(i, *e);
         let causality = e.attribute("causality").unwrap_or("local");
-        let ty = if v3 { e.tag_name().name().to_owned() } else { model::type_child2(*e).map(|t| t.tag_name().name().to_owned()).unwrap_or_default() };
-        let variability = e.attribute("variability").unwrap_or(model::default_variability(if ty == "Real" { "Float64" } else { &ty }));
+        let ty = if v3 {
+            e.tag_name().name().to_owned()
+        } else {
+            model::type_child2(*e).map(|t| t.tag_name().name().to_owned()).unwrap_or_default()
+        };
+        let variability = e
+            .attribute("variability")
+            .unwrap_or(model::default_variability(if ty == "Real" { "Float64" } else { &ty }));
         let initial = e.attribute("initial").or(match (causality, variability) {
             (_, "constant") | ("parameter" | "structuralParameter", _) => Some("exact"),
             ("input" | "independent", _) => None,
@@ -690,9 +874,15 @@ fn structure(out: &mut Out, doc: &roxmltree::Document<'_>, m: &Model) {
             continue;
         }
         if required && !initial_unknowns.contains(&key) {
-            p.push(format!("{name:?} ({causality}, initial {}) is not listed as an InitialUnknown", initial.unwrap_or("-")));
+            p.push(format!(
+                "{name:?} ({causality}, initial {}) is not listed as an InitialUnknown",
+                initial.unwrap_or("-")
+            ));
         } else if !required && initial_unknowns.contains(&key) {
-            w.push(format!("{name:?} ({causality}, initial {}) is listed as an InitialUnknown but is none", initial.unwrap_or("-")));
+            w.push(format!(
+                "{name:?} ({causality}, initial {}) is listed as an InitialUnknown but is none",
+                initial.unwrap_or("-")
+            ));
         }
     }
     for (k, l) in &listed {
@@ -723,7 +913,7 @@ fn experiment(out: &mut Out, m: &Model) {
         }
     }
     if let Some(h) = m.step {
-        if !(h > 0.0) {
+        if h.is_nan() || h <= 0.0 {
             p.push(format!("stepSize {h} is not positive"));
         }
     }
@@ -822,7 +1012,9 @@ mod tests {
     <Float64 name="der(x)" valueReference="4" derivative="3"/>
     <Int32 name="n" valueReference="5" causality="parameter" variability="fixed" start="3" min="0" max="5"/>"#
             ),
-            &format!(r#"{Y_OUT}<ContinuousStateDerivative valueReference="4"/><InitialUnknown valueReference="4"/>"#),
+            &format!(
+                r#"{Y_OUT}<ContinuousStateDerivative valueReference="4"/><InitialUnknown valueReference="4"/>"#
+            ),
         );
         let c = check(&xml);
         assert!(c.iter().all(|c| c.1 == Status::Pass), "{c:?}");
@@ -844,8 +1036,17 @@ mod tests {
 
     #[test]
     fn fmi3_value_references_are_unique_over_all_types() {
-        let xml = v3(&format!(r#"{Y}<Int32 name="k" valueReference="1" causality="parameter" variability="fixed" start="1"/>"#), Y_OUT);
-        fails_with(&xml, "variables.value-references", r#"valueReference 1 used by 2 variables: "y", "k""#);
+        let xml = v3(
+            &format!(
+                r#"{Y}<Int32 name="k" valueReference="1" causality="parameter" variability="fixed" start="1"/>"#
+            ),
+            Y_OUT,
+        );
+        fails_with(
+            &xml,
+            "variables.value-references",
+            r#"valueReference 1 used by 2 variables: "y", "k""#,
+        );
     }
 
     #[test]
@@ -855,7 +1056,11 @@ mod tests {
         let c = r#"<ScalarVariable name="r" valueReference="1" causality="parameter" variability="fixed"><Real start="2"/></ScalarVariable>"#;
         // An Integer of the same value reference is another type: not an alias.
         let i = r#"<ScalarVariable name="i" valueReference="1" causality="parameter" variability="fixed"><Integer start="2"/></ScalarVariable>"#;
-        assert!(failed(&v2(&format!("{a}{i}"), "")).is_empty(), "{:?}", failed(&v2(&format!("{a}{i}"), "")));
+        assert!(
+            failed(&v2(&format!("{a}{i}"), "")).is_empty(),
+            "{:?}",
+            failed(&v2(&format!("{a}{i}"), ""))
+        );
         // q has no start although a parameter needs one: that is the start check's finding,
         // not an alias problem.
         let f = failed(&v2(&format!("{a}{b}"), ""));
@@ -865,39 +1070,76 @@ mod tests {
 
     #[test]
     fn names_are_unique() {
-        let xml = v3(&format!(r#"{Y}<Float64 name="y" valueReference="2" causality="parameter" variability="fixed" start="1"/>"#), Y_OUT);
+        let xml = v3(
+            &format!(
+                r#"{Y}<Float64 name="y" valueReference="2" causality="parameter" variability="fixed" start="1"/>"#
+            ),
+            Y_OUT,
+        );
         fails_with(&xml, "variables.names", r#"name "y" used by 2 variables"#);
     }
 
     #[test]
     fn illegal_causality_variability_initial() {
         for (attrs, words) in [
-            (r#"causality="parameter" variability="continuous" start="1""#, "causality parameter with variability continuous"),
-            (r#"causality="input" variability="constant" start="1""#, "causality input with variability constant"),
-            (r#"causality="parameter" variability="fixed" initial="calculated""#, "initial=calculated is not allowed"),
+            (
+                r#"causality="parameter" variability="continuous" start="1""#,
+                "causality parameter with variability continuous",
+            ),
+            (
+                r#"causality="input" variability="constant" start="1""#,
+                "causality input with variability constant",
+            ),
+            (
+                r#"causality="parameter" variability="fixed" initial="calculated""#,
+                "initial=calculated is not allowed",
+            ),
         ] {
             let xml = v3(&format!(r#"{Y}<Float64 name="p" valueReference="2" {attrs}/>"#), Y_OUT);
             fails_with(&xml, "variables.causality-variability-initial", words);
         }
-        let xml = v3(&format!(r#"{Y}<Int32 name="n" valueReference="2" variability="continuous"/>"#), Y_OUT);
-        fails_with(&xml, "variables.causality-variability-initial", "a Int32 variable cannot be continuous");
+        let xml = v3(
+            &format!(r#"{Y}<Int32 name="n" valueReference="2" variability="continuous"/>"#),
+            Y_OUT,
+        );
+        fails_with(
+            &xml,
+            "variables.causality-variability-initial",
+            "a Int32 variable cannot be continuous",
+        );
     }
 
     #[test]
     fn start_values_required_forbidden_and_in_range() {
         let cases = [
             (r#"<Float64 name="u" valueReference="2" causality="input"/>"#, "needs a start value"),
-            (r#"<Float64 name="p" valueReference="2" causality="parameter" variability="fixed"/>"#, "needs a start value"),
-            (r#"<Float64 name="l" valueReference="2" initial="calculated" start="1"/>"#, "must not have a start value"),
-            (r#"<Int32 name="n" valueReference="2" causality="parameter" variability="fixed" start="1.5"/>"#, "is not a Int32 value"),
-            (r#"<Float64 name="p" valueReference="2" causality="parameter" variability="fixed" start="7" max="5"/>"#, "outside [min, max]"),
-            (r#"<Boolean name="b" valueReference="2" causality="parameter" variability="fixed" start="yes"/>"#, "is not a Boolean value"),
+            (
+                r#"<Float64 name="p" valueReference="2" causality="parameter" variability="fixed"/>"#,
+                "needs a start value",
+            ),
+            (
+                r#"<Float64 name="l" valueReference="2" initial="calculated" start="1"/>"#,
+                "must not have a start value",
+            ),
+            (
+                r#"<Int32 name="n" valueReference="2" causality="parameter" variability="fixed" start="1.5"/>"#,
+                "is not a Int32 value",
+            ),
+            (
+                r#"<Float64 name="p" valueReference="2" causality="parameter" variability="fixed" start="7" max="5"/>"#,
+                "outside [min, max]",
+            ),
+            (
+                r#"<Boolean name="b" valueReference="2" causality="parameter" variability="fixed" start="yes"/>"#,
+                "is not a Boolean value",
+            ),
         ];
         for (var, words) in cases {
             fails_with(&v3(&format!("{Y}{var}"), Y_OUT), "variables.start", words);
         }
         // An output with start but default initial (calculated): forbidden too.
-        let xml = v3(r#"<Float64 name="y" valueReference="1" causality="output" start="1"/>"#, Y_OUT);
+        let xml =
+            v3(r#"<Float64 name="y" valueReference="1" causality="output" start="1"/>"#, Y_OUT);
         fails_with(&xml, "variables.start", "must not have a start value");
         // FMI 3.0 String start values are <Start> children.
         let s = r#"<String name="s" valueReference="2" causality="parameter" variability="fixed"><Start value="a"/></String>"#;
@@ -908,18 +1150,39 @@ mod tests {
     fn units_and_display_units_must_be_declared() {
         let xml = v3(&format!(r#"{Y}<Float64 name="l" valueReference="2" unit="ft"/>"#), Y_OUT);
         fails_with(&xml, "variables.units", r#"unit "ft" is not in <UnitDefinitions>"#);
-        let xml = v3(&format!(r#"{Y}<Float64 name="l" valueReference="2" unit="m" displayUnit="mi"/>"#), Y_OUT);
-        fails_with(&xml, "variables.units", r#"displayUnit "mi" is not a <DisplayUnit> of unit "m""#);
+        let xml = v3(
+            &format!(r#"{Y}<Float64 name="l" valueReference="2" unit="m" displayUnit="mi"/>"#),
+            Y_OUT,
+        );
+        fails_with(
+            &xml,
+            "variables.units",
+            r#"displayUnit "mi" is not a <DisplayUnit> of unit "m""#,
+        );
         // The unit of the declared type.
-        let xml = v3(&format!(r#"{Y}<Float64 name="l" valueReference="2" declaredType="Length" displayUnit="mi"/>"#), Y_OUT);
+        let xml = v3(
+            &format!(
+                r#"{Y}<Float64 name="l" valueReference="2" declaredType="Length" displayUnit="mi"/>"#
+            ),
+            Y_OUT,
+        );
         fails_with(&xml, "variables.units", r#"displayUnit "mi""#);
-        let xml = v3(&format!(r#"{Y}<Float64 name="l" valueReference="2" declaredType="Area"/>"#), Y_OUT);
-        fails_with(&xml, "variables.declared-types", r#"declaredType "Area" is not in <TypeDefinitions>"#);
+        let xml =
+            v3(&format!(r#"{Y}<Float64 name="l" valueReference="2" declaredType="Area"/>"#), Y_OUT);
+        fails_with(
+            &xml,
+            "variables.declared-types",
+            r#"declaredType "Area" is not in <TypeDefinitions>"#,
+        );
     }
 
     #[test]
     fn derivative_references() {
-        let der = |d: &str| format!(r#"{Y}<Int32 name="n" valueReference="2" initial="exact" start="0"/><Float64 name="d" valueReference="3" derivative="{d}"/>"#);
+        let der = |d: &str| {
+            format!(
+                r#"{Y}<Int32 name="n" valueReference="2" initial="exact" start="0"/><Float64 name="d" valueReference="3" derivative="{d}"/>"#
+            )
+        };
         let st = r#"<ContinuousStateDerivative valueReference="3"/>"#;
         let xml = v3(&der("9"), &format!("{Y_OUT}{st}<InitialUnknown valueReference=\"3\"/>"));
         fails_with(&xml, "variables.derivatives", r#"derivative="9" names no variable"#);
@@ -929,9 +1192,17 @@ mod tests {
         let x = r#"<ScalarVariable name="x" valueReference="1" initial="exact"><Real start="1"/></ScalarVariable>"#;
         let d = r#"<ScalarVariable name="der(x)" valueReference="2"><Real derivative="1"/></ScalarVariable>"#;
         let ms = r#"<Derivatives><Unknown index="2"/></Derivatives><InitialUnknowns><Unknown index="2"/></InitialUnknowns>"#;
-        assert!(failed(&v2(&format!("{x}{d}"), ms)).is_empty(), "{:?}", failed(&v2(&format!("{x}{d}"), ms)));
+        assert!(
+            failed(&v2(&format!("{x}{d}"), ms)).is_empty(),
+            "{:?}",
+            failed(&v2(&format!("{x}{d}"), ms))
+        );
         let d5 = d.replace("derivative=\"1\"", "derivative=\"5\"");
-        fails_with(&v2(&format!("{x}{d5}"), ms), "variables.derivatives", r#"derivative="5" names no variable"#);
+        fails_with(
+            &v2(&format!("{x}{d5}"), ms),
+            "variables.derivatives",
+            r#"derivative="5" names no variable"#,
+        );
     }
 
     #[test]
@@ -940,19 +1211,30 @@ mod tests {
         let f = failed(&v3(Y, ""));
         assert_eq!(f.len(), 1, "{f:?}");
         assert!(f[0].1.contains(r#"output "y" is not listed as a ModelStructure Output"#), "{f:?}");
-        assert!(f[0].1.contains(r#""y" (output, initial calculated) is not listed as an InitialUnknown"#), "{f:?}");
+        assert!(
+            f[0].1
+                .contains(r#""y" (output, initial calculated) is not listed as an InitialUnknown"#),
+            "{f:?}"
+        );
         // An Output naming a non-output, an unknown value reference, a bad dependency.
         let l = r#"<Float64 name="l" valueReference="2"/>"#;
         let xml = v3(&format!("{Y}{l}"), &format!(r#"{Y_OUT}<Output valueReference="2"/>"#));
         fails_with(&xml, "model-structure", r#"Output "l" is not an output variable"#);
         let xml = v3(Y, &format!(r#"{Y_OUT}<Output valueReference="7"/>"#));
         fails_with(&xml, "model-structure", r#"valueReference="7" names no variable"#);
-        let xml = v3(Y, r#"<Output valueReference="1" dependencies="0 8"/><InitialUnknown valueReference="1"/>"#);
+        let xml = v3(
+            Y,
+            r#"<Output valueReference="1" dependencies="0 8"/><InitialUnknown valueReference="1"/>"#,
+        );
         fails_with(&xml, "model-structure", "dependency 8 names no variable");
         // A derivative attribute without a ContinuousStateDerivative.
         let d = r#"<Float64 name="x" valueReference="2" initial="exact" start="0"/><Float64 name="der(x)" valueReference="3" derivative="2"/>"#;
         let xml = v3(&format!("{Y}{d}"), Y_OUT);
-        fails_with(&xml, "model-structure", r#""der(x)" has a derivative attribute but is not listed"#);
+        fails_with(
+            &xml,
+            "model-structure",
+            r#""der(x)" has a derivative attribute but is not listed"#,
+        );
         // Listed as InitialUnknown although an exact output: a warning.
         let e = r#"<Float64 name="y" valueReference="1" causality="output" initial="exact" start="0"/>"#;
         let c = check(&v3(e, Y_OUT));
@@ -962,7 +1244,9 @@ mod tests {
 
     #[test]
     fn schema_structure() {
-        let xml = v3(Y, Y_OUT).replace(r#" modelName="m""#, "").replace("<CoSimulation", "<CoSimulationX");
+        let xml = v3(Y, Y_OUT)
+            .replace(r#" modelName="m""#, "")
+            .replace("<CoSimulation", "<CoSimulationX");
         let f = failed(&xml);
         let schema = f.iter().find(|c| c.0 == "static.schema").expect("schema fails");
         assert!(schema.1.contains("lacks the required attribute modelName"), "{schema:?}");
@@ -971,7 +1255,10 @@ mod tests {
         let xml = v3(r#"<Float64 name="y" valueReference="-1" causality="outputs"/>"#, "");
         let f = failed(&xml);
         let schema = f.iter().find(|c| c.0 == "static.schema").expect("schema fails");
-        assert!(schema.1.contains(r#"valueReference "-1" is not an unsigned 32-bit integer"#), "{schema:?}");
+        assert!(
+            schema.1.contains(r#"valueReference "-1" is not an unsigned 32-bit integer"#),
+            "{schema:?}"
+        );
         assert!(schema.1.contains(r#"causality="outputs" is not one of"#), "{schema:?}");
     }
 

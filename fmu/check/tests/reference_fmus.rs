@@ -33,7 +33,14 @@ fn dahlquist_passes_in_both_versions_with_a_json_and_junit_report() {
     for fmu in &r {
         assert!(!fmu.failed(), "{fmu:?}");
         let ids: Vec<&str> = fmu.checks.iter().map(|c| c.id.as_str()).collect();
-        for id in ["static.archive", "binary.cosimulation", "binary.modelexchange", "dynamic.run-cs", "dynamic.run-me", "dynamic.state"] {
+        for id in [
+            "static.archive",
+            "binary.cosimulation",
+            "binary.modelexchange",
+            "dynamic.run-cs",
+            "dynamic.run-me",
+            "dynamic.state",
+        ] {
             assert!(ids.contains(&id), "{id} missing in {ids:?}");
         }
     }
