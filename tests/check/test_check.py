@@ -235,3 +235,18 @@ def test_junit_and_json_of_a_failing_fmu(fmu_check, broken, tmp_path):
     assert int(root.get("failures")) == len(failures) >= 1
     names = [tc.get("name") for tc in root.iter("testcase") if tc.find("failure") is not None]
     assert "static.variables.value-references" in names
+
+
+def test_uavtrack_fmu_check_is_the_same_command(binaries, tmp_path):
+    """`uavtrack fmu check` runs the same checks, its dynamic child included."""
+    import subprocess
+    fmu = REF / "fmi2" / "Dahlquist.fmu"
+    p = subprocess.run([str(binaries["uavtrack"]), "fmu", "check", "--json", "--out", str(tmp_path), str(fmu)],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    checks = checks_of(p.stdout)
+    assert checks["dynamic.run-cs"][0] == "pass" and checks["dynamic.state"][0] == "pass"
+    assert not [k for k, (s, _) in checks.items() if s == "fail"]
+    bad = subprocess.run([str(binaries["uavtrack"]), "fmu", "check", "--only", "nothing", str(fmu)],
+                         capture_output=True, text=True, timeout=60)
+    assert bad.returncode == 2 and "usage: fmu-check" in bad.stderr
