@@ -15,6 +15,8 @@ peak RSS in MB) of that child alone (`os.wait4`), killing it on timeout.
 import os
 import signal
 import subprocess
+import sys
+import tempfile
 import threading
 import time
 from pathlib import Path
@@ -58,37 +60,50 @@ def make(d):
     return out
 
 
+# Runs argv[2:] as a grandchild and writes its peak RSS (KiB) to the file argv[1]. Linux
+# starts a child's peak-RSS count at its parent's resident size (the forked or vforked
+# address space is the child's until exec), so a child forked straight from a pytest
+# process that has grown to 150 MB reports at least 150 MB; forked from this small
+# interpreter it starts near its ~10 MB.
+_MEASURE = """
+import os, sys
+pid = os.fork()
+if pid == 0:
+    try:
+        os.execvp(sys.argv[2], sys.argv[2:])
+    finally:
+        os._exit(127)
+_, status, ru = os.wait4(pid, 0)
+with open(sys.argv[1], "w") as f:
+    f.write(str(ru.ru_maxrss))
+code = os.waitstatus_to_exitcode(status)
+sys.exit(code if code >= 0 else 128 - code)
+"""
+
+
 def run(cmd, timeout=60, **kw):
     """Runs cmd; (returncode, stdout, stderr, seconds, peak RSS of that child in MB).
 
-    The child is reaped with os.wait4, whose rusage is the child's own (RUSAGE_CHILDREN
-    would be the maximum over every child of the test process). A child still running
-    after `timeout` s is killed and the test fails."""
+    The peak RSS is the command's own, measured by a small intermediate interpreter
+    (_MEASURE); a child still running after `timeout` s is killed (with its measuring
+    parent) and the test fails."""
     t0 = time.monotonic()
-    p = subprocess.Popen([str(c) for c in cmd], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                         text=True, **kw)
-    streams = {}
+    with tempfile.TemporaryDirectory() as d:
+        rss_file = Path(d) / "maxrss_kib"
+        p = subprocess.Popen([sys.executable, "-c", _MEASURE, str(rss_file)]
+                             + [str(c) for c in cmd], stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, text=True, start_new_session=True, **kw)
+        timed_out = threading.Event()
 
-    def drain(name, f):
-        streams[name] = f.read()
+        def kill():
+            timed_out.set()
+            os.killpg(p.pid, signal.SIGKILL)
 
-    readers = [threading.Thread(target=drain, args=(n, f)) for n, f in
-               (("out", p.stdout), ("err", p.stderr))]
-    for r in readers:
-        r.start()
-    timed_out = threading.Event()
-
-    def kill():
-        timed_out.set()
-        os.kill(p.pid, signal.SIGKILL)
-
-    timer = threading.Timer(timeout, kill)
-    timer.start()
-    _, status, ru = os.wait4(p.pid, 0)
-    timer.cancel()
-    p.returncode = os.waitstatus_to_exitcode(status)  # reaped: Popen must not wait again
-    for r in readers:
-        r.join()
-    seconds = time.monotonic() - t0
-    assert not timed_out.is_set(), f"{cmd} still running after {timeout} s"
-    return p.returncode, streams["out"], streams["err"], seconds, ru.ru_maxrss / 1024.0
+        timer = threading.Timer(timeout, kill)
+        timer.start()
+        out, err = p.communicate()
+        timer.cancel()
+        seconds = time.monotonic() - t0
+        assert not timed_out.is_set(), f"{cmd} still running after {timeout} s"
+        rss_kib = float(rss_file.read_text())
+    return p.returncode, out, err, seconds, rss_kib / 1024.0
