@@ -33,6 +33,13 @@ echo "== cargo fmt --check"
 cargo fmt --all --check
 echo "== cargo clippy -D warnings"
 cargo clippy --workspace --all-targets --locked -- -D warnings
+echo "== build the published FMUs (cargo xtask fmu)"
+cargo xtask fmu >/dev/null
+echo "== FMU compliance check of every built FMU, both versions (fmu-check; docs/fmu-check.md)"
+fmu_dir=${CARGO_TARGET_DIR:-target}/fmu
+cargo run --quiet --locked -p uavtrack-fmu-check --bin fmu-check -- \
+  --junit "$fmu_dir/fmu-check.xml" --out "$fmu_dir/fmu-check-results" \
+  "$fmu_dir"/fmi3/*.fmu "$fmu_dir"/fmi2/*.fmu
 echo "== build the FMUs with their test hooks (cargo xtask fmu --test-hooks)"
 cargo xtask fmu --test-hooks >/dev/null
 echo "== Rust tests"

@@ -130,8 +130,19 @@ pub fn peek_version(path: &Path) -> Result<FmiVersion, FmuError> {
     description::version(&xml).map_err(|e| load_error(path, format!("{MODEL_DESCRIPTION}: {e}")))
 }
 
+/// Extracts the `.fmu` archive at `path` into `dir`, within [`MAX_EXTRACTED_BYTES`] and
+/// [`MAX_ARCHIVE_ENTRIES`], no entry leaving `dir` (for other importers of the workspace,
+/// e.g. `uavtrack-fmu-check`).
+///
+/// # Errors
+/// [`FmuError::Load`] naming what failed.
+pub fn extract_archive(path: &Path, dir: &Path) -> Result<(), FmuError> {
+    extract_bounded(path, &mut open_archive(path)?, dir, MAX_EXTRACTED_BYTES)
+}
+
 /// The binary directory of this platform: FMI 3.0 `<arch>-<os>`, FMI 2.0 `<os><bits>`.
-pub(super) fn platform_dir(version: FmiVersion) -> Option<String> {
+#[must_use]
+pub fn platform_dir(version: FmiVersion) -> Option<String> {
     let (os, arch) = (std::env::consts::OS, std::env::consts::ARCH);
     match version {
         FmiVersion::V3 => {
@@ -161,7 +172,7 @@ pub(super) fn platform_dir(version: FmiVersion) -> Option<String> {
 
 /// `file://` URI of an absolute path (FMI 2.0 `fmuResourceLocation`): every byte but the
 /// unreserved characters and `/` percent-encoded.
-pub(super) fn file_uri(path: &Path) -> String {
+pub fn file_uri(path: &Path) -> String {
     let mut s = String::from("file://");
     for &b in path.as_os_str().as_encoded_bytes() {
         if b.is_ascii_alphanumeric() || b"-._~/".contains(&b) {

@@ -47,11 +47,10 @@ pub const MAX_MESSAGES: usize = 200;
 /// FMI version of an archive (the one definition is in `uavtrack-fmi-abi`).
 pub use uavtrack_fmi_abi::FmiVersion;
 
-pub use archive::{MAX_ARCHIVE_ENTRIES, MAX_EXTRACTED_BYTES, peek_version};
-use archive::{
-    MODEL_DESCRIPTION, extract_bounded, file_uri, open_archive, platform_dir,
-    read_model_description,
+pub use archive::{
+    MAX_ARCHIVE_ENTRIES, MAX_EXTRACTED_BYTES, extract_archive, file_uri, peek_version, platform_dir,
 };
+use archive::{MODEL_DESCRIPTION, extract_bounded, open_archive, read_model_description};
 
 /// Type of a variable (FMI 3.0 names; FMI 2.0 Real/Integer/Enumeration/Boolean/String map
 /// onto Float64/Int32/Int32/Boolean/String).
@@ -193,6 +192,15 @@ fn fmt_messages(m: &[LogMessage]) -> String {
         s.push_str(&x.to_string());
     }
     s
+}
+
+/// The FMI 2.0 logger of the importer (`csrc/fmi2_logger.c`) as a plain C function
+/// pointer: it formats the message and calls the sink whose pointer is the first field of
+/// the component environment (`void (*)(void *env, const char *instance, unsigned status,
+/// const char *category, const char *message)`).
+#[must_use]
+pub fn fmi2_logger_shim() -> uavtrack_fmi_abi::fmi2::fmi2CallbackLogger {
+    ffi::fmi2_logger_shim()
 }
 
 fn load_error(path: &Path, reason: impl Into<String>) -> FmuError {
