@@ -5,6 +5,10 @@ use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 use crate::Message;
+// In scope for the doc links [`FRAME_WORLD`]: a path inside the link would change the JSON
+// schemas the logs embed (they are generated from these doc comments).
+#[allow(unused_imports)]
+use crate::FRAME_WORLD;
 use crate::foxglove::*;
 
 /// Ground truth of one target slot.
@@ -35,7 +39,7 @@ pub struct TargetTruth {
 pub struct Targets {
     /// Time.
     pub timestamp: Timestamp,
-    /// Frame of the positions ([`FRAME_WORLD`](crate::FRAME_WORLD)).
+    /// Frame of the positions ([`FRAME_WORLD`]).
     pub frame_id: String,
     /// One entry per slot (valid or not).
     pub targets: Vec<TargetTruth>,
@@ -66,7 +70,7 @@ pub struct TargetMeasurement {
 pub struct TargetMeasurements {
     /// Time.
     pub timestamp: Timestamp,
-    /// Frame of the positions ([`FRAME_WORLD`](crate::FRAME_WORLD)).
+    /// Frame of the positions ([`FRAME_WORLD`]).
     pub frame_id: String,
     /// One entry per slot.
     pub targets: Vec<TargetMeasurement>,

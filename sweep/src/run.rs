@@ -322,11 +322,16 @@ pub fn merge_csv(paths: &[PathBuf]) -> Result<(String, Vec<u64>), TableFileError
 /// column types the sweep wrote ([`sweep_column_type`]), so the table equals the one
 /// [`sweep_table`] built.
 ///
+/// Read through `uavtrack-io`: a regular file of at most
+/// [`uavtrack_io::limits::SWEEP_TABLE_BYTES`].
+///
 /// # Errors
-/// Unreadable file, malformed CSV, a value that does not fit its column.
+/// Unreadable or oversized file, malformed CSV, a value that does not fit its column.
 pub fn read_csv(path: &Path) -> Result<Table, TableFileError> {
     let reading = |e: &dyn std::fmt::Display| format!("reading {}: {e}", path.display());
-    let text = std::fs::read_to_string(path).map_err(|e| TableFileError(reading(&e)))?;
+    let text =
+        uavtrack_io::read_to_string(path, "sweep table", uavtrack_io::limits::SWEEP_TABLE_BYTES)
+            .map_err(|e| TableFileError(e.to_string()))?;
     uavtrack_analyzer::table::csv::from_csv(&text, &|name: &str| sweep_column_type(name))
         .map_err(|e| TableFileError(reading(&e)))
 }
