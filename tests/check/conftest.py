@@ -15,8 +15,10 @@ REF = ROOT / "fixtures" / "fmus" / "reference-fmus"
 
 
 @pytest.fixture(scope="session")
-def fmu_check():
-    """Builds `fmu-check` (debug) once; returns a function running it: (args) -> (rc, out)."""
+def fmu_check(tmp_path_factory):
+    """Builds `fmu-check` (debug) once; returns a function running it: (args) -> (rc, out).
+    It runs in a temporary working directory, so that the default `--out
+    fmu-check-results` of a call without `--out` lands there, not in the checkout."""
     cmd = ["cargo", "build", "--quiet", "--locked", "--message-format=json",
            "-p", "uavtrack-fmu-check", "--bin", "fmu-check"]
     out = subprocess.run(cmd, cwd=ROOT, check=True, stdout=subprocess.PIPE, text=True).stdout
@@ -28,9 +30,11 @@ def fmu_check():
                 exe = Path(msg["executable"])
     assert exe, "cargo did not report the fmu-check executable"
 
+    cwd = tmp_path_factory.mktemp("fmu-check-cwd")
+
     def run(*args, timeout=300):
         p = subprocess.run([str(exe), *map(str, args)], capture_output=True, text=True,
-                           timeout=timeout)
+                           timeout=timeout, cwd=cwd)
         return p.returncode, p.stdout
 
     return run
