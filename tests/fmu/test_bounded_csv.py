@@ -23,7 +23,8 @@ from fmuwrap import ROOT, Slave, expect_error  # noqa: E402
 
 import bad_inputs  # noqa: E402
 
-GOOD = (ROOT / ".." / "shared" / "data" / "targets" / "dut_roundabout_07_peds_cars.csv").resolve()
+# A good CSV to reset to: a redistributable recording in the repository (fixtures/targets/).
+GOOD = ROOT / "fixtures" / "targets" / "gps_car_bus304_limerick.csv"
 TIME_BOUND_S = 15.0  # the child's whole life: Python, fmpy, the FMU, the refusal
 
 SAYS = {
@@ -56,7 +57,7 @@ def child(version, path, says, max_rows=None):
     print(f"MESSAGE {msg}")
     # The host lives on and the instance is usable again.
     g.fmu.reset()
-    g.init(source="csv", csv_path=str(GOOD), count=4)
+    g.init(source="csv", csv_path=str(GOOD), count=1)
     g.step(0.2)
     assert g.get_named("valid_count") > 0
     g.free()
@@ -74,10 +75,8 @@ def spawn(*args):
 
 
 @pytest.fixture(scope="session")
-def bad(tmp_path_factory, built_fmus, shared_data):
-    # The good CSV is a recording of ../shared/data: skipped (or failed under
-    # UAVTRACK_REQUIRE_SHARED=1) through the one fixture that decides, when it is absent.
-    assert shared_data("targets/dut_roundabout_07_peds_cars.csv").resolve() == GOOD, GOOD
+def bad(tmp_path_factory, built_fmus):
+    assert GOOD.is_file(), GOOD
     return bad_inputs.make(tmp_path_factory.mktemp("bad-inputs"))
 
 
