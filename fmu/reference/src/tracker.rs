@@ -45,27 +45,6 @@ const SLOT_IN: [(&str, f64, bool); 5] = [
     ("t_meas_s", 0.0, false),
 ];
 
-const F64_OUT: [&str; 9] = [
-    "roll_cmd_rad",
-    "pitch_cmd_rad",
-    "thrust_cmd",
-    "ref_x_m",
-    "ref_y_m",
-    "ref_z_m",
-    "z_required_m",
-    "wind_est_x_m_s",
-    "wind_est_y_m_s",
-];
-
-const I32_OUT: [&str; 6] = [
-    "mpc_status",
-    "fallback_count",
-    "active_constraints",
-    "band",
-    "tracked_count",
-    "rejection_events",
-];
-
 const SLOT_OUT: [&str; 3] = ["tracked", "rejected", "predicted_in_view"];
 
 /// Applies one `--set` to the settings (`camera` and the fixed-camera tilts are kept
@@ -135,62 +114,96 @@ fn slot_name(s: usize, f: &str) -> String {
     format!("target[{s}].{f}")
 }
 
-/// The outputs the FMU shows.
+/// The outputs the FMU shows, each named as the FMU names it ([`Shown::columns`]).
 #[derive(Debug, Clone, PartialEq)]
 struct Shown {
-    f64: [f64; 9],
-    i32: [i32; 6],
+    roll_cmd_rad: f64,
+    pitch_cmd_rad: f64,
+    thrust_cmd: f64,
+    ref_m: [f64; 3],
+    z_required_m: f64,
+    wind_est_m_s: [f64; 2],
+    mpc_status: i32,
+    fallback_count: i32,
+    active_constraints: i32,
+    band: i32,
+    tracked_count: i32,
+    rejection_events: i32,
+    /// Per slot: tracked, rejected, predicted_in_view (the names of `SLOT_OUT`).
     slots: [[bool; 3]; N_SLOTS],
 }
 
 impl Shown {
     fn hover() -> Self {
-        let mut f64 = [0.0; 9];
-        f64[2] = 1.0;
-        Self { f64, i32: [0; 6], slots: [[false; 3]; N_SLOTS] }
+        Self {
+            roll_cmd_rad: 0.0,
+            pitch_cmd_rad: 0.0,
+            thrust_cmd: 1.0,
+            ref_m: [0.0; 3],
+            z_required_m: 0.0,
+            wind_est_m_s: [0.0; 2],
+            mpc_status: 0,
+            fallback_count: 0,
+            active_constraints: 0,
+            band: 0,
+            tracked_count: 0,
+            rejection_events: 0,
+            slots: [[false; 3]; N_SLOTS],
+        }
     }
 
     fn update(&mut self, out: &TrackerOutput, vehicle: &PlantState, slot_ids: &[i32]) {
         let c = out.command;
-        let (rx, ry, rz) = match out.reference {
-            Some(r) => (r.center_m[0], r.center_m[1], r.z_m),
-            None => (vehicle.pos_m[0], vehicle.pos_m[1], vehicle.pos_m[2]),
+        self.roll_cmd_rad = c.roll_rad;
+        self.pitch_cmd_rad = c.pitch_rad;
+        self.thrust_cmd = c.thrust;
+        self.ref_m = match out.reference {
+            Some(r) => [r.center_m[0], r.center_m[1], r.z_m],
+            None => vehicle.pos_m,
         };
-        self.f64 = [
-            c.roll_rad,
-            c.pitch_rad,
-            c.thrust,
-            rx,
-            ry,
-            rz,
-            out.z_required_m,
-            out.wind_estimate_m_s[0],
-            out.wind_estimate_m_s[1],
-        ];
-        let status = match out.status {
+        self.z_required_m = out.z_required_m;
+        self.wind_est_m_s = [out.wind_estimate_m_s[0], out.wind_estimate_m_s[1]];
+        self.mpc_status = match out.status {
             MpcStatus::Unconstrained => 0,
             MpcStatus::Constrained => 1,
             MpcStatus::Fallback { .. } => 2,
         };
-        let fallbacks = self.i32[1] + i32::from(status == 2);
-        let events = self.i32[5] + out.events.len() as i32;
-        self.i32 = [
-            status,
-            fallbacks,
-            out.active_constraints as i32,
-            out.band as i32,
-            out.targets.iter().filter(|t| t.tracked).count() as i32,
-            events,
-        ];
+        self.fallback_count += i32::from(self.mpc_status == 2);
+        self.active_constraints = out.active_constraints as i32;
+        self.band = out.band as i32;
+        self.tracked_count = out.targets.iter().filter(|t| t.tracked).count() as i32;
+        self.rejection_events += out.events.len() as i32;
         for (s, &id) in slot_ids.iter().enumerate() {
             let st = out.targets.iter().find(|t| id >= 0 && t.id == id as u32);
             self.slots[s] = st.map_or([false; 3], |t| [t.tracked, t.rejected, t.predicted_in_view]);
         }
     }
 
+    /// The scalar outputs, (FMU variable name, value), in the output CSV's column order.
+    fn columns(&self) -> [(&'static str, Cell); 15] {
+        let [rx, ry, rz] = self.ref_m;
+        let [wx, wy] = self.wind_est_m_s;
+        [
+            ("roll_cmd_rad", Cell::F(self.roll_cmd_rad)),
+            ("pitch_cmd_rad", Cell::F(self.pitch_cmd_rad)),
+            ("thrust_cmd", Cell::F(self.thrust_cmd)),
+            ("ref_x_m", Cell::F(rx)),
+            ("ref_y_m", Cell::F(ry)),
+            ("ref_z_m", Cell::F(rz)),
+            ("z_required_m", Cell::F(self.z_required_m)),
+            ("wind_est_x_m_s", Cell::F(wx)),
+            ("wind_est_y_m_s", Cell::F(wy)),
+            ("mpc_status", Cell::I(self.mpc_status)),
+            ("fallback_count", Cell::I(self.fallback_count)),
+            ("active_constraints", Cell::I(self.active_constraints)),
+            ("band", Cell::I(self.band)),
+            ("tracked_count", Cell::I(self.tracked_count)),
+            ("rejection_events", Cell::I(self.rejection_events)),
+        ]
+    }
+
     fn cells(&self) -> Vec<Cell> {
-        let mut c: Vec<Cell> = self.f64.iter().map(|&x| Cell::F(x)).collect();
-        c.extend(self.i32.iter().map(|&i| Cell::I(i)));
+        let mut c: Vec<Cell> = self.columns().into_iter().map(|(_, v)| v).collect();
         c.extend(self.slots.iter().flatten().map(|&b| Cell::B(b)));
         c
     }
@@ -232,7 +245,7 @@ pub fn run(case: &Case) -> Result<String, String> {
     let inputs = BoundInputs::new(&case.input, &in_names, starts, discrete, &case.grid)?;
 
     let mut out_names: Vec<String> =
-        F64_OUT.iter().chain(&I32_OUT).map(|s| s.to_string()).collect();
+        Shown::hover().columns().iter().map(|(name, _)| (*name).to_owned()).collect();
     for s in 0..N_SLOTS {
         out_names.extend(SLOT_OUT.iter().map(|f| slot_name(s, f)));
     }
