@@ -183,11 +183,23 @@ impl<M> Field<M> {
 
 /// Builds a [`Field`] whose getter and setter share one place expression:
 /// `field!(f64, var, |m, _| m.settings.k)` reads `m.settings.k` and writes it;
-/// `field!(ro f64, var, |m, i| m.out[i])` only reads (types: `f64`, `i32`, `bool`).
+/// `field!(ro f64, var, |m, i| m.out[i])` only reads (types: `f64`, `i32`, `bool`);
+/// `field!(str, var, |m, _| m.p.name)` binds a `String` field (read as `&str`, written
+/// by copying the new text in; a setter that checks the text is a `Field::str`).
 /// The second closure parameter is the element index of an array entry, declared by a
 /// trailing `array(name, len, stride)` (see [`Field::array`]).
 #[macro_export]
 macro_rules! field {
+    (str, $var:expr, |$m:ident, $i:pat_param| $e:expr $(,)?) => {
+        $crate::Field::str(
+            $var,
+            |$m, $i| &$e,
+            Some(|$m, $i, value| {
+                value.clone_into(&mut $e);
+                Ok(())
+            }),
+        )
+    };
     (ro $ty:ident, $var:expr, |$m:ident, $i:pat_param| $e:expr $(,)?) => {
         $crate::Field::$ty($var, |$m, $i| $e, None)
     };

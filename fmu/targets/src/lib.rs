@@ -179,52 +179,36 @@ const FIELDS: &[Field<TargetsFmu>] = &[
         ),
         |m, _| m.p.csv_max_rows
     ),
-    Field::str(
+    field!(
+        str,
         Variable::string(40, "source")
             .parameter()
             .start_str("synthetic")
             .description("synthetic | group | csv"),
-        |m, _| &m.p.source,
-        Some(|m, _, v| {
-            v.clone_into(&mut m.p.source);
-            m.restored = None;
-            Ok(())
-        }),
+        |m, _| m.p.source
     ),
-    Field::str(
+    field!(
+        str,
         Variable::string(41, "kind")
             .parameter()
             .start_str("walk")
             .description("Synthetic: walk | bike | car | mixed"),
-        |m, _| &m.p.kind,
-        Some(|m, _, v| {
-            v.clone_into(&mut m.p.kind);
-            m.restored = None;
-            Ok(())
-        }),
+        |m, _| m.p.kind
     ),
-    Field::str(
+    field!(
+        str,
         Variable::string(42, "csv_path").parameter().start_str("").description(
             "CSV file t_s,target_id,x_m,y_m,kind (relative: resources, then working directory)",
         ),
-        |m, _| &m.p.csv_path,
-        Some(|m, _, v| {
-            v.clone_into(&mut m.p.csv_path);
-            m.restored = None;
-            Ok(())
-        }),
+        |m, _| m.p.csv_path
     ),
-    Field::str(
+    field!(
+        str,
         Variable::string(43, "target_ids")
             .parameter()
             .start_str("")
             .description("CSV: comma-separated ids to replay (empty: the `count` longest present)"),
-        |m, _| &m.p.target_ids,
-        Some(|m, _, v| {
-            v.clone_into(&mut m.p.target_ids);
-            m.restored = None;
-            Ok(())
-        }),
+        |m, _| m.p.target_ids
     ),
     field!(
         ro i32,
@@ -588,6 +572,8 @@ impl FmuModel for TargetsFmu {
     }
 
     fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), ModelError> {
+        // The parameters may have changed since a state was restored: the CSV is read
+        // again (the setters need not clear the restored recording).
         self.restored = None;
         self.build()?;
         self.update(0.0);
