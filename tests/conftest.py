@@ -71,7 +71,10 @@ def target_dir():
 @pytest.fixture(scope="session")
 def fmus_built():
     """Builds every FMU with its test hooks (`cargo xtask fmu --test-hooks`) once; returns
-    the folder `target/fmu`."""
+    the folder `target/fmu`. With UAVTRACK_FMU_DIR set, builds nothing and returns that
+    folder (scripts/cross-test.sh runs the probes on multi-platform archives)."""
+    if os.environ.get("UAVTRACK_FMU_DIR"):
+        return Path(os.environ["UAVTRACK_FMU_DIR"])
     subprocess.run(
         ["cargo", "xtask", "fmu", "--test-hooks"], cwd=ROOT, check=True, stdout=subprocess.DEVNULL
     )

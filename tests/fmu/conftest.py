@@ -1,15 +1,12 @@
 """Fixtures of the FMU tests (the build itself is tests/conftest.py's `fmus_built`)."""
 
+import sys
 from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-
-
-def fmu_path(name, version):
-    """target/fmu/fmi3/<name>.fmu (version 3) or target/fmu/fmi2/<name>.fmu (version 2)."""
-    return ROOT / "target" / "fmu" / f"fmi{version}" / f"{name}.fmu"
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from fmuwrap import fmu_path  # noqa: E402  (target/fmu, or UAVTRACK_FMU_DIR)
 
 
 @pytest.fixture(scope="session")

@@ -12,19 +12,24 @@ import struct
 import tempfile
 import weakref
 from ctypes import byref
+import os
 from pathlib import Path
 
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 
+# The FMUs under test: target/fmu (built by tests/conftest.py's `fmus_built`), or the folder
+# UAVTRACK_FMU_DIR names (scripts/cross-test.sh: the multi-platform archives).
+FMU_DIR = Path(os.environ["UAVTRACK_FMU_DIR"]) if os.environ.get("UAVTRACK_FMU_DIR") else ROOT / "target" / "fmu"
+
 # Status codes of both FMI versions.
 OK, WARNING, DISCARD, ERROR, FATAL = range(5)
 
 
 def fmu_path(name, version):
-    """target/fmu/fmi<version>/<name>.fmu."""
-    return ROOT / "target" / "fmu" / f"fmi{version}" / f"{name}.fmu"
+    """<FMU_DIR>/fmi<version>/<name>.fmu."""
+    return FMU_DIR / f"fmi{version}" / f"{name}.fmu"
 
 
 class Slave:

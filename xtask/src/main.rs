@@ -7,6 +7,9 @@
 //!   FMUs with their test-only variables (cargo feature `test-hooks` of each FMU crate,
 //!   e.g. `test_panic_in_do_step`), as the test suites need; the committed
 //!   modelDescriptions are not rewritten then.
+//! - `cargo xtask fmu --platforms [linux,windows,linux-arm|available] [--out DIR]`: every
+//!   FMU for several platforms, one archive per FMU and FMI version with all binaries, in
+//!   `target/fmu-dist/` (module [`platforms`], `docs/platforms.md`).
 //! - `cargo xtask docs [--check]`: writes `docs/fmus.md` (parameters, inputs, outputs of
 //!   every FMU) and the parameter tables of `README.md` from the committed
 //!   modelDescriptions, and the README's scenario key table from `uavtrack-scenarios`;
@@ -19,13 +22,14 @@
 
 mod demo;
 mod docs;
+mod platforms;
 mod summary;
 
 use std::path::PathBuf;
 use std::process::Command;
 
 use anyhow::{Context, Result, bail};
-use uavtrack_fmu_bundle::{Layout, bundle_fmu};
+use uavtrack_fmu_bundle::{Layout, Platform, bundle_fmu};
 
 /// Every FMU, from the registry of the root `Cargo.toml` (`[workspace.metadata.uavtrack]
 /// fmus`, read by `uavtrack_fixtures::fmus`). Each crate has a `describe-<identifier>`
@@ -84,17 +88,8 @@ fn build_fmus_with(release: bool, timings: bool, test_hooks: bool) -> Result<()>
     let profile = if release { "release" } else { "debug" };
     for f in &fmus {
         let describe = target_dir().join(profile).join(format!("describe-{}", f.identifier));
-        let xml = |version: &str| -> Result<String> {
-            let out = Command::new(&describe)
-                .arg(version)
-                .output()
-                .with_context(|| format!("running {}", describe.display()))?;
-            if !out.status.success() {
-                bail!("{} {version}: {}", describe.display(), String::from_utf8_lossy(&out.stderr));
-            }
-            Ok(String::from_utf8(out.stdout)?)
-        };
-        let lib = target_dir().join(profile).join(format!("lib{}.so", f.lib));
+        let xml = |version: &str| describe_xml(&describe, version);
+        let lib = target_dir().join(profile).join(Platform::X86_64Linux.cargo_file_name(&f.lib));
         let readme = format!(
             "{id}: an FMU of uavtrack (FMI 3.0 and 2.0 from one binary).\n\
              Parameters, inputs and outputs: modelDescription.xml (units, ranges, descriptions).\n",
@@ -106,7 +101,7 @@ fn build_fmus_with(release: bool, timings: bool, test_hooks: bool) -> Result<()>
             bundle_fmu(
                 layout,
                 &f.identifier,
-                &lib,
+                &[(Platform::X86_64Linux, lib.as_path())],
                 &xml,
                 &[],
                 &[("readme.txt", readme.as_bytes())],
@@ -122,10 +117,36 @@ fn build_fmus_with(release: bool, timings: bool, test_hooks: bool) -> Result<()>
     Ok(())
 }
 
+/// The modelDescription (`version`: `fmi3` or `fmi2`) a `describe-<id>` binary prints.
+fn describe_xml(describe: &std::path::Path, version: &str) -> Result<String> {
+    let out = Command::new(describe)
+        .arg(version)
+        .output()
+        .with_context(|| format!("running {}", describe.display()))?;
+    if !out.status.success() {
+        bail!("{} {version}: {}", describe.display(), String::from_utf8_lossy(&out.stderr));
+    }
+    Ok(String::from_utf8(out.stdout)?)
+}
+
+/// The value after `--name`, when there is one that is not itself an option.
+fn value_of<'a>(args: &'a [String], name: &str) -> Option<&'a str> {
+    let i = args.iter().position(|a| a == name)?;
+    args.get(i + 1).map(String::as_str).filter(|v| !v.starts_with("--"))
+}
+
 fn main() -> Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let flag = |f: &str| args.iter().any(|a| a == f);
     match args.first().map(String::as_str) {
+        Some("fmu") if flag("--platforms") => {
+            let sel = platforms::parse_list(value_of(&args, "--platforms"))?;
+            platforms::build(
+                &sel,
+                value_of(&args, "--out").map(PathBuf::from),
+                flag("--test-hooks"),
+            )
+        }
         Some("fmu") => build_fmus_with(flag("--release"), flag("--timings"), flag("--test-hooks")),
         Some("docs") => docs::run(&root(), flag("--check")),
         Some("demo") => {
@@ -134,7 +155,7 @@ fn main() -> Result<()> {
         }
         _ => {
             eprintln!(
-                "usage: cargo xtask fmu [--release] [--timings] [--test-hooks] | cargo xtask docs [--check] | cargo xtask demo [--out DIR] [--timings]"
+                "usage: cargo xtask fmu [--release] [--timings] [--test-hooks] | cargo xtask fmu --platforms [linux,windows,linux-arm|available] [--test-hooks] [--out DIR] | cargo xtask docs [--check] | cargo xtask demo [--out DIR] [--timings]"
             );
             std::process::exit(2)
         }

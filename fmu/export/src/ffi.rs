@@ -220,6 +220,25 @@ pub fn decode_file_uri(uri: &str) -> Option<std::path::PathBuf> {
             i += 1;
         }
     }
-    use std::os::unix::ffi::OsStringExt;
-    Some(std::path::PathBuf::from(std::ffi::OsString::from_vec(out)))
+    // `file:///C:/dir` on Windows: the path is `C:/dir`, not `/C:/dir`.
+    #[cfg(windows)]
+    if out.len() >= 3 && out[0] == b'/' && out[1].is_ascii_alphabetic() && out[2] == b':' {
+        out.remove(0);
+    }
+    path_from_bytes(&out)
+}
+
+/// A path from the bytes of a C string the master passed: the bytes themselves on Unix
+/// (paths are byte strings there); UTF-8 elsewhere (`None` when they are not).
+#[must_use]
+pub fn path_from_bytes(bytes: &[u8]) -> Option<std::path::PathBuf> {
+    #[cfg(unix)]
+    {
+        use std::os::unix::ffi::OsStrExt;
+        Some(std::path::PathBuf::from(std::ffi::OsStr::from_bytes(bytes)))
+    }
+    #[cfg(not(unix))]
+    {
+        std::str::from_utf8(bytes).ok().map(std::path::PathBuf::from)
+    }
 }

@@ -65,8 +65,9 @@ unsafe fn instantiate<M: FmuModel>(
             } else {
                 // SAFETY: non-null and NUL-terminated.
                 let bytes = unsafe { std::ffi::CStr::from_ptr(resource_path) }.to_bytes();
-                use std::os::unix::ffi::OsStrExt;
-                Some(std::path::PathBuf::from(std::ffi::OsStr::from_bytes(bytes)))
+                Some(crate::ffi::path_from_bytes(bytes).ok_or_else(|| {
+                    "resourcePath is not UTF-8 (needed on this platform)".to_owned()
+                })?)
             };
             Ok((name.to_owned(), token.to_owned(), resource_dir))
         })();

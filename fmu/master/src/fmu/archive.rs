@@ -171,11 +171,27 @@ pub fn platform_dir(version: FmiVersion) -> Option<String> {
 }
 
 /// `file://` URI of an absolute path (FMI 2.0 `fmuResourceLocation`): every byte but the
-/// unreserved characters and `/` percent-encoded.
+/// unreserved characters and `/` percent-encoded. A Windows path (`C:\dir\res`) becomes
+/// `file:///C:/dir/res`: separators as `/`, the drive after a `/` with its colon kept.
 pub fn file_uri(path: &Path) -> String {
+    uri_of_bytes(path.as_os_str().as_encoded_bytes(), cfg!(windows))
+}
+
+fn uri_of_bytes(bytes: &[u8], windows: bool) -> String {
     let mut s = String::from("file://");
-    for &b in path.as_os_str().as_encoded_bytes() {
-        if b.is_ascii_alphanumeric() || b"-._~/".contains(&b) {
+    let drive = windows && bytes.len() >= 2 && bytes[0].is_ascii_alphabetic() && bytes[1] == b':';
+    let bytes = if drive {
+        s.push('/');
+        s.push(char::from(bytes[0]));
+        s.push(':');
+        &bytes[2..]
+    } else {
+        bytes
+    };
+    for &b in bytes {
+        if windows && b == b'\\' {
+            s.push('/');
+        } else if b.is_ascii_alphanumeric() || b"-._~/".contains(&b) {
             s.push(char::from(b));
         } else {
             s.push_str(&format!("%{b:02X}"));
@@ -225,6 +241,11 @@ mod tests {
     #[test]
     fn resource_uri_percent_encodes() {
         assert_eq!(file_uri(Path::new("/tmp/a b/ü~x")), "file:///tmp/a%20b/%C3%BC~x");
+        assert_eq!(
+            super::uri_of_bytes(br"C:\users\me\Temp\a b\resources", true),
+            "file:///C:/users/me/Temp/a%20b/resources"
+        );
+        assert_eq!(super::uri_of_bytes(br"C:\x", false), "file://C%3A%5Cx");
     }
 
     #[test]
