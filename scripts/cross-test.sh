@@ -40,7 +40,7 @@ export WINEPREFIX=$PWD/$out/wineprefix
 "$WINE" wineboot --init >/dev/null 2>&1 || true
 
 # Tolerances for values that are not bit-identical: see docs/platforms.md (different libm).
-tol="--tol-rel 1e-6 --tol-abs 1e-9"
+tol="--tol-abs 1e-10 --tol-rel 1e-9"
 failed=0
 for scenario in tracking-gimbaled tracking-fixed servo-uncalibrated; do
   for fmi in 3 2; do
@@ -60,12 +60,22 @@ for scenario in tracking-gimbaled tracking-fixed servo-uncalibrated; do
 done
 
 echo "== fmu-check of the multi-platform archives"
-cargo run --quiet --locked -p uavtrack-fmu-check --bin fmu-check -- \
-  --out "$out/fmu-check" "$out"/fmu/fmi3/*.fmu "$out"/fmu/fmi2/*.fmu | tail -3 | tee -a "$summary"
+n_fmus=$(ls "$out"/fmu/fmi3/*.fmu "$out"/fmu/fmi2/*.fmu | wc -l)
+cargo run --quiet --locked -p uavtrack-fmu-check --bin fmu-check -- --out "$out/fmu-check" \
+  "$out"/fmu/fmi3/*.fmu "$out"/fmu/fmi2/*.fmu > "$out/fmu-check.txt" || failed=1
+say "fmu-check of the $n_fmus multi-platform archives: $(grep -c '=> ok' "$out/fmu-check.txt") ok;" \
+  "checks: $(grep -c '^  PASS' "$out/fmu-check.txt") PASS, $(grep -c '^  WARN' "$out/fmu-check.txt") WARN," \
+  "$(grep -c '^  FAIL' "$out/fmu-check.txt") FAIL, $(grep -c '^  SKIP' "$out/fmu-check.txt") SKIP ($out/fmu-check.txt)"
 echo "== fmpy validate and the FMU probes on the multi-platform archives (with test hooks)"
-UAVTRACK_FMU_DIR=$PWD/$out/fmu-hooks .venv/bin/python -m pytest -q \
-  tests/fmu/test_validate.py tests/fmu/probe_fmus.py || failed=1
-say "pytest tests/fmu/test_validate.py tests/fmu/probe_fmus.py on the archives: $([ $failed = 0 ] && echo passed || echo FAILED)"
+rc=0
+UAVTRACK_FMU_DIR=$PWD/$out/fmu-hooks .venv/bin/python -m pytest -q -rs --junitxml "$out/pytest.xml" \
+  tests/fmu/test_validate.py tests/fmu/probe_fmus.py || rc=$?
+[ $rc = 0 ] || failed=1
+tests=$(grep -o 'tests="[0-9]*"' "$out/pytest.xml" | head -1 | tr -dc 0-9)
+skipped=$(grep -o 'skipped="[0-9]*"' "$out/pytest.xml" | head -1 | tr -dc 0-9)
+say "pytest tests/fmu/test_validate.py tests/fmu/probe_fmus.py on the archives (test hooks):" \
+  "$tests tests, $skipped skipped, exit code $rc"
 echo "== summary ($summary)"
 cat "$summary"
+[ $failed = 0 ] && echo "cross-test: passed" || echo "cross-test: FAILED"
 exit $failed
