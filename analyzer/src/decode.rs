@@ -6,13 +6,20 @@
 //!   `FileDescriptorSet` (prost-reflect) and mapped field by field onto the same types:
 //!   `google.protobuf.Timestamp`/`Duration` (`seconds`, `nanos`) become `{sec, nsec}`, enums
 //!   their numbers, bytes fields are dropped (no analyzed type uses them).
-//! - Anything else (`cdr`/`ros2msg`, `ros1`, `cbor`, unknown) is [`Decoder::Undecodable`] with
-//!   the reason: named, never a crash.
+//! - `cdr` messages with a `ros2msg` schema (ROS 2 bags) are decoded dynamically
+//!   ([`crate::ros2`]) and the common ROS 2 types reshaped into the same types
+//!   ([`crate::ros2::convert`]).
+//! - Anything else (`ros2idl` schemas, `ros1`, `cbor`, unknown) is [`Decoder::Undecodable`]
+//!   with the reason: named, never a crash.
+//!
+//! [`Decoder::decode_value`] gives any decodable message as JSON, as its schema names the
+//! fields (for `uavtrack dump`).
 
 use prost_reflect::{DescriptorPool, DynamicMessage, MessageDescriptor, ReflectMessage, Value};
 use serde::de::DeserializeOwned;
 
 use crate::read::ChannelInfo;
+use crate::ros2::{CdrError, Ros2Decoder};
 
 /// Why a message could not be decoded.
 #[derive(Debug, thiserror::Error)]
@@ -35,6 +42,14 @@ pub enum DecodeError {
         /// Why.
         reason: String,
     },
+    /// A CDR message that does not match its schema (offset and field in `source`).
+    #[error("topic {topic}: {source}")]
+    Cdr {
+        /// Topic.
+        topic: String,
+        /// Where and what.
+        source: CdrError,
+    },
 }
 
 /// How one channel's messages are decoded.
@@ -44,6 +59,8 @@ pub enum Decoder {
     Json,
     /// Protobuf with this message descriptor (from the embedded schema).
     Protobuf(MessageDescriptor),
+    /// ROS 2 CDR with its parsed `ros2msg` schema.
+    Ros2(Ros2Decoder),
     /// Not decodable, with the reason.
     Undecodable(String),
 }
@@ -75,20 +92,22 @@ impl Decoder {
                     }
                 }
             }
+            "cdr" => Ros2Decoder::for_channel(ch).map_or_else(Self::Undecodable, Self::Ros2),
             other => Self::Undecodable(format!(
-                "message encoding `{other}` (schema `{}`, {}) is not supported; the analyzer decodes json and protobuf",
+                "message encoding `{other}` (schema `{}`, {}) is not supported; the analyzer decodes json, protobuf and cdr (ROS 2)",
                 ch.schema_name,
                 if ch.schema_encoding.is_empty() { "no schema" } else { &ch.schema_encoding },
             )),
         }
     }
 
-    /// Short name: `json`, `protobuf` or `undecodable`.
+    /// Short name: `json`, `protobuf`, `ros2` or `undecodable`.
     #[must_use]
     pub fn kind(&self) -> &'static str {
         match self {
             Self::Json => "json",
             Self::Protobuf(_) => "protobuf",
+            Self::Ros2(_) => "ros2",
             Self::Undecodable(_) => "undecodable",
         }
     }
@@ -110,12 +129,56 @@ impl Decoder {
                     .map_err(|e| malformed(e.to_string()))?;
                 serde_json::from_value(message_to_json(&msg)).map_err(|e| malformed(e.to_string()))
             }
+            Self::Ros2(dec) => {
+                let v = dec
+                    .decode_for_analysis(data)
+                    .map_err(|source| DecodeError::Cdr { topic: topic.to_string(), source })?;
+                serde_json::from_value(v).map_err(|e| malformed(e.to_string()))
+            }
             Self::Undecodable(reason) => {
                 Err(DecodeError::Undecodable { topic: topic.to_string(), reason: reason.clone() })
             }
         }
     }
+
+    /// Decodes one message of `topic` as JSON with the field names of its own schema (JSON
+    /// text parsed; protobuf as [`Decoder::decode`] reads it; ROS 2 as defined, not reshaped).
+    ///
+    /// # Errors
+    /// Undecodable channel, or bytes that do not match.
+    pub fn decode_value(&self, topic: &str, data: &[u8]) -> Result<serde_json::Value, DecodeError> {
+        let malformed = |reason: String| DecodeError::Malformed {
+            topic: topic.to_string(),
+            expected: "its schema",
+            reason,
+        };
+        match self {
+            Self::Json => serde_json::from_slice(data).map_err(|e| malformed(e.to_string())),
+            Self::Protobuf(desc) => DynamicMessage::decode(desc.clone(), data)
+                .map(|m| message_to_json(&m))
+                .map_err(|e| malformed(e.to_string())),
+            Self::Ros2(dec) => dec
+                .decode_raw(data)
+                .map_err(|source| DecodeError::Cdr { topic: topic.to_string(), source }),
+            Self::Undecodable(reason) => {
+                Err(DecodeError::Undecodable { topic: topic.to_string(), reason: reason.clone() })
+            }
+        }
+    }
+
+    /// The field layout of a ROS 2 channel (`(path, type)`, see
+    /// [`crate::ros2::Schema::layout`]); `None` for other decoders.
+    #[must_use]
+    pub fn layout(&self) -> Option<Vec<(String, String)>> {
+        match self {
+            Self::Ros2(d) => Some(d.schema.layout(LAYOUT_MAX_FIELDS)),
+            _ => None,
+        }
+    }
 }
+
+/// Most fields listed in a channel's layout (`info`).
+pub const LAYOUT_MAX_FIELDS: usize = 1000;
 
 /// A protobuf message as the JSON the Foxglove JSON encoding would give.
 fn message_to_json(msg: &DynamicMessage) -> serde_json::Value {

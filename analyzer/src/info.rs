@@ -29,10 +29,23 @@ pub struct ChannelSummary {
     pub message_count: Option<u64>,
     /// Messages per second over the file's time span.
     pub rate_hz: Option<f64>,
-    /// How the analyzer decodes it: `json`, `protobuf` or `undecodable`.
+    /// How the analyzer decodes it: `json`, `protobuf`, `ros2` or `undecodable`.
     pub decoder: String,
     /// Why it is undecodable (`null` otherwise).
     pub undecodable_reason: Option<String>,
+    /// The decoded field layout of a ROS 2 channel, one entry per primitive field
+    /// (`header.stamp.sec: int32`); `null` for other decoders.
+    pub fields: Option<Vec<FieldLayout>>,
+}
+
+/// One primitive field of a decoded layout.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct FieldLayout {
+    /// Path from the message root (`poses[].position.x`; `[]` a sequence, `[N]` an array).
+    pub name: String,
+    /// Its type (`float64`, `string<=22`, …).
+    #[serde(rename = "type")]
+    pub type_name: String,
 }
 
 /// A metadata record.
@@ -224,6 +237,9 @@ fn channel_summary(c: &crate::read::ChannelInfo, count: Option<u64>) -> ChannelS
         message_count: count,
         rate_hz: None,
         decoder: dec.kind().to_string(),
+        fields: dec.layout().map(|l| {
+            l.into_iter().map(|(name, type_name)| FieldLayout { name, type_name }).collect()
+        }),
         undecodable_reason: match dec {
             Decoder::Undecodable(r) => Some(r),
             _ => None,
@@ -286,6 +302,17 @@ impl FileInfo {
                 crate::read::printable(&schema),
                 if c.decoder == "undecodable" { "  (undecodable)" } else { "" },
             );
+            if let Some(r) = &c.undecodable_reason {
+                let _ = writeln!(s, "        undecodable: {}", crate::read::printable(r));
+            }
+            for f in c.fields.iter().flatten() {
+                let _ = writeln!(
+                    s,
+                    "        {}: {}",
+                    crate::read::printable(&f.name),
+                    crate::read::printable(&f.type_name)
+                );
+            }
         }
         let _ = writeln!(s, "metadata:    {}", self.metadata.len());
         for m in &self.metadata {

@@ -1,5 +1,5 @@
 //! The uavtrack flight-log analyzer: reading any MCAP file in bounded memory ([`read`],
-//! [`decode`], [`info`]), scoring tracking and servo runs from ground truth ([`analyze`],
+//! [`decode`], ROS 2 CDR in [`ros2`], [`info`], [`dump`]), scoring tracking and servo runs from ground truth ([`analyze`],
 //! [`mapping`]), its tables ([`table`]) and plots ([`plot`]).
 //!
 //! Architecture invariant: the analyzer knows the log format (`uavtrack-flightlog`, re-exported
@@ -11,8 +11,10 @@ pub use uavtrack_flightlog as format;
 
 pub mod analyze;
 pub mod decode;
+pub mod dump;
 pub mod info;
 pub mod mapping;
 pub mod plot;
 pub mod read;
+pub mod ros2;
 pub mod table;

@@ -1,11 +1,12 @@
 //! The `uavtrack` command line: every subcommand (`simulate`, `scenarios`, `analyze`, `info`,
-//! `sweep`, `merge`), one module each with its clap `Args` and `run`.
+//! `dump`, `sweep`, `merge`), one module each with its clap `Args` and `run`.
 //!
 //! The only crate that depends on clap, anyhow and indicatif; the libraries below it report
 //! typed errors and draw no progress. It adds no behaviour of its own beyond parsing
 //! arguments, printing and exit codes.
 
 pub mod analyze;
+pub mod dump;
 pub mod info;
 pub mod merge;
 pub mod scenarios;
@@ -35,6 +36,8 @@ pub enum Command {
     Analyze(analyze::Args),
     /// Describe what an MCAP file contains.
     Info(info::Args),
+    /// Print the messages of an MCAP file as JSON lines (json, protobuf, ROS 2 CDR).
+    Dump(dump::Args),
     /// Run a grid of scenario variations in parallel, one row per run.
     Sweep(sweep::Args),
     /// Merge the per-shard tables of a sweep into one.
@@ -66,6 +69,7 @@ pub fn run(cli: Cli) -> anyhow::Result<std::process::ExitCode> {
         Command::Scenarios(a) => scenarios::run(a),
         Command::Analyze(a) => analyze::run(a),
         Command::Info(a) => info::run(a),
+        Command::Dump(a) => dump::run(a),
         Command::Sweep(a) => sweep::run(a),
         Command::Merge(a) => merge::run(a),
         Command::Fmu(FmuCommand::Check { args }) => Ok(uavtrack_fmu_check::cli_main(&args)),

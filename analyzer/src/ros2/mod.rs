@@ -1,0 +1,68 @@
+//! ROS 2 messages in MCAP (rosbag2's storage): the `ros2msg` schema text parsed
+//! ([`schema`]), CDR decoded against it into JSON ([`cdr`]), and the common message types
+//! reshaped into the analyzer's inputs ([`convert`]). `ros2idl` schemas are not parsed
+//! (named as undecodable).
+
+pub mod cdr;
+pub mod convert;
+pub mod schema;
+
+use std::sync::Arc;
+
+use crate::read::ChannelInfo;
+
+pub use cdr::CdrError;
+pub use schema::{Schema, SchemaError};
+
+/// The decoder of one `cdr` channel: its parsed schema.
+#[derive(Debug, Clone)]
+pub struct Ros2Decoder {
+    /// The schema name (`geometry_msgs/msg/PoseStamped`).
+    pub schema_name: String,
+    /// The parsed schema.
+    pub schema: Arc<Schema>,
+}
+
+impl Ros2Decoder {
+    /// The decoder of a `cdr` channel, or why there is none.
+    ///
+    /// # Errors
+    /// A schema encoding other than `ros2msg`, text that is not UTF-8, a schema error.
+    pub fn for_channel(ch: &ChannelInfo) -> Result<Self, String> {
+        match ch.schema_encoding.as_str() {
+            "ros2msg" => {}
+            "ros2idl" => {
+                return Err(format!(
+                    "schema `{}` is `ros2idl` (OMG IDL), which the analyzer does not parse; it reads `ros2msg` schemas",
+                    ch.schema_name
+                ));
+            }
+            "" => return Err("cdr messages without a schema cannot be decoded".into()),
+            other => {
+                return Err(format!(
+                    "cdr messages need a `ros2msg` schema, the channel's is `{other}`"
+                ));
+            }
+        }
+        let text = std::str::from_utf8(&ch.schema_data)
+            .map_err(|e| format!("schema `{}` is not UTF-8 text: {e}", ch.schema_name))?;
+        let schema = Schema::parse_ros2msg(&ch.schema_name, text).map_err(|e| e.to_string())?;
+        Ok(Self { schema_name: ch.schema_name.clone(), schema: Arc::new(schema) })
+    }
+
+    /// One message as decoded (field names of the definition).
+    ///
+    /// # Errors
+    /// See [`cdr::decode`].
+    pub fn decode_raw(&self, data: &[u8]) -> Result<serde_json::Value, CdrError> {
+        cdr::decode(&self.schema, data)
+    }
+
+    /// One message in the shape of the analyzer's inputs ([`convert`]).
+    ///
+    /// # Errors
+    /// See [`cdr::decode`].
+    pub fn decode_for_analysis(&self, data: &[u8]) -> Result<serde_json::Value, CdrError> {
+        Ok(convert::to_analyzer_json(&self.schema_name, self.decode_raw(data)?))
+    }
+}
