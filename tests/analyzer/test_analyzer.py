@@ -133,7 +133,9 @@ def test_info_of_every_foreign_log_matches_the_python_reader(uavtrack, path, sca
         c = got[cid]
         assert (c["topic"], c["message_encoding"], c["schema_name"]) == (topic, enc, schema)
         assert c["message_count"] == counts.get(cid, 0), topic
-        if enc in ("cdr", "wrong_format"):
+        if enc == "cdr":  # ROS 2: decoded (tests/analyzer/test_ros2.py)
+            assert c["decoder"] == "ros2" and c["fields"] is not None, c
+        if enc == "wrong_format":
             assert c["decoder"] == "undecodable" and c["undecodable_reason"]
     assert info["message_count"] == sum(counts.values())
     assert len(info["metadata"]) == meta and len(info["attachments"]) == att
