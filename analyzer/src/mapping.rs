@@ -28,6 +28,9 @@ pub struct Mapping {
     /// `foxglove.FrameTransforms` (default `/tf`): vehicle→camera, and the vehicle pose when
     /// there is no pose topic.
     pub tf_topic: String,
+    /// Static transforms, read like `tf_topic` (default `/tf_static`, where ROS 2 puts the
+    /// fixed vehicle→camera transform).
+    pub tf_static_topic: String,
     /// `foxglove.CameraCalibration` of the tracking camera (default `/camera/calibration`).
     pub calibration_topic: String,
     /// `uavtrack.Targets` ground truth (default `/targets/truth`).
@@ -71,6 +74,7 @@ impl Default for Mapping {
         Self {
             pose_topic: topics::VEHICLE_POSE.into(),
             tf_topic: topics::TF.into(),
+            tf_static_topic: TF_STATIC.into(),
             calibration_topic: topics::CAMERA_CALIBRATION.into(),
             truth_topic: topics::TARGETS_TRUTH.into(),
             status_topic: topics::TRACKER_STATUS.into(),
@@ -98,6 +102,7 @@ impl Mapping {
         let mut t = vec![
             self.pose_topic.clone(),
             self.tf_topic.clone(),
+            self.tf_static_topic.clone(),
             self.calibration_topic.clone(),
             self.truth_topic.clone(),
             self.status_topic.clone(),
@@ -132,6 +137,9 @@ impl Mapping {
         Ok(())
     }
 }
+
+/// The default static-transforms topic (ROS 2's).
+pub const TF_STATIC: &str = "/tf_static";
 
 /// Longest `kind` value of a targets CSV, bytes.
 pub const CSV_KIND_BYTES: usize = 64;

@@ -67,6 +67,9 @@ pub struct MappingArgs {
     /// Transforms topic (foxglove.FrameTransforms).
     #[arg(long, value_name = "TOPIC", default_value = uavtrack_flightlog::topics::TF)]
     pub tf_topic: String,
+    /// Static transforms topic, read like --tf-topic (ROS 2 tf2_msgs/TFMessage).
+    #[arg(long, value_name = "TOPIC", default_value = uavtrack_analyzer::mapping::TF_STATIC)]
+    pub tf_static_topic: String,
     /// Camera calibration topic (foxglove.CameraCalibration).
     #[arg(long, value_name = "TOPIC", default_value = uavtrack_flightlog::topics::CAMERA_CALIBRATION)]
     pub calibration_topic: String,
@@ -178,6 +181,7 @@ impl MappingArgs {
         Ok(Mapping {
             pose_topic: self.pose_topic.clone(),
             tf_topic: self.tf_topic.clone(),
+            tf_static_topic: self.tf_static_topic.clone(),
             calibration_topic: self.calibration_topic.clone(),
             truth_topic: self.truth_topic.clone(),
             status_topic: self.status_topic.clone(),

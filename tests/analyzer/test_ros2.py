@@ -119,3 +119,201 @@ def test_dump_topic_and_limit(uavtrack):
     assert list(lines[0]) == ["log_time_ns", "topic", "message"]
     p = uavtrack("dump", path, "--topic", "/nope")
     assert p.returncode == 1 and "/nope is not in" in p.stderr
+
+
+# --- a project flight rewritten as a ROS 2 bag by a third-party writer (rosbags) ----------
+
+# The tracker status has no ROS type: a message of our own, whose field names are those of
+# uavtrack.TrackerStatus (the analyzer reads an unmapped ROS 2 type by its field names).
+TRACKER_STATUS_MSG = """\
+std_msgs/Header header
+int64[] rejected_ids
+float64 z_required_m
+int64 mpc_status
+string mpc_status_text
+int64 fallback_count
+int64 rejection_events
+bool saturated
+"""
+
+
+def original_messages(path):
+    """(log_time ns, topic, JSON message) of the project log, read by the Python mcap reader."""
+    with open(path, "rb") as f:
+        for _, channel, message in make_reader(f).iter_messages(log_time_order=True):
+            yield message.log_time, channel.topic, json.loads(message.data)
+
+
+def write_ros2_bag(src, out, topics, big_endian_topics=(), static_mount=False):
+    """Rewrites the tracking log `src` as a rosbag2 bag (mcap storage) in folder `out`:
+    /vehicle/pose → PoseStamped, /tf → TFMessage, /camera/calibration → CameraInfo,
+    /targets/truth → PoseArray (pose i = target id i; NaN position when it is not valid),
+    /tracker/status → uavtrack_msgs/msg/TrackerStatus. `topics` renames them; the topics of
+    `big_endian_topics` are written CDR_BE. With `static_mount` the vehicle→camera
+    transforms (which must then be constant) go once to /tf_static. Returns the .mcap file."""
+    import numpy as np
+    from rosbags.rosbag2 import StoragePlugin, Writer
+    from rosbags.typesys import Stores, get_types_from_msg, get_typestore
+
+    ts = get_typestore(Stores.ROS2_HUMBLE)
+    ts.register(get_types_from_msg(TRACKER_STATUS_MSG, "uavtrack_msgs/msg/TrackerStatus"))
+    T = ts.types
+    Time, Header = T["builtin_interfaces/msg/Time"], T["std_msgs/msg/Header"]
+    Point, Quat = T["geometry_msgs/msg/Point"], T["geometry_msgs/msg/Quaternion"]
+    Pose, Vec3 = T["geometry_msgs/msg/Pose"], T["geometry_msgs/msg/Vector3"]
+
+    def header(m, frame):
+        st = m.get("timestamp", {"sec": 0, "nsec": 0})
+        return Header(stamp=Time(sec=st["sec"], nanosec=st["nsec"]), frame_id=frame)
+
+    def pose(p):
+        q, x = p["orientation"], p["position"]
+        return Pose(position=Point(x=x["x"], y=x["y"], z=x["z"]),
+                    orientation=Quat(x=q["x"], y=q["y"], z=q["z"], w=q["w"]))
+
+    def convert(topic, m):
+        if topic == "/vehicle/pose":
+            return "geometry_msgs/msg/PoseStamped", T["geometry_msgs/msg/PoseStamped"](
+                header=header(m, m["frame_id"]), pose=pose(m["pose"]))
+        if topic == "/tf":
+            tfs = []
+            for x in m["transforms"]:
+                tr, r = x["translation"], x["rotation"]
+                tfs.append(T["geometry_msgs/msg/TransformStamped"](
+                    header=header(x, x["parent_frame_id"]), child_frame_id=x["child_frame_id"],
+                    transform=T["geometry_msgs/msg/Transform"](
+                        translation=Vec3(x=tr["x"], y=tr["y"], z=tr["z"]),
+                        rotation=Quat(x=r["x"], y=r["y"], z=r["z"], w=r["w"]))))
+            return "tf2_msgs/msg/TFMessage", T["tf2_msgs/msg/TFMessage"](transforms=tfs)
+        if topic == "/camera/calibration":
+            f64 = lambda k: np.array(m[k], dtype=np.float64)  # noqa: E731
+            return "sensor_msgs/msg/CameraInfo", T["sensor_msgs/msg/CameraInfo"](
+                header=header(m, m["frame_id"]), height=m["height"], width=m["width"],
+                distortion_model=m["distortion_model"], d=f64("D"), k=f64("K"), r=f64("R"),
+                p=f64("P"), binning_x=0, binning_y=0,
+                roi=T["sensor_msgs/msg/RegionOfInterest"](
+                    x_offset=0, y_offset=0, height=0, width=0, do_rectify=False))
+        if topic == "/targets/truth":
+            by_id = {t["id"]: t for t in m["targets"] if t["id"] >= 0}
+            n = max(by_id, default=-1) + 1
+            poses = []
+            for i in range(n):
+                t = by_id.get(i)
+                ok = t is not None and t["valid"]
+                x, y, z = (t["x_m"], t["y_m"], t["z_m"]) if ok else (math.nan,) * 3
+                poses.append(Pose(position=Point(x=x, y=y, z=z),
+                                  orientation=Quat(x=0.0, y=0.0, z=0.0, w=1.0)))
+            return "geometry_msgs/msg/PoseArray", T["geometry_msgs/msg/PoseArray"](
+                header=header(m, m.get("frame_id", "world")), poses=poses)
+        if topic == "/tracker/status":
+            return "uavtrack_msgs/msg/TrackerStatus", T["uavtrack_msgs/msg/TrackerStatus"](
+                header=header(m, ""), rejected_ids=np.array(m["rejected_ids"], dtype=np.int64),
+                z_required_m=m["z_required_m"], mpc_status=m["mpc_status"],
+                mpc_status_text=m["mpc_status_text"], fallback_count=m["fallback_count"],
+                rejection_events=m["rejection_events"], saturated=m["saturated"])
+        return None, None
+
+    conns = {}
+    mounts = []
+    with Writer(out, version=9, storage_plugin=StoragePlugin.MCAP) as w:
+        for t_ns, topic, m in original_messages(src):
+            if static_mount and topic == "/tf":
+                mount = [x for x in m["transforms"] if x["parent_frame_id"] == "vehicle"]
+                m = {"transforms": [x for x in m["transforms"] if x not in mount]}
+                key = [(x["translation"], x["rotation"]) for x in mount]
+                assert not mounts or key == mounts[0], "the camera mount is not constant"
+                if not mounts:
+                    mounts.append(key)
+                    msgtype, msg = convert("/tf", {"transforms": mount})
+                    c = w.add_connection("/tf_static", msgtype, typestore=ts)
+                    w.write(c, t_ns, bytes(ts.serialize_cdr(msg, msgtype)))
+            msgtype, msg = convert(topic, m)
+            if msg is None:
+                continue
+            name = topics.get(topic, topic)
+            if name not in conns:
+                conns[name] = w.add_connection(name, msgtype, typestore=ts)
+            data = ts.serialize_cdr(msg, msgtype, little_endian=name not in big_endian_topics)
+            w.write(conns[name], t_ns, bytes(data))
+    (bag,) = out.glob("*.mcap")
+    return bag
+
+
+ROOT_LOGS = FIXTURES.parent / "logs"
+# Fields of the report that name the file or how it was read, not the flight.
+NOT_SCORES = {"file", "size_bytes", "indexed", "warnings"}
+
+
+def scores_equal(a, b, path="", worst=None):
+    """Every number of the two reports equal to 1e-9 (absolute), the rest exactly; returns
+    how many numbers were compared (`worst[0]`: the largest difference)."""
+    worst = [0.0] if worst is None else worst
+    if isinstance(a, dict):
+        assert set(a) == set(b), (path, set(a) ^ set(b))
+        return sum(scores_equal(a[k], b[k], f"{path}.{k}", worst) for k in a)
+    if isinstance(a, list):
+        assert len(a) == len(b), path
+        return sum(
+            scores_equal(x, y, f"{path}[{i}]", worst) for i, (x, y) in enumerate(zip(a, b))
+        )
+    if isinstance(a, float) or isinstance(b, float):
+        assert a == pytest.approx(b, abs=1e-9, rel=0), (path, a, b)
+        worst[0] = max(worst[0], abs(a - b))
+        return 1
+    assert a == b, (path, a, b)
+    return 1 if isinstance(a, int) and not isinstance(a, bool) else 0
+
+
+@pytest.mark.parametrize("log", ["tracking-rogue", "tracking-fixed"])
+def test_a_flight_rewritten_by_rosbags_scores_like_the_original(uavtrack, tmp_path, log):
+    src = ROOT_LOGS / f"{log}.mcap"
+    bag = write_ros2_bag(src, tmp_path / "bag", {}, big_endian_topics={"/camera/calibration"})
+    info = json.loads(uavtrack("info", "--json", bag).stdout)
+    assert info["profile"] == "ros2"
+    assert {c["decoder"] for c in info["channels"]} == {"ros2"}, info["channels"]
+    p_orig = uavtrack("analyze", "--json", src)
+    p_bag = uavtrack("analyze", "--json", bag)
+    assert p_orig.returncode == 0 and p_bag.returncode == 0, (p_orig.stderr, p_bag.stderr)
+    orig, ros = json.loads(p_orig.stdout), json.loads(p_bag.stdout)
+    assert ros["tracking"]["samples"] > 0 and ros["read_error"] is None
+    # What cannot survive: the target kind (a PoseArray has none: `other`).
+    for r in (orig, ros):
+        for t in r["tracking"]["targets"]:
+            t.pop("kind")
+    assert not any("could not be decoded" in w for w in ros["warnings"]), ros["warnings"]
+    worst = [0.0]
+    n = scores_equal({k: v for k, v in orig.items() if k not in NOT_SCORES},
+                     {k: v for k, v in ros.items() if k not in NOT_SCORES}, worst=worst)
+    t = ros["tracking"]
+    print(f"{log}: {n} numbers equal (largest difference {worst[0]:g}); all in view "
+          f"{t['all_in_view_fraction']}, min retention {t['min_retention']}, "
+          f"rejection events {t['controller']['rejection_events']}")
+    assert n > 50 and t["controller"]["steps"] > 0
+
+
+def test_ros_topic_names_are_found_automatically_and_tf_static_is_read(uavtrack, tmp_path):
+    """The same flight with ROS-style topic names (none of the analyzer's defaults but /tf)
+    and the fixed camera mount in /tf_static: the one channel of each type is used (and the
+    warnings say so), the scores are unchanged."""
+    src = ROOT_LOGS / "tracking-fixed.mcap"
+    names = {"/vehicle/pose": "/mavros/local_position/pose",
+             "/camera/calibration": "/camera/camera_info", "/targets/truth": "/targets/poses"}
+    bag = write_ros2_bag(src, tmp_path / "bag", names, static_mount=True)
+    orig = json.loads(uavtrack("analyze", "--json", src).stdout)
+    p = uavtrack("analyze", "--json", bag)
+    assert p.returncode == 0, p.stderr
+    ros = json.loads(p.stdout)
+    for new in names.values():
+        assert any(f"using {new}" in w for w in ros["warnings"]), ros["warnings"]
+    src_ros = ros["tracking"].pop("sources")
+    orig["tracking"].pop("sources")
+    assert src_ros["pose"] == "/mavros/local_position/pose"
+    assert src_ros["truth"] == "/targets/poses"
+    for r in (orig, ros):
+        for t in r["tracking"]["targets"]:
+            t.pop("kind")
+    # /tf_static holds one message instead of one vehicle→camera per /tf message.
+    skip = NOT_SCORES | {"messages_read"}
+    n = scores_equal({k: v for k, v in orig.items() if k not in skip},
+                     {k: v for k, v in ros.items() if k not in skip})
+    assert n > 50

@@ -45,6 +45,8 @@ struct Notes {
 /// Everything else (missing channels, a corrupt tail, undecodable messages) is in the report.
 pub fn analyze_file(path: &Path, opts: &AnalyzeOptions) -> Result<Analysis, AnalyzeError> {
     let csv = targets_csv(opts)?;
+    let (auto_opts, auto_notes) = crate::ros2::auto::resolve(path, opts);
+    let opts = auto_opts.as_ref().unwrap_or(opts);
     let (log, mut stream) = open(path, &opts.mapping)?;
     let start_ns = log.summary().and_then(|s| s.stats.as_ref()).map(|s| s.message_start_time);
     let mut d = Driver::new(opts, start_ns, csv);
@@ -52,7 +54,7 @@ pub fn analyze_file(path: &Path, opts: &AnalyzeOptions) -> Result<Analysis, Anal
 
     let channels = stream.channels();
     let present = Present { channels: &channels };
-    let mut notes = Notes::default();
+    let mut notes = Notes { warnings: auto_notes, ..Notes::default() };
     let (tracking, tracking_plot) = score_tracking(&mut d, &present, &mut notes);
     let (servo, servo_plot) = score_servo(&mut d, &present, tracking.is_some(), &mut notes);
     file_warnings(&d, &stream, &log, read_error.is_some(), &mut notes);
@@ -185,7 +187,7 @@ impl<'a> Driver<'a> {
                     self.pose_frame = Some(p.frame_id);
                 }
             }
-        } else if topic == m.tf_topic {
+        } else if topic == m.tf_topic || topic == m.tf_static_topic {
             if let Some(tf) = self.decode::<FrameTransforms>(decoders, ch, data) {
                 let m = &self.opts.mapping;
                 for x in &tf.transforms {

@@ -1,8 +1,10 @@
 //! ROS 2 messages in MCAP (rosbag2's storage): the `ros2msg` schema text parsed
 //! ([`schema`]), CDR decoded against it into JSON ([`cdr`]), and the common message types
-//! reshaped into the analyzer's inputs ([`convert`]). `ros2idl` schemas are not parsed
+//! reshaped into the analyzer's inputs ([`convert`]), with automatic topic choices
+//! ([`auto`]). `ros2idl` schemas are not parsed
 //! (named as undecodable).
 
+pub mod auto;
 pub mod cdr;
 pub mod convert;
 pub mod schema;
