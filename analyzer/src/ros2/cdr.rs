@@ -330,9 +330,6 @@ mod tests {
         fn u8(&mut self, v: u8) -> &mut Self {
             self.raw(&[v])
         }
-        fn u16(&mut self, v: u16) -> &mut Self {
-            self.raw(&v.to_le_bytes())
-        }
         fn i32(&mut self, v: i32) -> &mut Self {
             self.raw(&v.to_le_bytes())
         }

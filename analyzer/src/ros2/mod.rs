@@ -11,7 +11,7 @@ pub mod schema;
 
 use std::sync::Arc;
 
-use crate::read::ChannelInfo;
+use crate::read::{ChannelInfo, printable};
 
 pub use cdr::CdrError;
 pub use schema::{Schema, SchemaError};
@@ -46,9 +46,12 @@ impl Ros2Decoder {
                 ));
             }
         }
-        let text = std::str::from_utf8(&ch.schema_data)
-            .map_err(|e| format!("schema `{}` is not UTF-8 text: {e}", ch.schema_name))?;
-        let schema = Schema::parse_ros2msg(&ch.schema_name, text).map_err(|e| e.to_string())?;
+        let text = std::str::from_utf8(&ch.schema_data).map_err(|e| {
+            printable(&format!("schema `{}` is not UTF-8 text: {e}", ch.schema_name))
+        })?;
+        // The error quotes the schema text: control characters escaped.
+        let schema =
+            Schema::parse_ros2msg(&ch.schema_name, text).map_err(|e| printable(&e.to_string()))?;
         Ok(Self { schema_name: ch.schema_name.clone(), schema: Arc::new(schema) })
     }
 
