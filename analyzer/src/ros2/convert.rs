@@ -45,63 +45,72 @@ fn get<'v>(v: &'v Value, path: &[&str]) -> &'v Value {
     path.iter().fold(v, |v, k| v.get(k).unwrap_or(&Value::Null))
 }
 
-fn stamp(s: &Value) -> Value {
-    json!({ "sec": get(s, &["sec"]), "nsec": get(s, &["nanosec"]) })
+/// Moves the value at `path` out of `v` (`null` when absent).
+fn take(v: &mut Value, path: &[&str]) -> Value {
+    let mut cur = v;
+    for k in path {
+        match cur.get_mut(k) {
+            Some(next) => cur = next,
+            None => return Value::Null,
+        }
+    }
+    cur.take()
 }
 
-fn header_stamp(v: &Value) -> Value {
-    stamp(get(v, &["header", "stamp"]))
+fn header_stamp(v: &mut Value) -> Value {
+    let s = take(v, &["header", "stamp"]);
+    json!({ "sec": get(&s, &["sec"]), "nsec": get(&s, &["nanosec"]) })
 }
 
-fn frame(v: &Value) -> Value {
-    get(v, &["header", "frame_id"]).clone()
-}
-
-fn pose_in_frame(v: &Value, pose: &Value) -> Value {
-    json!({ "timestamp": header_stamp(v), "frame_id": frame(v), "pose": pose })
+fn pose_in_frame(mut v: Value, pose: &[&str]) -> Value {
+    json!({
+        "timestamp": header_stamp(&mut v),
+        "frame_id": take(&mut v, &["header", "frame_id"]),
+        "pose": take(&mut v, pose),
+    })
 }
 
 /// `v` (a decoded message of type `schema_name`) in the shape the analyzer reads.
 #[must_use]
-pub fn to_analyzer_json(schema_name: &str, v: Value) -> Value {
+pub fn to_analyzer_json(schema_name: &str, mut v: Value) -> Value {
     match short_name(schema_name).as_str() {
-        "geometry_msgs/PoseStamped" => pose_in_frame(&v, get(&v, &["pose"])),
+        "geometry_msgs/PoseStamped" => pose_in_frame(v, &["pose"]),
         "geometry_msgs/PoseWithCovarianceStamped" | "nav_msgs/Odometry" => {
-            pose_in_frame(&v, get(&v, &["pose", "pose"]))
+            pose_in_frame(v, &["pose", "pose"])
         }
         "px4_msgs/VehicleOdometry" => px4_odometry(&v),
         "tf2_msgs/TFMessage" => {
-            let transforms: Vec<Value> = get(&v, &["transforms"])
-                .as_array()
-                .map(|a| {
-                    a.iter()
-                        .map(|t| {
-                            json!({
-                                "timestamp": header_stamp(t),
-                                "parent_frame_id": frame(t),
-                                "child_frame_id": get(t, &["child_frame_id"]),
-                                "translation": get(t, &["transform", "translation"]),
-                                "rotation": get(t, &["transform", "rotation"]),
-                            })
+            let transforms: Vec<Value> = match take(&mut v, &["transforms"]) {
+                Value::Array(a) => a
+                    .into_iter()
+                    .map(|mut t| {
+                        json!({
+                            "timestamp": header_stamp(&mut t),
+                            "parent_frame_id": take(&mut t, &["header", "frame_id"]),
+                            "child_frame_id": take(&mut t, &["child_frame_id"]),
+                            "translation": take(&mut t, &["transform", "translation"]),
+                            "rotation": take(&mut t, &["transform", "rotation"]),
                         })
-                        .collect()
-                })
-                .unwrap_or_default();
+                    })
+                    .collect(),
+                _ => Vec::new(),
+            };
             json!({ "transforms": transforms })
         }
         "sensor_msgs/CameraInfo" => {
             // ROS 2 spells the matrices in lower case, ROS 1 in upper case.
-            let m = |lower: &str, upper: &str| {
-                let x = get(&v, &[lower]);
-                if x.is_null() { get(&v, &[upper]).clone() } else { x.clone() }
+            let mut m = |lower: &str, upper: &str| {
+                let x = take(&mut v, &[lower]);
+                if x.is_null() { take(&mut v, &[upper]) } else { x }
             };
+            let (d, k, r, p) = (m("d", "D"), m("k", "K"), m("r", "R"), m("p", "P"));
             json!({
-                "timestamp": header_stamp(&v),
-                "frame_id": frame(&v),
-                "width": get(&v, &["width"]),
-                "height": get(&v, &["height"]),
-                "distortion_model": get(&v, &["distortion_model"]),
-                "D": m("d", "D"), "K": m("k", "K"), "R": m("r", "R"), "P": m("p", "P"),
+                "timestamp": header_stamp(&mut v),
+                "frame_id": take(&mut v, &["header", "frame_id"]),
+                "width": take(&mut v, &["width"]),
+                "height": take(&mut v, &["height"]),
+                "distortion_model": take(&mut v, &["distortion_model"]),
+                "D": d, "K": k, "R": r, "P": p,
             })
         }
         "geometry_msgs/PoseArray" => {
