@@ -8,8 +8,9 @@
 //!    message bytes.
 //! 2. End to end: a rosbag2-style MCAP of SIZE_MB (default 200) megabytes of such steps
 //!    (uncompressed chunks, like the benchmark log) written to DIR (default the temporary
-//!    directory), analyzed by `analyze_file`, deleted; MB/s of file bytes — the number to
-//!    set beside `scripts/bench-analyzer.sh`'s JSON log.
+//!    directory), analyzed by `analyze_file`, deleted; then the same steps as JSON messages.
+//!    MB/s of file bytes (the measure of `scripts/bench-analyzer.sh`) and messages/s (a CDR
+//!    message is about 2.4 times smaller than its JSON). Both files give the same scores.
 
 use std::collections::BTreeMap;
 use std::f64::consts::PI;
@@ -278,10 +279,10 @@ fn decoder_throughput() {
     });
 }
 
-fn end_to_end(size_mb: f64, dir: &std::path::Path) {
-    let path = dir.join(format!("uavtrack-cdr-bench-{}.mcap", std::process::id()));
-    let per_step: usize = step(0, 100).iter().map(|m| m.1.len() + 31 + m.0.len()).sum();
-    let steps = (size_mb * 1e6 / per_step as f64).ceil() as u64;
+/// Writes `steps` steps as CDR (`json` false) or JSON messages, analyzes the file, prints.
+fn end_to_end(steps: u64, json: bool, dir: &std::path::Path) {
+    let what = if json { "json" } else { "cdr" };
+    let path = dir.join(format!("uavtrack-{what}-bench-{}.mcap", std::process::id()));
     let t0 = Instant::now();
     {
         let file = std::fs::File::create(&path).expect("create the bag");
@@ -289,11 +290,15 @@ fn end_to_end(size_mb: f64, dir: &std::path::Path) {
         let mut w = opts.create(std::io::BufWriter::with_capacity(1 << 20, file)).expect("writer");
         let mut ids = BTreeMap::new();
         for (topic, name, text) in schemas() {
-            let sid = w.add_schema(name, "ros2msg", text.as_bytes()).expect("schema");
-            let cid = w.add_channel(sid, topic, "cdr", &BTreeMap::new()).expect("channel");
+            let cid = if json {
+                w.add_channel(0, topic, "json", &BTreeMap::new()).expect("channel")
+            } else {
+                let sid = w.add_schema(name, "ros2msg", text.as_bytes()).expect("schema");
+                w.add_channel(sid, topic, "cdr", &BTreeMap::new()).expect("channel")
+            };
             ids.insert(topic, cid);
         }
-        let cal = calibration();
+        let cal = if json { calibration_json() } else { calibration() };
         let mut seq = 0u32;
         let mut write = |w: &mut mcap::Writer<_>, topic: &str, t_ns: u64, data: &[u8]| {
             seq += 1;
@@ -307,15 +312,15 @@ fn end_to_end(size_mb: f64, dir: &std::path::Path) {
         };
         write(&mut w, "/camera/calibration", 0, &cal);
         for k in 0..steps {
-            for (topic, cdr, _) in step(k, 100) {
-                write(&mut w, topic, k * 100_000_000, &cdr);
+            for (topic, cdr, js) in step(k, 100) {
+                write(&mut w, topic, k * 100_000_000, if json { &js } else { &cdr });
             }
         }
         w.finish().expect("finish");
     }
     let bytes = std::fs::metadata(&path).map(|m| m.len()).unwrap_or(0);
     println!(
-        "end to end: wrote {:.1} MB ({steps} steps) in {:.1} s",
+        "end to end, {what}: wrote {:.1} MB ({steps} steps) in {:.1} s",
         bytes as f64 / 1e6,
         t0.elapsed().as_secs_f64()
     );
@@ -325,15 +330,25 @@ fn end_to_end(size_mb: f64, dir: &std::path::Path) {
     let _ = std::fs::remove_file(&path);
     let t = a.report.tracking.as_ref().expect("tracking scores");
     println!(
-        "  analyze_file: {} messages, {} samples scored, mean retention {:.4}: {s:.1} s, {:.1} MB/s",
+        "  analyze_file: {} messages, {} samples scored, mean retention {:.6}: {s:.1} s, {:.1} MB/s, {:.0} messages/s",
         a.report.messages_read,
         t.samples,
         t.mean_retention.unwrap_or(f64::NAN),
-        bytes as f64 / 1e6 / s
+        bytes as f64 / 1e6 / s,
+        a.report.messages_read as f64 / s
     );
-    if !a.report.warnings.is_empty() {
-        println!("  warnings: {:?}", a.report.warnings);
-    }
+}
+
+fn calibration_json() -> Vec<u8> {
+    let f = 512.0 / (PI / 6.0).tan();
+    serde_json::to_vec(&json!({
+        "timestamp": {"sec": 0, "nsec": 0}, "frame_id": "camera", "width": 1024, "height": 1024,
+        "distortion_model": "plumb_bob", "D": [0.0, 0.0, 0.0, 0.0, 0.0],
+        "K": [f, 0.0, 512.0, 0.0, f, 512.0, 0.0, 0.0, 1.0],
+        "R": [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0],
+        "P": [f, 0.0, 512.0, 0.0, 0.0, f, 512.0, 0.0, 0.0, 0.0, 1.0, 0.0],
+    }))
+    .unwrap_or_default()
 }
 
 fn main() {
@@ -341,5 +356,9 @@ fn main() {
     let size_mb = args.first().and_then(|s| s.parse().ok()).unwrap_or(200.0);
     let dir = args.get(1).map_or_else(std::env::temp_dir, std::path::PathBuf::from);
     decoder_throughput();
-    end_to_end(size_mb, &dir);
+    // The same steps in both encodings: SIZE_MB of CDR (the JSON file is larger).
+    let per_step: usize = step(0, 100).iter().map(|m| m.1.len() + 31 + m.0.len()).sum();
+    let steps = (size_mb * 1e6 / per_step as f64).ceil() as u64;
+    end_to_end(steps, false, &dir);
+    end_to_end(steps, true, &dir);
 }

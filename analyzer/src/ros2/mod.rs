@@ -71,3 +71,50 @@ impl Ros2Decoder {
         Ok(convert::to_analyzer_json(&self.schema_name, self.decode_raw(data)?))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::decode::Decoder;
+
+    fn channel(schema_encoding: &str, text: &str) -> ChannelInfo {
+        ChannelInfo {
+            id: 1,
+            topic: "/chatter".into(),
+            message_encoding: "cdr".into(),
+            schema_name: "std_msgs/msg/String".into(),
+            schema_encoding: schema_encoding.into(),
+            schema_data: Arc::from(text.as_bytes()),
+            metadata: std::collections::BTreeMap::new(),
+        }
+    }
+
+    #[test]
+    fn ros2idl_and_broken_schemas_are_named_undecodable() {
+        let Decoder::Undecodable(r) =
+            Decoder::for_channel(&channel("ros2idl", "module std_msgs { };"))
+        else {
+            panic!("ros2idl decoded")
+        };
+        assert!(r.contains("ros2idl"), "{r}");
+        let Decoder::Undecodable(r) = Decoder::for_channel(&channel("ros2msg", "strin\u{1} data"))
+        else {
+            panic!("a bad schema decoded")
+        };
+        assert!(r.contains("line 1") && r.contains("\\u{1}"), "{r}");
+    }
+
+    #[test]
+    fn a_message_error_names_topic_offset_and_field() {
+        let d = Decoder::for_channel(&channel("ros2msg", "string data\n"));
+        let mut bytes = vec![0, 1, 0, 0, 0xFF, 0xFF, 0xFF, 0xFF];
+        bytes.extend_from_slice(&[0; 12]);
+        let e = d.decode_value("/chatter", &bytes).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "topic /chatter: CDR: at byte 4 in field data: string length 4294967295 exceeds the 12 bytes left"
+        );
+        let ok = [0, 1, 0, 0, 3, 0, 0, 0, b'h', b'i', 0];
+        assert_eq!(d.decode_value("/chatter", &ok).unwrap(), serde_json::json!({"data": "hi"}));
+    }
+}
