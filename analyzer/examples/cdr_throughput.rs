@@ -244,8 +244,8 @@ fn decoder_throughput() {
         .map(|(t, n, text)| Decoder::for_channel(&channel(t, "cdr", n, "ros2msg", text)))
         .collect();
     let json = Decoder::Json;
-    let bytes = |f: fn(&(&str, Vec<u8>, Vec<u8>)) -> usize| msgs.iter().map(f).sum::<usize>();
-    let (cdr_bytes, json_bytes) = (bytes(|m| m.1.len()), bytes(|m| m.2.len()));
+    let cdr_bytes: usize = msgs.iter().map(|m| m.1.len()).sum();
+    let json_bytes: usize = msgs.iter().map(|m| m.2.len()).sum();
     let time = |name: &str, per_round: usize, f: &dyn Fn()| {
         let start = Instant::now();
         let mut rounds = 0u64;
