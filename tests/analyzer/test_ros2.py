@@ -144,13 +144,15 @@ def original_messages(path):
             yield message.log_time, channel.topic, json.loads(message.data)
 
 
-def write_ros2_bag(src, out, topics, big_endian_topics=(), static_mount=False):
+def write_ros2_bag(src, out, topics, big_endian_topics=(), static_mount=False,
+                   pose_type="geometry_msgs/msg/PoseStamped"):
     """Rewrites the tracking log `src` as a rosbag2 bag (mcap storage) in folder `out`:
     /vehicle/pose → PoseStamped, /tf → TFMessage, /camera/calibration → CameraInfo,
     /targets/truth → PoseArray (pose i = target id i; NaN position when it is not valid),
     /tracker/status → uavtrack_msgs/msg/TrackerStatus. `topics` renames them; the topics of
     `big_endian_topics` are written CDR_BE. With `static_mount` the vehicle→camera
-    transforms (which must then be constant) go once to /tf_static. Returns the .mcap file."""
+    transforms (which must then be constant) go once to /tf_static. `pose_type`: the vehicle
+    pose as PoseStamped, PoseWithCovarianceStamped or Odometry. Returns the .mcap file."""
     import numpy as np
     from rosbags.rosbag2 import StoragePlugin, Writer
     from rosbags.typesys import Stores, get_types_from_msg, get_typestore
@@ -173,8 +175,19 @@ def write_ros2_bag(src, out, topics, big_endian_topics=(), static_mount=False):
 
     def convert(topic, m):
         if topic == "/vehicle/pose":
-            return "geometry_msgs/msg/PoseStamped", T["geometry_msgs/msg/PoseStamped"](
-                header=header(m, m["frame_id"]), pose=pose(m["pose"]))
+            h, p = header(m, m["frame_id"]), pose(m["pose"])
+            cov = T["geometry_msgs/msg/PoseWithCovariance"](
+                pose=p, covariance=np.arange(36, dtype=np.float64))
+            if pose_type == "geometry_msgs/msg/PoseStamped":
+                return pose_type, T[pose_type](header=h, pose=p)
+            if pose_type == "geometry_msgs/msg/PoseWithCovarianceStamped":
+                return pose_type, T[pose_type](header=h, pose=cov)
+            twist = T["geometry_msgs/msg/TwistWithCovariance"](
+                twist=T["geometry_msgs/msg/Twist"](linear=Vec3(x=1.0, y=2.0, z=3.0),
+                                                   angular=Vec3(x=0.0, y=0.0, z=0.5)),
+                covariance=np.zeros(36, dtype=np.float64))
+            return pose_type, T[pose_type](header=h, child_frame_id="vehicle", pose=cov,
+                                           twist=twist)
         if topic == "/tf":
             tfs = []
             for x in m["transforms"]:
@@ -264,10 +277,17 @@ def scores_equal(a, b, path="", worst=None):
     return 1 if isinstance(a, int) and not isinstance(a, bool) else 0
 
 
-@pytest.mark.parametrize("log", ["tracking-rogue", "tracking-fixed"])
-def test_a_flight_rewritten_by_rosbags_scores_like_the_original(uavtrack, tmp_path, log):
+@pytest.mark.parametrize("log,pose_type", [
+    ("tracking-rogue", "geometry_msgs/msg/PoseStamped"),
+    ("tracking-fixed", "geometry_msgs/msg/PoseStamped"),
+    ("tracking-gimbaled", "geometry_msgs/msg/PoseWithCovarianceStamped"),
+    ("tracking-gimbaled", "nav_msgs/msg/Odometry"),
+])
+def test_a_flight_rewritten_by_rosbags_scores_like_the_original(uavtrack, tmp_path, log,
+                                                                pose_type):
     src = ROOT_LOGS / f"{log}.mcap"
-    bag = write_ros2_bag(src, tmp_path / "bag", {}, big_endian_topics={"/camera/calibration"})
+    bag = write_ros2_bag(src, tmp_path / "bag", {}, big_endian_topics={"/camera/calibration"},
+                         pose_type=pose_type)
     info = json.loads(uavtrack("info", "--json", bag).stdout)
     assert info["profile"] == "ros2"
     assert {c["decoder"] for c in info["channels"]} == {"ros2"}, info["channels"]
@@ -285,7 +305,7 @@ def test_a_flight_rewritten_by_rosbags_scores_like_the_original(uavtrack, tmp_pa
     n = scores_equal({k: v for k, v in orig.items() if k not in NOT_SCORES},
                      {k: v for k, v in ros.items() if k not in NOT_SCORES}, worst=worst)
     t = ros["tracking"]
-    print(f"{log}: {n} numbers equal (largest difference {worst[0]:g}); all in view "
+    print(f"{log} ({pose_type}): {n} numbers equal (largest difference {worst[0]:g}); all in view "
           f"{t['all_in_view_fraction']}, min retention {t['min_retention']}, "
           f"rejection events {t['controller']['rejection_events']}")
     assert n > 50 and t["controller"]["steps"] > 0
