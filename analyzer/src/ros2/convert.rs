@@ -12,7 +12,7 @@
 //!
 //! Any other type is passed on as decoded: a custom message whose fields carry the
 //! analyzer's names (e.g. `rejected_ids`, `saturated` of `uavtrack.TrackerStatus`) decodes as
-//! that input. Stamps become `{sec, nsec}`; the analyzer itself times every message by its
+//! that input. Stamps become `{sec, nsec}` (a negative or absent part: 0); the analyzer itself times every message by its
 //! MCAP log time, as for the other encodings.
 
 use serde_json::{Value, json};
@@ -57,15 +57,27 @@ fn take(v: &mut Value, path: &[&str]) -> Value {
     cur.take()
 }
 
+/// `header.stamp` as `{sec, nsec}`; absent or negative parts are 0 (the analyzer times
+/// messages by their log time, so a stamp never makes a message unreadable).
 fn header_stamp(v: &mut Value) -> Value {
     let s = take(v, &["header", "stamp"]);
-    json!({ "sec": get(&s, &["sec"]), "nsec": get(&s, &["nanosec"]) })
+    let sec = get(&s, &["sec"]).as_i64().unwrap_or(0).clamp(0, i64::from(u32::MAX));
+    let nsec = get(&s, &["nanosec"]).as_u64().unwrap_or(0).min(u64::from(u32::MAX));
+    json!({ "sec": sec, "nsec": nsec })
+}
+
+/// `header.frame_id`, `""` when absent.
+fn header_frame(v: &mut Value) -> Value {
+    match take(v, &["header", "frame_id"]) {
+        Value::Null => Value::String(String::new()),
+        f => f,
+    }
 }
 
 fn pose_in_frame(mut v: Value, pose: &[&str]) -> Value {
     json!({
         "timestamp": header_stamp(&mut v),
-        "frame_id": take(&mut v, &["header", "frame_id"]),
+        "frame_id": header_frame(&mut v),
         "pose": take(&mut v, pose),
     })
 }
@@ -86,7 +98,7 @@ pub fn to_analyzer_json(schema_name: &str, mut v: Value) -> Value {
                     .map(|mut t| {
                         json!({
                             "timestamp": header_stamp(&mut t),
-                            "parent_frame_id": take(&mut t, &["header", "frame_id"]),
+                            "parent_frame_id": header_frame(&mut t),
                             "child_frame_id": take(&mut t, &["child_frame_id"]),
                             "translation": take(&mut t, &["transform", "translation"]),
                             "rotation": take(&mut t, &["transform", "rotation"]),
@@ -106,7 +118,7 @@ pub fn to_analyzer_json(schema_name: &str, mut v: Value) -> Value {
             let (d, k, r, p) = (m("d", "D"), m("k", "K"), m("r", "R"), m("p", "P"));
             json!({
                 "timestamp": header_stamp(&mut v),
-                "frame_id": take(&mut v, &["header", "frame_id"]),
+                "frame_id": header_frame(&mut v),
                 "width": take(&mut v, &["width"]),
                 "height": take(&mut v, &["height"]),
                 "distortion_model": take(&mut v, &["distortion_model"]),
@@ -164,6 +176,12 @@ mod tests {
 
     #[test]
     fn common_types_become_the_analyzer_inputs() {
+        let p = json!({"header": {"stamp": {"sec": -3, "nanosec": 5}},
+            "pose": {"position": {"x": 1.0, "y": 2.0, "z": 3.0},
+                     "orientation": {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}}});
+        let f: PoseInFrame =
+            serde_json::from_value(to_analyzer_json("geometry_msgs/msg/PoseStamped", p)).unwrap();
+        assert_eq!((f.frame_id.as_str(), f.timestamp.sec), ("", 0), "a negative stamp is 0");
         let p = json!({"header": {"stamp": {"sec": 3, "nanosec": 5}, "frame_id": "map"},
             "pose": {"position": {"x": 1.0, "y": 2.0, "z": 3.0},
                      "orientation": {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}}});
