@@ -251,9 +251,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             if nothing && r.missing.is_empty() {
                 eprintln!("{}: no tracking or servo data to score", r.file);
             }
-            if let Ok(mut info) = uavtrack_analyzer::info::file_info(path, false) {
-                // The channels only: ROS 2 field layouts are for `uavtrack info`.
-                info.channels.iter_mut().for_each(|c| c.fields = None);
+            if let Ok(info) = uavtrack_analyzer::info::file_info(path, false) {
                 eprintln!("{}: what the file contains:\n{}", r.file, indent(&info.to_text()));
             }
         }
