@@ -1,6 +1,9 @@
 //! The uavtrack flight-log analyzer: reading any MCAP file in bounded memory ([`read`],
-//! [`decode`], ROS 2 CDR in [`ros2`], [`info`], [`dump`]), scoring tracking and servo runs from ground truth ([`analyze`],
+//! [`decode`], [`info`]), scoring tracking and servo runs from ground truth ([`analyze`],
 //! [`mapping`]), its tables ([`table`]) and plots ([`plot`]).
+//!
+//! ROS 2 bags (CDR messages, `ros2msg` schemas) are decoded by [`ros2`]; [`dump`] gives
+//! any log's messages as JSON.
 //!
 //! Architecture invariant: the analyzer knows the log format (`uavtrack-flightlog`, re-exported
 //! as [`format`]) and MCAP, and nothing of FMI, the co-simulation master, the recorder or the
