@@ -1,5 +1,5 @@
 //! The uavtrack flight-log analyzer: reading any MCAP file in bounded memory ([`read`],
-//! [`decode`], [`info`]), scoring tracking and servo runs from ground truth ([`analyze`],
+//! [`decode`], [`info`]) and PX4 ULog files ([`ulog`]: read, described, converted to MCAP), scoring tracking and servo runs from ground truth ([`analyze`],
 //! [`mapping`]), its tables ([`table`]) and plots ([`plot`]).
 //!
 //! Architecture invariant: the analyzer knows the log format (`uavtrack-flightlog`, re-exported
@@ -16,3 +16,4 @@ pub mod mapping;
 pub mod plot;
 pub mod read;
 pub mod table;
+pub mod ulog;

@@ -53,6 +53,10 @@ pub struct Args {
     /// Require the servo scores (exit 1 when they cannot be computed).
     #[arg(long)]
     pub servo: bool,
+    /// ULog files: the instance (multi_id) of vehicle_local_position and vehicle_attitude
+    /// the pose is taken from.
+    #[arg(long, value_name = "N", default_value_t = 0)]
+    pub ulog_instance: u8,
     /// Topic mapping for logs from other tools.
     #[command(flatten)]
     pub mapping: Box<MappingArgs>,
@@ -212,6 +216,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         plots: args.plots.is_some(),
         want_tracking: args.tracking || args.mapping.targets_csv.is_some(),
         want_servo: args.servo,
+        ulog_instance: args.ulog_instance,
         ..AnalyzeOptions::default()
     };
     opts.validate()?;
@@ -247,7 +252,11 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             if nothing && r.missing.is_empty() {
                 eprintln!("{}: no tracking or servo data to score", r.file);
             }
-            if let Ok(info) = uavtrack_analyzer::info::file_info(path, false) {
+            if uavtrack_analyzer::ulog::sniff(path) {
+                if let Ok(info) = uavtrack_analyzer::ulog::info::ulog_info(path) {
+                    eprintln!("{}: what the file contains:\n{}", r.file, indent(&info.to_text()));
+                }
+            } else if let Ok(info) = uavtrack_analyzer::info::file_info(path, false) {
                 eprintln!("{}: what the file contains:\n{}", r.file, indent(&info.to_text()));
             }
         }

@@ -1,5 +1,7 @@
 //! `uavtrack info LOG...`: what MCAP files contain (channels, schemas, encodings, counts,
-//! rates, time span, metadata, attachments), from the summary or, without one, a scan.
+//! rates, time span, metadata, attachments), from the summary or, without one, a scan; for
+//! a PX4 ULog file (recognized by its magic, not its name): header, topics, parameters,
+//! info, logged text and dropouts.
 //!
 //! Exit code 0; 1 when a file cannot be opened or is not MCAP (the others are still shown).
 
@@ -29,8 +31,18 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let mut failed = false;
     let mut infos = Vec::new();
     for p in &args.logs {
+        if uavtrack_analyzer::ulog::sniff(p) {
+            match uavtrack_analyzer::ulog::info::ulog_info(p) {
+                Ok(i) => infos.push(Described::Ulog(Box::new(i))),
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    failed = true;
+                }
+            }
+            continue;
+        }
         match uavtrack_analyzer::info::file_info(p, args.scan) {
-            Ok(i) => infos.push(i),
+            Ok(i) => infos.push(Described::Mcap(Box::new(i))),
             Err(e) => {
                 eprintln!("error: {e}");
                 failed = true;
@@ -38,16 +50,35 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         }
     }
     if args.json {
-        let text = if infos.len() == 1 {
-            serde_json::to_string_pretty(&infos[0])?
+        let values = infos.iter().map(Described::json).collect::<Result<Vec<_>, _>>()?;
+        let text = if values.len() == 1 {
+            serde_json::to_string_pretty(&values[0])?
         } else {
-            serde_json::to_string_pretty(&infos)?
+            serde_json::to_string_pretty(&values)?
         };
         println!("{text}");
     } else {
         for i in &infos {
-            println!("{}", i.to_text());
+            match i {
+                Described::Mcap(i) => println!("{}", i.to_text()),
+                Described::Ulog(i) => println!("{}", i.to_text()),
+            }
         }
     }
     Ok(if failed { ExitCode::from(1) } else { ExitCode::SUCCESS })
+}
+
+/// What `info` found in one file.
+enum Described {
+    Mcap(Box<uavtrack_analyzer::info::FileInfo>),
+    Ulog(Box<uavtrack_analyzer::ulog::info::UlogInfo>),
+}
+
+impl Described {
+    fn json(&self) -> serde_json::Result<serde_json::Value> {
+        match self {
+            Self::Mcap(i) => serde_json::to_value(i),
+            Self::Ulog(i) => serde_json::to_value(i),
+        }
+    }
 }

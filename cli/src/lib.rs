@@ -1,11 +1,12 @@
 //! The `uavtrack` command line: every subcommand (`simulate`, `scenarios`, `analyze`, `info`,
-//! `sweep`, `merge`), one module each with its clap `Args` and `run`.
+//! `convert`, `sweep`, `merge`), one module each with its clap `Args` and `run`.
 //!
 //! The only crate that depends on clap, anyhow and indicatif; the libraries below it report
 //! typed errors and draw no progress. It adds no behaviour of its own beyond parsing
 //! arguments, printing and exit codes.
 
 pub mod analyze;
+pub mod convert;
 pub mod info;
 pub mod merge;
 pub mod scenarios;
@@ -33,8 +34,10 @@ pub enum Command {
     Scenarios(scenarios::Args),
     /// Score flight logs: field-of-view retention and servo convergence.
     Analyze(analyze::Args),
-    /// Describe what an MCAP file contains.
+    /// Describe what an MCAP or PX4 ULog file contains.
     Info(info::Args),
+    /// Convert a PX4 ULog file into an MCAP with Foxglove schemas.
+    Convert(convert::Args),
     /// Run a grid of scenario variations in parallel, one row per run.
     Sweep(sweep::Args),
     /// Merge the per-shard tables of a sweep into one.
@@ -66,6 +69,7 @@ pub fn run(cli: Cli) -> anyhow::Result<std::process::ExitCode> {
         Command::Scenarios(a) => scenarios::run(a),
         Command::Analyze(a) => analyze::run(a),
         Command::Info(a) => info::run(a),
+        Command::Convert(a) => convert::run(a),
         Command::Sweep(a) => sweep::run(a),
         Command::Merge(a) => merge::run(a),
         Command::Fmu(FmuCommand::Check { args }) => Ok(uavtrack_fmu_check::cli_main(&args)),

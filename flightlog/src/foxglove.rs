@@ -158,6 +158,28 @@ impl Message for CameraCalibration {
     const SCHEMA_NAME: &'static str = "foxglove.CameraCalibration";
 }
 
+/// `foxglove.Log`: a text message (`level`: 0 unknown, 1 debug, 2 info, 3 warning, 4 error,
+/// 5 fatal).
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(default)]
+pub struct Log {
+    /// Time of the message.
+    pub timestamp: Timestamp,
+    /// Level (0 unknown … 5 fatal).
+    pub level: u8,
+    /// The text.
+    pub message: String,
+    /// Name of the source.
+    pub name: String,
+    /// Source file.
+    pub file: String,
+    /// Source line.
+    pub line: u32,
+}
+impl Message for Log {
+    const SCHEMA_NAME: &'static str = "foxglove.Log";
+}
+
 /// `foxglove.Color`, components in [0, 1].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(default)]

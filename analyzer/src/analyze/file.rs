@@ -44,6 +44,9 @@ struct Notes {
 /// The file cannot be opened or is not MCAP, invalid options, an unreadable targets CSV.
 /// Everything else (missing channels, a corrupt tail, undecodable messages) is in the report.
 pub fn analyze_file(path: &Path, opts: &AnalyzeOptions) -> Result<Analysis, AnalyzeError> {
+    if crate::ulog::sniff(path) {
+        return analyze_ulog(path, opts);
+    }
     let csv = targets_csv(opts)?;
     let (log, mut stream) = open(path, &opts.mapping)?;
     let start_ns = log.summary().and_then(|s| s.stats.as_ref()).map(|s| s.message_start_time);
@@ -494,4 +497,108 @@ fn file_warnings(
 
 fn reasons(r: &BTreeMap<&'static str, u64>) -> String {
     r.iter().map(|(k, v)| format!("{v} {k}")).collect::<Vec<_>>().join(", ")
+}
+
+/// [`analyze_file`] of a PX4 ULog file: the same stages with a ULog source in place of the
+/// MCAP stream. The pose comes from [`crate::ulog::pose`] (`vehicle_local_position` and
+/// `vehicle_attitude` of instance `opts.ulog_instance`), in NED/FRD whatever
+/// `--frame-convention` says; times are [`crate::ulog::log_time_of_us`] and the log start is
+/// the earliest of them over the data and logged-text messages (what `convert` writes as the
+/// MCAP's first log time), found by a first pass.
+fn analyze_ulog(path: &Path, opts: &AnalyzeOptions) -> Result<Analysis, AnalyzeError> {
+    use crate::ulog::pose::{ATTITUDE_TOPIC, POSITION_TOPIC, PairingQueue};
+    let csv = targets_csv(opts)?;
+    let mut uopts = opts.clone();
+    uopts.mapping.frame_convention = geometry::FrameConvention::Ned;
+    uopts.mapping.pose_topic =
+        format!("ulog:{POSITION_TOPIC}+{ATTITUDE_TOPIC} (instance {})", opts.ulog_instance);
+    let (start_ns, _) = crate::ulog::first_log_time_ns(path)?;
+    let mut reader = crate::ulog::UlogReader::open(path)?;
+    let size_bytes = reader.size_bytes();
+    let header_us = reader.header_timestamp_us;
+    let mut d = Driver::new(&uopts, start_ns, csv);
+    let use_csv = d.csv_given;
+    let mut pairing = PairingQueue::new(opts.ulog_instance);
+    let mut poses = Vec::new();
+    let mut read_error = None;
+    let mut dropouts = (0u64, 0u64);
+    loop {
+        let Some(e) = reader.next_event() else { break };
+        let e = match e {
+            Ok(e) => e,
+            Err(e) => {
+                read_error = Some(e.to_string());
+                break;
+            }
+        };
+        if let crate::ulog::Event::Dropout(ms) = e {
+            dropouts.0 += 1;
+            dropouts.1 += u64::from(ms);
+        }
+        pairing.accept(&e, &mut poses);
+        for (t_us, p) in poses.drain(..) {
+            let Some(t) = crate::ulog::log_time_of_us(header_us, t_us) else { continue };
+            if d.start_ns.is_none() {
+                d.start_ns = Some(t);
+            }
+            if use_csv {
+                d.feed_csv(Some(t));
+            }
+            d.evaluate(Some(t));
+            d.pose_topic.push(t, p);
+            if d.pose_frame.is_none() {
+                d.pose_frame = Some(crate::ulog::convert::WORLD_FRAME.to_string());
+            }
+        }
+    }
+    pairing.finish();
+    if use_csv {
+        d.feed_csv(None);
+    }
+    d.evaluate(None);
+
+    let channels = BTreeMap::new();
+    let present = Present { channels: &channels };
+    let mut notes = Notes::default();
+    if let Some(p) = &pairing.problem {
+        notes.missing.push(format!("tracking: no vehicle pose: {p}"));
+    } else if pairing.positions == 0 || pairing.attitude_samples == 0 {
+        notes.missing.push(format!(
+            "tracking: no vehicle pose: the ULog file has {} {POSITION_TOPIC} and {} {ATTITUDE_TOPIC} messages of instance {} (choose another with --ulog-instance)",
+            pairing.positions, pairing.attitude_samples, opts.ulog_instance
+        ));
+    }
+    let (tracking, tracking_plot) = if notes.missing.is_empty() {
+        score_tracking(&mut d, &present, &mut notes)
+    } else {
+        (None, None)
+    };
+    let dr = pairing.dropped;
+    let dropped =
+        dr.before_attitude + dr.after_attitude + dr.out_of_order + dr.overflow + dr.non_finite;
+    if dropped > 0 {
+        notes.warnings.push(format!(
+            "ULog pose: {dropped} samples without a pose ({} positions before the first attitude, {} after the last, {} out of time order, {} non-finite, {} over the waiting limit)",
+            dr.before_attitude, dr.after_attitude, dr.out_of_order, dr.non_finite, dr.overflow
+        ));
+    }
+    if dropouts.0 > 0 {
+        notes.warnings.push(format!(
+            "the ULog file has {} dropouts ({} ms of data lost in all)",
+            dropouts.0, dropouts.1
+        ));
+    }
+    let report = Report {
+        file: path.display().to_string(),
+        size_bytes,
+        messages_read: pairing.positions + pairing.attitude_samples,
+        indexed: false,
+        log_start_ns: d.start_ns,
+        tracking,
+        servo: None,
+        missing: notes.missing.iter().map(|s| printable(s)).collect(),
+        warnings: notes.warnings.iter().map(|s| printable(s)).collect(),
+        read_error: read_error.map(|s| printable(&s)),
+    };
+    Ok(Analysis { report, tracking_plot, servo_plot: None })
 }

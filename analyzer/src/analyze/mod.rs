@@ -53,6 +53,9 @@ pub struct AnalyzeOptions {
     pub want_tracking: bool,
     /// Same for the servo scores.
     pub want_servo: bool,
+    /// ULog files: the instance (`multi_id`) of `vehicle_local_position` and
+    /// `vehicle_attitude` the pose is taken from (default 0).
+    pub ulog_instance: u8,
 }
 
 impl Default for AnalyzeOptions {
@@ -67,6 +70,7 @@ impl Default for AnalyzeOptions {
             plots: false,
             want_tracking: false,
             want_servo: false,
+            ulog_instance: 0,
         }
     }
 }
@@ -109,6 +113,9 @@ pub enum AnalyzeError {
     /// The targets CSV cannot be read.
     #[error("targets CSV: {0}")]
     TargetsCsv(String),
+    /// A ULog file cannot be opened or its definitions read.
+    #[error(transparent)]
+    Ulog(#[from] crate::ulog::UlogError),
 }
 
 /// The report of one log and the plot data when asked for.
