@@ -56,7 +56,7 @@ pub struct TextInfo {
     pub level: String,
     /// Tag of a tagged message.
     pub tag: Option<u16>,
-    /// The text.
+    /// The text (as logged; the text form escapes control characters).
     pub text: String,
 }
 
@@ -225,7 +225,7 @@ pub fn ulog_info(path: &Path) -> Result<UlogInfo, UlogError> {
                         timestamp_us,
                         level: level_name(level).to_string(),
                         tag,
-                        text: crate::read::printable(&text),
+                        text,
                     });
                 }
             }
@@ -352,7 +352,13 @@ impl UlogInfo {
             self.logged_message_count, self.tagged_logged_message_count
         );
         for m in self.logged_messages.iter().take(10) {
-            let _ = writeln!(s, "    {} µs {}: {}", m.timestamp_us, m.level, m.text);
+            let _ = writeln!(
+                s,
+                "    {} µs {}: {}",
+                m.timestamp_us,
+                m.level,
+                crate::read::printable(&m.text)
+            );
         }
         let _ =
             writeln!(s, "  dropouts: {} ({} ms in all)", self.dropout_count, self.dropout_total_ms);
