@@ -252,3 +252,22 @@ def test_truncated_ulog_is_read_up_to_the_damage(uavtrack, tmp_path):
     info = info_json(uavtrack, cut)
     assert info["read_error"] and "at byte" in info["read_error"], info["read_error"]
     assert 0 < info["message_count"] < info_json(uavtrack, ULOGS[0])["message_count"]
+
+
+def test_analyze_ulog_names_what_is_missing(uavtrack, tmp_path):
+    src = ULOGS[0]
+    p = uavtrack("analyze", "--json", src)
+    assert p.returncode == 1 and "panicked" not in p.stderr, p.stderr
+    r = json.loads(p.stdout)
+    assert r["tracking"] is None and any("--targets-csv" in m for m in r["missing"]), r["missing"]
+    assert "vehicle_local_position" in p.stderr  # the summary of what the file contains
+    # Another instance of the pose topics: the file has none, and says so.
+    targets = tmp_path / "t.csv"
+    targets.write_text("t_s,target_id,x_m,y_m,kind\n0,1,0,0,car\n1,1,0,0,car\n")
+    p = uavtrack(
+        "analyze", "--json", src, "--targets-csv", targets, "--camera-fov-deg", "70,50", "--camera-mount", "body",
+        "--ulog-instance", "1",
+    )
+    assert p.returncode == 1, p.stderr
+    r = json.loads(p.stdout)
+    assert any("instance 1" in m and "--ulog-instance" in m for m in r["missing"]), r["missing"]
