@@ -522,8 +522,7 @@ fn analyze_ulog(path: &Path, opts: &AnalyzeOptions) -> Result<Analysis, AnalyzeE
     let mut poses = Vec::new();
     let mut read_error = None;
     let mut dropouts = (0u64, 0u64);
-    loop {
-        let Some(e) = reader.next_event() else { break };
+    while let Some(e) = reader.next_event() {
         let e = match e {
             Ok(e) => e,
             Err(e) => {

@@ -141,8 +141,7 @@ pub fn convert<W: Write + Seek>(
     let header = r.header_timestamp_us;
     let mut last_ts = header;
     let (mut dropouts, mut dropout_ms) = (0u64, 0u64);
-    loop {
-        let Some(e) = r.next_event() else { break };
+    while let Some(e) = r.next_event() {
         let e = match e {
             Ok(e) => e,
             Err(e) => {
