@@ -15,9 +15,9 @@ use uavtrack_analyzer::mapping::CameraMount;
 use uavtrack_analyzer::ulog::{Event, UlogReader, info::ulog_info};
 
 fn main() {
-    let size_mb: usize =
-        std::env::args().skip(1).find_map(|a| a.parse().ok()).unwrap_or(500);
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("../fixtures/logs/px4/sample_px4_events.ulg");
+    let size_mb: usize = std::env::args().skip(1).find_map(|a| a.parse().ok()).unwrap_or(500);
+    let src =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../fixtures/logs/px4/sample_px4_events.ulg");
     let bytes = std::fs::read(&src).expect("the fixture");
     let data_offset =
         usize::try_from(UlogReader::open(&src).expect("a ULog").data_offset).expect("small");
@@ -40,7 +40,11 @@ fn main() {
     }
     std::fs::write(&csv, t).expect("csv");
     let mb = std::fs::metadata(&big).expect("size").len() as f64 / 1e6;
-    println!("ULog file: {mb:.1} MB ({} copies of the data section of {})", (size_mb * 1_000_000).div_ceil(data.len()), src.display());
+    println!(
+        "ULog file: {mb:.1} MB ({} copies of the data section of {})",
+        (size_mb * 1_000_000).div_ceil(data.len()),
+        src.display()
+    );
 
     let t0 = Instant::now();
     let mut r = UlogReader::open(&big).expect("open");
