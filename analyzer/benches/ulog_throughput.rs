@@ -5,6 +5,9 @@
 //! events, each data message's timestamp read), `info` (`ulog_info`), and `analyze`
 //! (`analyze_file` with a targets CSV: two passes, the first for the log start). Prints MB/s
 //! of the file size; the file is deleted afterwards. No assertion: a measurement.
+//!
+//! For a comparison on the same machine, a second argument names an MCAP log (e.g. one of
+//! `gen_bench_log`, as `scripts/bench-analyzer.sh` makes) whose `analyze_file` is timed too.
 
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
@@ -78,4 +81,16 @@ fn main() {
     );
     let _ = std::fs::remove_file(&big);
     let _ = std::fs::remove_file(&csv);
+
+    if let Some(mcap) = std::env::args().skip(1).filter(|a| a.ends_with(".mcap")).last() {
+        let mb = std::fs::metadata(&mcap).expect("the MCAP").len() as f64 / 1e6;
+        let t0 = Instant::now();
+        let a = analyze_file(Path::new(&mcap), &AnalyzeOptions::default()).expect("analyze");
+        let s = t0.elapsed().as_secs_f64();
+        println!(
+            "MCAP (JSON) analyze of {mcap}: {mb:.1} MB, {} messages in {s:.2} s: {:.0} MB/s",
+            a.report.messages_read,
+            mb / s
+        );
+    }
 }

@@ -769,3 +769,154 @@ pub fn first_log_time_ns(path: &Path) -> Result<(Option<u64>, Option<UlogError>)
     }
     Ok((first, None))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn msg(ty: u8, payload: &[u8]) -> Vec<u8> {
+        let mut v = u16::try_from(payload.len()).unwrap().to_le_bytes().to_vec();
+        v.push(ty);
+        v.extend_from_slice(payload);
+        v
+    }
+
+    fn header() -> Vec<u8> {
+        let mut v = MAGIC.to_vec();
+        v.push(1);
+        v.extend_from_slice(&1000u64.to_le_bytes());
+        v
+    }
+
+    fn flags(incompat0: u8, appended: u64) -> Vec<u8> {
+        let mut p = vec![0u8; 8];
+        p.extend_from_slice(&[incompat0, 0, 0, 0, 0, 0, 0, 0]);
+        p.extend_from_slice(&appended.to_le_bytes());
+        p.extend_from_slice(&[0u8; 16]);
+        msg(b'B', &p)
+    }
+
+    fn key_value(key: &str, value: &[u8]) -> Vec<u8> {
+        let mut p = vec![u8::try_from(key.len()).unwrap()];
+        p.extend_from_slice(key.as_bytes());
+        p.extend_from_slice(value);
+        p
+    }
+
+    fn data(id: u16, t_us: u64, v: f32) -> Vec<u8> {
+        let mut p = id.to_le_bytes().to_vec();
+        p.extend_from_slice(&t_us.to_le_bytes());
+        p.extend_from_slice(&v.to_le_bytes());
+        msg(b'D', &p) // trailing padding (3 bytes) left out, as PX4 does
+    }
+
+    fn events(path: &Path) -> (UlogReader, Vec<String>, Option<String>) {
+        let mut r = UlogReader::open(path).unwrap();
+        let mut out = Vec::new();
+        let mut err = None;
+        while let Some(e) = r.next_event() {
+            match e {
+                Ok(Event::Data { sub, timestamp_us, data }) => {
+                    out.push(format!(
+                        "D {} {:?} {}",
+                        sub.name,
+                        timestamp_us,
+                        sub.layout.json(data)
+                    ));
+                }
+                Ok(Event::Text { level, tag, timestamp_us, text }) => {
+                    out.push(format!("T {level} {tag:?} {timestamp_us} {text}"));
+                }
+                Ok(Event::Parameter(k, v)) => out.push(format!("P {k} {}", v.text())),
+                Ok(Event::Dropout(ms)) => out.push(format!("O {ms}")),
+                Ok(_) => {}
+                Err(e) => err = Some(e.to_string()),
+            }
+        }
+        (r, out, err)
+    }
+
+    #[test]
+    fn a_handmade_file_with_appended_data_reads_completely() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("x.ulg");
+        let mut f = header();
+        let flags_at = f.len();
+        f.extend(flags(1, 0));
+        f.extend(msg(b'F', b"topic:uint64_t timestamp;float v;uint8_t[3] _padding0;"));
+        f.extend(msg(b'I', &key_value("char[3] sys", b"px4")));
+        f.extend(msg(b'P', &key_value("float GAIN", &1.5f32.to_le_bytes())));
+        f.extend(msg(b'P', &key_value("int32_t MODE", &7i32.to_le_bytes())));
+        let mut add = vec![0u8];
+        add.extend_from_slice(&3u16.to_le_bytes());
+        add.extend_from_slice(b"topic");
+        f.extend(msg(b'A', &add));
+        f.extend(data(3, 2000, 0.5));
+        let mut tagged = vec![b'6'];
+        tagged.extend_from_slice(&9u16.to_le_bytes());
+        tagged.extend_from_slice(&2500u64.to_le_bytes());
+        tagged.extend_from_slice(b"hello");
+        f.extend(msg(b'C', &tagged));
+        f.extend(msg(b'O', &40u16.to_le_bytes()));
+        f.extend(msg(b'P', &key_value("float GAIN", &2.0f32.to_le_bytes())));
+        // A message cut by the start of the appended data, then the appended data.
+        f.extend(&data(3, 2600, 9.0)[..5]);
+        let appended = f.len() as u64;
+        f.extend(data(3, 3000, 0.25));
+        f[flags_at + 3 + 16..flags_at + 3 + 24].copy_from_slice(&appended.to_le_bytes());
+        std::fs::write(&path, &f).unwrap();
+        let (r, ev, err) = events(&path);
+        assert_eq!(err, None);
+        assert_eq!(r.flags.appended_offsets, vec![appended]);
+        assert_eq!(r.info["sys"].1, Value::Text("px4".into()));
+        assert_eq!(r.parameters["GAIN"], Value::Float(1.5));
+        assert_eq!(r.parameters["MODE"], Value::Int(7));
+        assert_eq!(
+            ev,
+            vec![
+                r#"D topic Some(2000) {"timestamp":2000,"v":0.5}"#,
+                "T 54 Some(9) 2500 hello",
+                "O 40",
+                "P GAIN 2.0",
+                r#"D topic Some(3000) {"timestamp":3000,"v":0.25}"#,
+            ]
+        );
+    }
+
+    #[test]
+    fn damage_is_named_with_its_offset() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("x.ulg");
+        // An unknown incompatible flag is refused.
+        let mut f = header();
+        f.extend(flags(2, 0));
+        std::fs::write(&path, &f).unwrap();
+        let e = UlogReader::open(&path).err().unwrap().to_string();
+        assert!(e.contains("incompatible flag"), "{e}");
+        // A data message of the wrong size stops the stream where it is.
+        let mut f = header();
+        f.extend(msg(b'F', b"topic:uint64_t timestamp;float v;"));
+        let mut add = vec![0u8];
+        add.extend_from_slice(&1u16.to_le_bytes());
+        add.extend_from_slice(b"topic");
+        f.extend(msg(b'A', &add));
+        let at = f.len();
+        let mut short = 1u16.to_le_bytes().to_vec();
+        short.extend_from_slice(&[0u8; 5]);
+        f.extend(msg(b'D', &short));
+        std::fs::write(&path, &f).unwrap();
+        let (_, ev, err) = events(&path);
+        assert!(ev.is_empty());
+        let err = err.unwrap();
+        assert!(
+            err.contains(&format!(
+                "at byte {at}: data message for msg_id 1 (topic) is 5 bytes, its format needs 12"
+            )),
+            "{err}"
+        );
+        // Not ULog at all.
+        std::fs::write(&path, b"not a ulog file at all").unwrap();
+        assert!(matches!(UlogReader::open(&path), Err(UlogError::NotUlog { .. })));
+        assert!(!sniff(&path));
+    }
+}
