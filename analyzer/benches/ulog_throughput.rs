@@ -82,7 +82,7 @@ fn main() {
     let _ = std::fs::remove_file(&big);
     let _ = std::fs::remove_file(&csv);
 
-    if let Some(mcap) = std::env::args().skip(1).filter(|a| a.ends_with(".mcap")).last() {
+    if let Some(mcap) = std::env::args().skip(1).rfind(|a| a.ends_with(".mcap")) {
         let mb = std::fs::metadata(&mcap).expect("the MCAP").len() as f64 / 1e6;
         let t0 = Instant::now();
         let a = analyze_file(Path::new(&mcap), &AnalyzeOptions::default()).expect("analyze");
