@@ -162,3 +162,24 @@ def test_simulate_lying_zip_bomb_fmu(uavtrack, fmus_built, tmp_path_factory, tmp
     print(f"lying bomb: exit {code}, {seconds:.2f} s, {rss:.0f} MB")
     assert code == 0, err
     assert seconds < TIME_BOUND_S and rss < RSS_BOUND_MB, (seconds, rss)
+
+
+@pytest.mark.parametrize("kind", ["dev_zero", "fifo"])
+def test_convert_of_what_is_not_a_file(uavtrack, bad, kind, tmp_path):
+    refused([uavtrack, "convert", bad[kind], "--out", tmp_path / "out.mcap"], CSV_SAYS[kind], bad[kind], tmp_path)
+
+
+@pytest.fixture(scope="module")
+def sparse_ulog(tmp_path_factory):
+    """A sparse 5 GiB file that starts with a ULog header, then zero bytes (no disk used)."""
+    p = tmp_path_factory.mktemp("ulog") / "sparse_5g.ulg"
+    with open(p, "wb") as f:
+        f.write(b"ULog\x01\x12\x35\x01" + (1000).to_bytes(8, "little"))
+        f.truncate(5 << 30)
+    return p
+
+
+@pytest.mark.parametrize("command", ["analyze", "info", "convert"])
+def test_huge_zeroed_ulog_is_refused_at_its_first_message(uavtrack, sparse_ulog, command, tmp_path):
+    cmd = [uavtrack, command, sparse_ulog] + (["--out", tmp_path / "out.mcap"] if command == "convert" else [])
+    refused(cmd, "ULog: at byte 16: message type 0", sparse_ulog, tmp_path)
