@@ -36,12 +36,12 @@ pub enum Command {
     Analyze(analyze::Args),
     /// Describe what an MCAP or PX4 ULog file contains.
     Info(info::Args),
-    /// Convert a PX4 ULog file into an MCAP with Foxglove schemas.
-    Convert(convert::Args),
     /// Run a grid of scenario variations in parallel, one row per run.
     Sweep(sweep::Args),
     /// Merge the per-shard tables of a sweep into one.
     Merge(merge::Args),
+    /// Convert a PX4 ULog file into an MCAP with Foxglove schemas.
+    Convert(convert::Args),
     /// FMU tools: `uavtrack fmu check FILE.fmu...` (see `uavtrack fmu check --help`).
     #[command(subcommand)]
     Fmu(FmuCommand),
@@ -69,9 +69,9 @@ pub fn run(cli: Cli) -> anyhow::Result<std::process::ExitCode> {
         Command::Scenarios(a) => scenarios::run(a),
         Command::Analyze(a) => analyze::run(a),
         Command::Info(a) => info::run(a),
-        Command::Convert(a) => convert::run(a),
         Command::Sweep(a) => sweep::run(a),
         Command::Merge(a) => merge::run(a),
+        Command::Convert(a) => convert::run(a),
         Command::Fmu(FmuCommand::Check { args }) => Ok(uavtrack_fmu_check::cli_main(&args)),
     }
 }
