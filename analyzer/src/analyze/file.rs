@@ -11,6 +11,9 @@
 //! 6. the [`Report`].
 //!
 //! Only stage 3 reads messages; the others are bounded by the number of channels.
+//!
+//! A PX4 ULog file (recognized by its magic) takes `analyze_ulog` instead: the same stages
+//! with the ULog reader as the source of stage 3 (the pose of [`crate::ulog::pose`]).
 
 use std::collections::{BTreeMap, HashMap, VecDeque};
 use std::path::Path;
