@@ -33,17 +33,24 @@ fn fixture() -> Vec<u8> {
     std::fs::read(p).unwrap()
 }
 
-fn check(path: &Path, opts: &AnalyzeOptions, case: &str) {
+/// Outcomes: (refused at open, read with a `read_error`, read cleanly), counted by `info`.
+fn check(path: &Path, opts: &AnalyzeOptions, case: &str) -> usize {
     let r = std::panic::catch_unwind(|| ulog_info(path));
-    match r.unwrap_or_else(|_| panic!("info panicked on {case}")) {
+    let outcome = match r.unwrap_or_else(|_| panic!("info panicked on {case}")) {
         Ok(i) => {
+            assert!(!i.to_text().is_empty());
             if let Some(e) = &i.read_error {
                 assert!(readable(e) && e.contains("at byte"), "{case}: {e:?}");
+                1
+            } else {
+                2
             }
-            assert!(!i.to_text().is_empty());
         }
-        Err(e) => assert!(readable(&e.to_string()), "{case}: unreadable error {e:?}"),
-    }
+        Err(e) => {
+            assert!(readable(&e.to_string()), "{case}: unreadable error {e:?}");
+            0
+        }
+    };
     let r = std::panic::catch_unwind(|| analyze_file(path, opts));
     match r.unwrap_or_else(|_| panic!("analyze panicked on {case}")) {
         Ok(a) => {
@@ -67,6 +74,7 @@ fn check(path: &Path, opts: &AnalyzeOptions, case: &str) {
         Ok(Err(e)) => panic!("{case}: writing to memory failed: {e}"),
         Err(e) => assert!(readable(&e.to_string()), "{case}: unreadable error {e:?}"),
     }
+    outcome
 }
 
 #[test]
@@ -98,6 +106,7 @@ fn truncations_and_byte_flips_of_a_ulog_never_panic() {
     .unwrap();
     let path = dir.join("case.ulg");
     let mut rng = Rng(0x2545_F491_4F6C_DD1D);
+    let mut outcomes = [0u32; 3];
     for case in 0..240 {
         let mut bytes = orig.clone();
         let what = match case % 4 {
@@ -131,6 +140,12 @@ fn truncations_and_byte_flips_of_a_ulog_never_panic() {
             }
         };
         std::fs::write(&path, &bytes).unwrap();
-        check(&path, &opts, &format!("case {case} ({what})"));
+        outcomes[check(&path, &opts, &format!("case {case} ({what})"))] += 1;
     }
+    eprintln!(
+        "240 cases: {} refused at open, {} read up to a named offset, {} read through",
+        outcomes[0], outcomes[1], outcomes[2]
+    );
+    // Every kind of outcome occurred: the cases reach past the header.
+    assert!(outcomes.iter().all(|n| *n > 0), "{outcomes:?}");
 }
