@@ -13,6 +13,9 @@ use super::{Event, Flags, UlogError, UlogReader, Value};
 
 /// Logged text messages kept for the report, at most (the rest are counted only).
 pub const MAX_TEXT_MESSAGES: usize = 100_000;
+/// Topic instances listed, at most (a subscription repeated with the same msg_id, name and
+/// instance is listed once).
+pub const MAX_TOPICS: usize = 65_536;
 
 /// One field of a topic (flattened as `q[0]`, `a.b`; padding left out).
 #[derive(Debug, Clone, Serialize)]
@@ -169,6 +172,7 @@ pub fn ulog_info(path: &Path) -> Result<UlogInfo, UlogError> {
     let mut last_ts = r.header_timestamp_us;
     let mut read_error = None;
     let header = r.header_timestamp_us;
+    let mut n_topics = 0usize;
     while let Some(e) = r.next_event() {
         let e = match e {
             Ok(e) => e,
@@ -184,13 +188,20 @@ pub fn ulog_info(path: &Path) -> Result<UlogInfo, UlogError> {
         };
         match e {
             Event::Subscribed(sub) => {
+                let list = topics.entry(sub.msg_id).or_default();
+                if list.last().is_some_and(|t| t.name == sub.name && t.multi_id == sub.multi_id)
+                    || n_topics >= MAX_TOPICS
+                {
+                    continue;
+                }
+                n_topics += 1;
                 let fields = sub
                     .layout
                     .flat()
                     .into_iter()
                     .map(|f| FieldInfo { name: f.name, type_name: f.prim.name().to_string() })
                     .collect();
-                topics.entry(sub.msg_id).or_default().push(TopicInfo {
+                list.push(TopicInfo {
                     name: sub.name.clone(),
                     multi_id: sub.multi_id,
                     msg_id: sub.msg_id,

@@ -153,8 +153,8 @@ pub struct Subscription {
     pub multi_id: u8,
     /// Topic (format) name.
     pub name: String,
-    /// Layout of its messages.
-    pub layout: Layout,
+    /// Layout of its messages (shared by the subscriptions of one type).
+    pub layout: Arc<Layout>,
     /// Smallest accepted data size (trailing padding left out), bytes.
     pub min_size: usize,
     /// Offset of the top-level `uint64_t timestamp` field (µs), if there is one.
@@ -247,6 +247,8 @@ pub struct UlogReader {
     /// Offset of the data section.
     pub data_offset: u64,
     subs: HashMap<u16, Arc<Subscription>>,
+    /// Layouts resolved so far, by type name (cleared when a format changes).
+    layouts: HashMap<String, Arc<Layout>>,
     segment_end: u64,
     next_segments: VecDeque<u64>,
     definition_bytes: u64,
@@ -278,6 +280,7 @@ impl UlogReader {
             default_parameters: BTreeMap::new(),
             data_offset: 0,
             subs: HashMap::new(),
+            layouts: HashMap::new(),
             segment_end: size,
             next_segments: VecDeque::new(),
             definition_bytes: 0,
@@ -604,12 +607,19 @@ impl UlogReader {
                 let msg_id = u16_at(&self.buf, 1);
                 let name =
                     String::from_utf8_lossy(&self.buf[3..]).trim_end_matches('\0').to_string();
-                let layout = Layout::resolve(&name, &self.formats).map_err(|e| {
-                    self.corrupt(
-                        at,
-                        format!("add-logged message 'A' for msg_id {msg_id} ({name}): {e}"),
-                    )
-                })?;
+                let layout = match self.layouts.get(&name) {
+                    Some(l) => Arc::clone(l),
+                    None => {
+                        let l = Arc::new(Layout::resolve(&name, &self.formats).map_err(|e| {
+                            self.corrupt(
+                                at,
+                                format!("add-logged message 'A' for msg_id {msg_id} ({name}): {e}"),
+                            )
+                        })?);
+                        self.layouts.insert(name.clone(), Arc::clone(&l));
+                        l
+                    }
+                };
                 let timestamp_offset = layout
                     .fields
                     .iter()
@@ -711,6 +721,7 @@ impl UlogReader {
                 let text = String::from_utf8_lossy(&self.buf).into_owned();
                 if let Ok(f) = FormatDef::parse(text.trim_end_matches('\0')) {
                     self.formats.insert(f.name.clone(), f);
+                    self.layouts.clear();
                 }
                 Event::Definition
             }
