@@ -20,7 +20,7 @@ use uavtrack_analyzer::table::{TableFormat, write_tables};
 /// Arguments of `uavtrack analyze`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// MCAP flight logs (several: one row each).
+    /// MCAP flight logs or PX4 ULog files (several: one row each).
     #[arg(required = true, value_name = "LOG")]
     pub logs: Vec<PathBuf>,
     /// Print the full report as JSON (one object; an array for several logs).

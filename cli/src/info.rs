@@ -11,7 +11,7 @@ use std::process::ExitCode;
 /// Arguments of `uavtrack info`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// MCAP files.
+    /// MCAP or PX4 ULog files (told apart by their first bytes).
     #[arg(required = true, value_name = "LOG")]
     pub logs: Vec<PathBuf>,
     /// Print JSON (one object; an array for several files).
