@@ -187,6 +187,18 @@ def test_ulog_score_equals_converted_mcap_and_numpy(uavtrack, tmp_path, path):
     assert got_tf == pytest.approx(got_mcap, abs=1e-12)
 
 
+def flatten(v, prefix=""):
+    """(pyulog-style name, value) pairs of a converted JSON message."""
+    if isinstance(v, dict):
+        for k, x in v.items():
+            yield from flatten(x, f"{prefix}.{k}" if prefix else k)
+    elif isinstance(v, list):
+        for i, x in enumerate(v):
+            yield from flatten(x, f"{prefix}[{i}]")
+    else:
+        yield prefix, v
+
+
 def foxglove_schema(name):
     with open(FOXGLOVE_SCHEMAS / f"{name}.json") as f:
         return json.load(f)
@@ -223,6 +235,28 @@ def test_convert_output_opens_validates_and_is_deterministic(uavtrack, tmp_path)
                 checked[channel.topic] = checked.get(channel.topic, 0) + 1
                 assert message.log_time == max(msg["timestamp"], u.start_timestamp) * 1000
     assert {c.message_encoding for c in summary.channels.values()} == {"json"}
+    # Values: the first message of every topic instance, flattened as pyulog names its fields,
+    # equals pyulog's first sample (char arrays are strings in the JSON and are left out).
+    firsts = {}
+    with open(a, "rb") as f:
+        for _, channel, message in make_reader(f).iter_messages():
+            if channel.topic.startswith("/ulog/") and channel.topic not in firsts:
+                firsts[channel.topic] = json.loads(message.data)
+    compared = 0
+    for d in u.data_list:
+        flat = dict(flatten(firsts[f"/ulog/{d.name}/{d.multi_id}"]))
+        for field in d.field_data:
+            name = field.field_name
+            if name.split(".")[-1].startswith("_padding") or field.type_str == "char":
+                continue
+            want = d.data[name][0]
+            got = flat[name]
+            if field.type_str in ("float", "double"):
+                assert (got is None and not np.isfinite(want)) or got == float(want), (d.name, name)
+            else:
+                assert got == int(want), (d.name, name)
+            compared += 1
+    assert compared > 1000, compared
     for d in u.data_list:
         assert counts[f"/ulog/{d.name}/{d.multi_id}"] == len(d.data["timestamp"]), d.name
     assert counts["/px4/log"] == len(u.logged_messages)
