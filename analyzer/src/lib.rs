@@ -1,5 +1,5 @@
 //! The uavtrack flight-log analyzer: reading any MCAP file in bounded memory ([`read`],
-//! [`decode`], [`info`]), scoring tracking and servo runs from ground truth ([`analyze`],
+//! [`decode`], [`info`]) and PX4 ULog files ([`ulog`]: read, described, converted to MCAP), scoring tracking and servo runs from ground truth ([`analyze`],
 //! [`mapping`]), its tables ([`table`]) and plots ([`plot`]).
 //!
 //! ROS 2 bags (CDR messages, `ros2msg` schemas) are decoded by [`ros2`]; [`dump`] gives
@@ -21,3 +21,4 @@ pub mod plot;
 pub mod read;
 pub mod ros2;
 pub mod table;
+pub mod ulog;

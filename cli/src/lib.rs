@@ -1,5 +1,5 @@
 //! The `uavtrack` command line: every subcommand (`simulate`, `scenarios`, `analyze`, `info`,
-//! `dump`, `sweep`, `merge`), one module each with its clap `Args` and `run`.
+//! `dump`, `convert`, `sweep`, `merge`), one module each with its clap `Args` and `run`.
 //!
 //! The only crate that depends on clap, anyhow and indicatif; the libraries below it report
 //! typed errors and draw no progress. It adds no behaviour of its own beyond parsing
@@ -7,6 +7,7 @@
 
 pub mod analyze;
 pub mod dump;
+pub mod convert;
 pub mod info;
 pub mod merge;
 pub mod scenarios;
@@ -34,7 +35,7 @@ pub enum Command {
     Scenarios(scenarios::Args),
     /// Score flight logs: field-of-view retention and servo convergence.
     Analyze(analyze::Args),
-    /// Describe what an MCAP file contains.
+    /// Describe what an MCAP or PX4 ULog file contains.
     Info(info::Args),
     /// Print the messages of an MCAP file as JSON lines (json, protobuf, ROS 2 CDR).
     Dump(dump::Args),
@@ -42,6 +43,8 @@ pub enum Command {
     Sweep(sweep::Args),
     /// Merge the per-shard tables of a sweep into one.
     Merge(merge::Args),
+    /// Convert a PX4 ULog file into an MCAP with Foxglove schemas.
+    Convert(convert::Args),
     /// FMU tools: `uavtrack fmu check FILE.fmu...` (see `uavtrack fmu check --help`).
     #[command(subcommand)]
     Fmu(FmuCommand),
@@ -72,6 +75,7 @@ pub fn run(cli: Cli) -> anyhow::Result<std::process::ExitCode> {
         Command::Dump(a) => dump::run(a),
         Command::Sweep(a) => sweep::run(a),
         Command::Merge(a) => merge::run(a),
+        Command::Convert(a) => convert::run(a),
         Command::Fmu(FmuCommand::Check { args }) => Ok(uavtrack_fmu_check::cli_main(&args)),
     }
 }
