@@ -6,8 +6,8 @@
 //! arguments, printing and exit codes.
 
 pub mod analyze;
-pub mod dump;
 pub mod convert;
+pub mod dump;
 pub mod info;
 pub mod merge;
 pub mod scenarios;
