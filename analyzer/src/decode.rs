@@ -6,9 +6,10 @@
 //!   `FileDescriptorSet` (prost-reflect) and mapped field by field onto the same types:
 //!   `google.protobuf.Timestamp`/`Duration` (`seconds`, `nanos`) become `{sec, nsec}`, enums
 //!   their numbers, bytes fields are dropped (no analyzed type uses them).
-//! - `cdr` messages with a `ros2msg` schema (ROS 2 bags) are decoded dynamically
-//!   ([`crate::ros2`]) and the common ROS 2 types reshaped into the same types
-//!   ([`crate::ros2::convert`]).
+//! - `cdr` messages with a `ros2msg` schema (ROS 2 bags) are deserialized straight into the
+//!   same types by a plan compiled per channel ([`crate::ros2::de`]), which reshapes the
+//!   common ROS 2 types as [`crate::ros2::convert`] does; a message it refuses (every error)
+//!   is decoded dynamically into JSON and reshaped (the reference, whose error is reported).
 //! - Anything else (`ros2idl` schemas, `ros1`, `cbor`, unknown) is [`Decoder::Undecodable`]
 //!   with the reason: named, never a crash.
 //!
@@ -129,16 +130,38 @@ impl Decoder {
                     .map_err(|e| malformed(e.to_string()))?;
                 serde_json::from_value(message_to_json(&msg)).map_err(|e| malformed(e.to_string()))
             }
-            Self::Ros2(dec) => {
-                let v = dec
-                    .decode_for_analysis(data)
-                    .map_err(|source| DecodeError::Cdr { topic: topic.to_string(), source })?;
-                serde_json::from_value(v).map_err(|e| malformed(e.to_string()))
-            }
+            Self::Ros2(dec) => match dec.decode_fast(data) {
+                Ok(v) => Ok(v),
+                // Refused (an error, or a shape the plan leaves to it): the reference decides,
+                // so values and error texts are the JSON path's.
+                Err(_) => self.decode_reference(topic, data),
+            },
             Self::Undecodable(reason) => {
                 Err(DecodeError::Undecodable { topic: topic.to_string(), reason: reason.clone() })
             }
         }
+    }
+
+    /// [`Decoder::decode`] without the ROS 2 fast path: CDR decoded into JSON, reshaped
+    /// ([`crate::ros2::convert`]) and deserialized. The reference that the fast path equals
+    /// (the tests compare them); the same as [`Decoder::decode`] for the other encodings.
+    ///
+    /// # Errors
+    /// Undecodable channel, or bytes that do not match.
+    pub fn decode_reference<T: DeserializeOwned>(
+        &self,
+        topic: &str,
+        data: &[u8],
+    ) -> Result<T, DecodeError> {
+        let Self::Ros2(dec) = self else { return self.decode(topic, data) };
+        let v = dec
+            .decode_for_analysis(data)
+            .map_err(|source| DecodeError::Cdr { topic: topic.to_string(), source })?;
+        serde_json::from_value(v).map_err(|e| DecodeError::Malformed {
+            topic: topic.to_string(),
+            expected: std::any::type_name::<T>().rsplit("::").next().unwrap_or("message"),
+            reason: e.to_string(),
+        })
     }
 
     /// Decodes one message of `topic` as JSON with the field names of its own schema (JSON

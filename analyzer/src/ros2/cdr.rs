@@ -19,7 +19,7 @@
 
 use serde_json::{Map, Number, Value};
 
-use super::schema::{Arity, Base, Primitive, Schema};
+use super::schema::{Arity, Base, Field, Primitive, Schema};
 
 /// Why a message does not decode: where (byte offset in the message, field path) and what.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -68,6 +68,21 @@ fn kind_name(kind: u16) -> &'static str {
 /// A header that is not CDR_BE/CDR_LE, data that ends early, a count larger than the bytes
 /// left, a string bound exceeded, bytes left over are not an error (padding).
 pub fn decode(schema: &Schema, data: &[u8]) -> Result<Value, CdrError> {
+    let little = header(data)?;
+    let mut r = Reader { data, pos: 4, little };
+    r.message(schema, schema.root)
+}
+
+/// The cursor over one message's bytes, shared with the fast path ([`super::de`]) so that
+/// both apply the same checks.
+pub(super) struct Reader<'a> {
+    pub(super) data: &'a [u8],
+    pub(super) pos: usize,
+    pub(super) little: bool,
+}
+
+/// The byte order after the encapsulation header, or why the header is refused.
+pub(super) fn header(data: &[u8]) -> Result<bool, CdrError> {
     let Some(head) = data.get(..4) else {
         return Err(CdrError {
             offset: 0,
@@ -76,28 +91,18 @@ pub fn decode(schema: &Schema, data: &[u8]) -> Result<Value, CdrError> {
         });
     };
     let kind = u16::from_be_bytes([head[0], head[1]]);
-    let little = match kind {
-        0x0000 => false,
-        0x0001 => true,
-        k => {
-            return Err(CdrError {
-                offset: 0,
-                path: Vec::new(),
-                what: format!(
-                    "encapsulation kind {k:#06x} ({}) is not supported; only CDR_BE (0x0000) and CDR_LE (0x0001)",
-                    kind_name(k)
-                ),
-            });
-        }
-    };
-    let mut r = Reader { data, pos: 4, little };
-    r.message(schema, schema.root)
-}
-
-struct Reader<'a> {
-    data: &'a [u8],
-    pos: usize,
-    little: bool,
+    match kind {
+        0x0000 => Ok(false),
+        0x0001 => Ok(true),
+        k => Err(CdrError {
+            offset: 0,
+            path: Vec::new(),
+            what: format!(
+                "encapsulation kind {k:#06x} ({}) is not supported; only CDR_BE (0x0000) and CDR_LE (0x0001)",
+                kind_name(k)
+            ),
+        }),
+    }
 }
 
 /// Adds one path segment to an error on its way out.
@@ -113,15 +118,15 @@ fn number_f64(x: f64) -> Value {
 }
 
 impl Reader<'_> {
-    fn fail(&self, what: String) -> CdrError {
+    pub(super) fn fail(&self, what: String) -> CdrError {
         CdrError { offset: self.pos, path: Vec::new(), what }
     }
 
-    fn left(&self) -> usize {
+    pub(super) fn left(&self) -> usize {
         self.data.len().saturating_sub(self.pos)
     }
 
-    fn align(&mut self, size: usize) -> Result<(), CdrError> {
+    pub(super) fn align(&mut self, size: usize) -> Result<(), CdrError> {
         let rel = self.pos - 4;
         let pad = (size - rel % size) % size;
         if pad > self.left() {
@@ -134,7 +139,7 @@ impl Reader<'_> {
         Ok(())
     }
 
-    fn take<const N: usize>(&mut self, what: &str) -> Result<[u8; N], CdrError> {
+    pub(super) fn take<const N: usize>(&mut self, what: &str) -> Result<[u8; N], CdrError> {
         self.align(N)?;
         let Some(b) = self.data.get(self.pos..self.pos + N) else {
             return Err(self.fail(format!("a {what} needs {N} bytes, {} left", self.left())));
@@ -148,12 +153,12 @@ impl Reader<'_> {
         Ok(out)
     }
 
-    fn u32(&mut self, what: &str) -> Result<u32, CdrError> {
+    pub(super) fn u32(&mut self, what: &str) -> Result<u32, CdrError> {
         Ok(u32::from_le_bytes(self.take::<4>(what)?))
     }
 
     /// A count read from the data, checked: `count × min_bytes` must fit in the bytes left.
-    fn count(&mut self, what: &str, min_bytes: usize) -> Result<usize, CdrError> {
+    pub(super) fn count(&mut self, what: &str, min_bytes: usize) -> Result<usize, CdrError> {
         let at = self.pos;
         let n = self.u32(what)? as usize;
         let need = n.saturating_mul(min_bytes.max(1));
@@ -167,7 +172,7 @@ impl Reader<'_> {
         Ok(n)
     }
 
-    fn message(&mut self, schema: &Schema, ty: usize) -> Result<Value, CdrError> {
+    pub(super) fn message(&mut self, schema: &Schema, ty: usize) -> Result<Value, CdrError> {
         let t = &schema.types[ty];
         if t.fields.is_empty() {
             self.take::<1>("padding byte of an empty message")?;
@@ -178,16 +183,9 @@ impl Reader<'_> {
             let v = match f.arity {
                 Arity::Single => self.element(schema, &f.base),
                 Arity::Fixed(n) => self.elements(schema, &f.base, n as usize, true),
-                Arity::Sequence(bound) => (|| {
-                    let min = self.min_bytes(schema, &f.base);
-                    let n = self.count("sequence length", min)?;
-                    if let Some(b) = bound
-                        && n > b as usize
-                    {
-                        return Err(self.fail(format!("sequence length {n} exceeds its bound {b}")));
-                    }
-                    self.elements(schema, &f.base, n, false)
-                })(),
+                Arity::Sequence(bound) => self
+                    .sequence_count(schema, &f.base, bound)
+                    .and_then(|n| self.elements(schema, &f.base, n, false)),
             }
             .map_err(within(&f.name))?;
             obj.insert(f.name.clone(), v);
@@ -195,7 +193,7 @@ impl Reader<'_> {
         Ok(Value::Object(obj))
     }
 
-    fn min_bytes(&self, schema: &Schema, base: &Base) -> usize {
+    pub(super) fn min_bytes(&self, schema: &Schema, base: &Base) -> usize {
         match base {
             Base::Primitive(p) => p.size(),
             Base::Message(m) => schema.types[*m].min_bytes,
@@ -210,13 +208,7 @@ impl Reader<'_> {
         fixed: bool,
     ) -> Result<Value, CdrError> {
         if fixed {
-            let need = n.saturating_mul(self.min_bytes(schema, base));
-            if need > self.left() {
-                return Err(self.fail(format!(
-                    "a fixed array of {n} elements needs at least {need} bytes, {} left",
-                    self.left()
-                )));
-            }
+            self.fixed_check(schema, base, n)?;
         }
         let mut out = Vec::with_capacity(n);
         for i in 0..n {
@@ -236,7 +228,7 @@ impl Reader<'_> {
         }
     }
 
-    fn primitive(&mut self, p: Primitive) -> Result<Value, CdrError> {
+    pub(super) fn primitive(&mut self, p: Primitive) -> Result<Value, CdrError> {
         Ok(match p {
             Primitive::Bool => Value::Bool(self.take::<1>("bool")?[0] != 0),
             Primitive::Byte | Primitive::Char | Primitive::U8 => {
@@ -252,41 +244,11 @@ impl Reader<'_> {
             Primitive::F32 => number_f64(f64::from(f32::from_le_bytes(self.take::<4>("float32")?))),
             Primitive::F64 => number_f64(f64::from_le_bytes(self.take::<8>("float64")?)),
             Primitive::String(bound) => {
-                let at = self.pos;
-                let n = self.u32("string length")? as usize;
-                if n > self.left() {
-                    return Err(CdrError {
-                        offset: at,
-                        path: Vec::new(),
-                        what: format!("string length {n} exceeds the {} bytes left", self.left()),
-                    });
-                }
-                let bytes = &self.data[self.pos..self.pos + n];
-                self.pos += n;
-                let text = bytes.strip_suffix(&[0]).unwrap_or(bytes);
-                if let Some(b) = bound
-                    && text.len() > b as usize
-                {
-                    return Err(CdrError {
-                        offset: at,
-                        path: Vec::new(),
-                        what: format!("string of {} bytes exceeds its bound {b}", text.len()),
-                    });
-                }
+                let text = self.string_bytes(bound)?;
                 Value::String(String::from_utf8_lossy(text).into_owned())
             }
             Primitive::WString(bound) => {
-                let at = self.pos;
-                let n = self.count("wstring length", 4)?;
-                if let Some(b) = bound
-                    && n > b as usize
-                {
-                    return Err(CdrError {
-                        offset: at,
-                        path: Vec::new(),
-                        what: format!("wstring of {n} characters exceeds its bound {b}"),
-                    });
-                }
+                let n = self.wstring_count(bound)?;
                 let mut s = String::with_capacity(n);
                 for _ in 0..n {
                     let u = self.u32("wstring character")?;
@@ -295,6 +257,175 @@ impl Reader<'_> {
                 Value::String(s)
             }
         })
+    }
+}
+
+/// Skipping: the checks of decoding (alignment, bytes left, counts, bounds) without building
+/// values. A message skipped without error decodes without error, and the reverse.
+impl<'a> Reader<'a> {
+    /// Skips one field (`f` of a message type).
+    pub(super) fn skip_field(&mut self, schema: &Schema, f: &Field) -> Result<(), CdrError> {
+        match f.arity {
+            Arity::Single => self.skip_element(schema, &f.base),
+            Arity::Fixed(n) => self.skip_elements(schema, &f.base, n as usize, true),
+            Arity::Sequence(bound) => {
+                let n = self.sequence_count(schema, &f.base, bound)?;
+                self.skip_elements(schema, &f.base, n, false)
+            }
+        }
+    }
+
+    /// The element count of a sequence, checked against the bytes left and its bound.
+    pub(super) fn sequence_count(
+        &mut self,
+        schema: &Schema,
+        base: &Base,
+        bound: Option<u32>,
+    ) -> Result<usize, CdrError> {
+        let min = self.min_bytes(schema, base);
+        let n = self.count("sequence length", min)?;
+        if let Some(b) = bound
+            && n > b as usize
+        {
+            return Err(self.fail(format!("sequence length {n} exceeds its bound {b}")));
+        }
+        Ok(n)
+    }
+
+    /// The check of a fixed array's length against the bytes left.
+    pub(super) fn fixed_check(
+        &self,
+        schema: &Schema,
+        base: &Base,
+        n: usize,
+    ) -> Result<(), CdrError> {
+        let need = n.saturating_mul(self.min_bytes(schema, base));
+        if need > self.left() {
+            return Err(self.fail(format!(
+                "a fixed array of {n} elements needs at least {need} bytes, {} left",
+                self.left()
+            )));
+        }
+        Ok(())
+    }
+
+    fn skip_elements(
+        &mut self,
+        schema: &Schema,
+        base: &Base,
+        n: usize,
+        fixed: bool,
+    ) -> Result<(), CdrError> {
+        if fixed {
+            self.fixed_check(schema, base, n)?;
+        }
+        if n == 0 {
+            return Ok(());
+        }
+        if let Base::Primitive(p) = base
+            && !matches!(p, Primitive::String(_) | Primitive::WString(_))
+        {
+            // Aligned once, then contiguous: as reading them one by one.
+            let size = p.size();
+            self.align(size)?;
+            let need = n.saturating_mul(size);
+            if need > self.left() {
+                return Err(self.fail(format!(
+                    "{n} elements of {size} bytes need {need} bytes, {} left",
+                    self.left()
+                )));
+            }
+            self.pos += need;
+            return Ok(());
+        }
+        for _ in 0..n {
+            self.skip_element(schema, base)?;
+        }
+        Ok(())
+    }
+
+    /// Skips one element (a message or a primitive).
+    pub(super) fn skip_element(&mut self, schema: &Schema, base: &Base) -> Result<(), CdrError> {
+        match base {
+            Base::Primitive(p) => self.skip_primitive(*p),
+            Base::Message(m) => {
+                let t = &schema.types[*m];
+                if t.fields.is_empty() {
+                    self.take::<1>("padding byte of an empty message")?;
+                    return Ok(());
+                }
+                for f in &t.fields {
+                    self.skip_field(schema, f)?;
+                }
+                Ok(())
+            }
+        }
+    }
+
+    /// Skips one primitive.
+    pub(super) fn skip_primitive(&mut self, p: Primitive) -> Result<(), CdrError> {
+        match p {
+            Primitive::String(bound) => {
+                self.string_bytes(bound)?;
+            }
+            Primitive::WString(bound) => {
+                let n = self.wstring_count(bound)?;
+                // The count is 4-aligned and `4 n` bytes are left (checked by the count).
+                self.pos += 4 * n;
+            }
+            p => {
+                let size = p.size();
+                self.align(size)?;
+                if size > self.left() {
+                    return Err(self.fail(format!("a {} needs {size} bytes", p.name())));
+                }
+                self.pos += size;
+            }
+        }
+        Ok(())
+    }
+
+    /// A string's bytes (the NUL stripped), its length and bound checked.
+    pub(super) fn string_bytes(&mut self, bound: Option<u32>) -> Result<&'a [u8], CdrError> {
+        let at = self.pos;
+        let n = self.u32("string length")? as usize;
+        if n > self.left() {
+            return Err(CdrError {
+                offset: at,
+                path: Vec::new(),
+                what: format!("string length {n} exceeds the {} bytes left", self.left()),
+            });
+        }
+        let data: &'a [u8] = self.data;
+        let bytes = &data[self.pos..self.pos + n];
+        self.pos += n;
+        let text = bytes.strip_suffix(&[0]).unwrap_or(bytes);
+        if let Some(b) = bound
+            && text.len() > b as usize
+        {
+            return Err(CdrError {
+                offset: at,
+                path: Vec::new(),
+                what: format!("string of {} bytes exceeds its bound {b}", text.len()),
+            });
+        }
+        Ok(text)
+    }
+
+    /// A wstring's character count, checked against the bytes left and its bound.
+    fn wstring_count(&mut self, bound: Option<u32>) -> Result<usize, CdrError> {
+        let at = self.pos;
+        let n = self.count("wstring length", 4)?;
+        if let Some(b) = bound
+            && n > b as usize
+        {
+            return Err(CdrError {
+                offset: at,
+                path: Vec::new(),
+                what: format!("wstring of {n} characters exceeds its bound {b}"),
+            });
+        }
+        Ok(n)
     }
 }
 

@@ -1,12 +1,14 @@
 //! ROS 2 messages in MCAP (rosbag2's storage): the `ros2msg` schema text parsed
 //! ([`schema`]), CDR decoded against it into JSON ([`cdr`]), and the common message types
 //! reshaped into the analyzer's inputs ([`convert`]), with automatic topic choices
-//! ([`auto`]). `ros2idl` schemas are not parsed
+//! ([`auto`]). Analysis reads the common types without the JSON tree: CDR deserialized
+//! straight into the input types by a per-channel plan ([`de`]), equal to the JSON path. `ros2idl` schemas are not parsed
 //! (named as undecodable).
 
 pub mod auto;
 pub mod cdr;
 pub mod convert;
+pub mod de;
 pub mod schema;
 
 use std::sync::Arc;
@@ -23,6 +25,8 @@ pub struct Ros2Decoder {
     pub schema_name: String,
     /// The parsed schema.
     pub schema: Arc<Schema>,
+    /// The fast path's plan for analysis ([`de`]).
+    pub plan: Arc<de::Plan>,
 }
 
 impl Ros2Decoder {
@@ -52,7 +56,12 @@ impl Ros2Decoder {
         // The error quotes the schema text: control characters escaped.
         let schema =
             Schema::parse_ros2msg(&ch.schema_name, text).map_err(|e| printable(&e.to_string()))?;
-        Ok(Self { schema_name: ch.schema_name.clone(), schema: Arc::new(schema) })
+        let plan = de::Plan::compile(&ch.schema_name, &schema);
+        Ok(Self {
+            schema_name: ch.schema_name.clone(),
+            schema: Arc::new(schema),
+            plan: Arc::new(plan),
+        })
     }
 
     /// One message as decoded (field names of the definition).
@@ -61,6 +70,19 @@ impl Ros2Decoder {
     /// See [`cdr::decode`].
     pub fn decode_raw(&self, data: &[u8]) -> Result<serde_json::Value, CdrError> {
         cdr::decode(&self.schema, data)
+    }
+
+    /// One message as `T` by the fast path ([`de`]): the value the JSON path
+    /// ([`Self::decode_for_analysis`], then `serde_json::from_value`) gives, or
+    /// [`de::Refused`] when that path must decide (every error included).
+    ///
+    /// # Errors
+    /// [`de::Refused`].
+    pub fn decode_fast<T: serde::de::DeserializeOwned>(
+        &self,
+        data: &[u8],
+    ) -> Result<T, de::Refused> {
+        de::deserialize(&self.schema, &self.plan, data)
     }
 
     /// One message in the shape of the analyzer's inputs ([`convert`]).
