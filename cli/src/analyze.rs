@@ -296,9 +296,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         } else {
             serde_json::to_string_pretty(&reports)?
         };
-        println!("{text}");
+        crate::outln!("{text}");
     } else {
-        print!("{}", text_report(&reports));
+        crate::out!("{}", text_report(&reports));
     }
     Ok(if failed { ExitCode::from(1) } else { ExitCode::SUCCESS })
 }

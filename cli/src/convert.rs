@@ -60,7 +60,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             args.input.display()
         );
     }
-    println!(
+    crate::outln!(
         "{}: {} messages ({} topic channels, {} poses, {} logged texts; {} data messages without a timestamp left out)",
         args.out.display(),
         summary.messages,

@@ -56,12 +56,12 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         } else {
             serde_json::to_string_pretty(&values)?
         };
-        println!("{text}");
+        crate::outln!("{text}");
     } else {
         for i in &infos {
             match i {
-                Described::Mcap(i) => println!("{}", i.to_text()),
-                Described::Ulog(i) => println!("{}", i.to_text()),
+                Described::Mcap(i) => crate::outln!("{}", i.to_text()),
+                Described::Ulog(i) => crate::outln!("{}", i.to_text()),
             }
         }
     }

@@ -16,6 +16,39 @@ pub mod sweep;
 
 use clap::{Parser, Subcommand};
 
+/// `print!` for the commands' output: the same as [`outln!`] without the newline.
+macro_rules! out {
+    ($($arg:tt)*) => {
+        $crate::write_stdout(format_args!($($arg)*), false)
+    };
+}
+pub(crate) use out;
+
+/// `println!` for the commands' output: a closed standard output (`uavtrack info … | head`)
+/// ends the process quietly with exit code 0 instead of panicking as `println!` does; any
+/// other write error is reported and exits with code 2.
+macro_rules! outln {
+    ($($arg:tt)*) => {
+        $crate::write_stdout(format_args!($($arg)*), true)
+    };
+}
+pub(crate) use outln;
+
+/// Text, and a newline when `newline`, to standard output (see [`outln!`]).
+pub(crate) fn write_stdout(args: std::fmt::Arguments<'_>, newline: bool) {
+    use std::io::Write as _;
+    let mut out = std::io::stdout().lock();
+    let nl: &[u8] = if newline { b"\n" } else { b"" };
+    if let Err(e) = out.write_fmt(args).and_then(|()| out.write_all(nl)).and_then(|()| out.flush())
+    {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(0);
+        }
+        eprintln!("error: writing to standard output: {e}");
+        std::process::exit(2);
+    }
+}
+
 /// uavtrack: multi-target tracking and homography visual servoing as FMUs, co-simulation,
 /// flight logs and their analysis.
 #[derive(Debug, Parser)]

@@ -36,19 +36,19 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let (text, missing) = uavtrack_sweep::merge_csv(&args.tables)?;
     std::fs::write(&args.out, &text).with_context(|| format!("writing {}", args.out.display()))?;
     let rows = text.lines().count().saturating_sub(1);
-    println!("{}: {rows} runs from {} tables", args.out.display(), args.tables.len());
+    crate::outln!("{}: {rows} runs from {} tables", args.out.display(), args.tables.len());
     if args.parquet.is_some() || args.plots.is_some() {
         let table =
             uavtrack_analyzer::table::csv::from_csv(&text, &uavtrack_sweep::run::sweep_column_type)
                 .with_context(|| format!("reading back {}", args.out.display()))?;
         if let Some(p) = &args.parquet {
             write_table(&table, p, TableFormat::Parquet)?;
-            println!("{}", p.display());
+            crate::outln!("{}", p.display());
         }
         if let Some(dir) = &args.plots {
             let plots =
                 uavtrack_sweep::plot::write_sweep_plots(&table, dir).map_err(anyhow::Error::msg)?;
-            println!("{} plots in {}", plots.len(), dir.display());
+            crate::outln!("{} plots in {}", plots.len(), dir.display());
         }
     }
     if missing.is_empty() {

@@ -23,8 +23,14 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     if args.keys {
         let width = uavtrack_scenarios::keys().iter().map(|k| k.key.len()).max().unwrap_or(0);
         for k in uavtrack_scenarios::keys() {
-            println!("{:<width$}  {}  (default {}; unit {})", k.key, k.values, k.default, k.unit);
-            println!("{:<width$}  {}", "", k.description);
+            crate::outln!(
+                "{:<width$}  {}  (default {}; unit {})",
+                k.key,
+                k.values,
+                k.default,
+                k.unit
+            );
+            crate::outln!("{:<width$}  {}", "", k.description);
         }
         return Ok(ExitCode::SUCCESS);
     }
@@ -32,7 +38,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         None => {
             let width = BUILTINS.iter().map(|b| b.name.len()).max().unwrap_or(0);
             for b in BUILTINS {
-                println!("{:<width$}  {}", b.name, b.description);
+                crate::outln!("{:<width$}  {}", b.name, b.description);
             }
         }
         Some(name) => {
@@ -42,7 +48,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
                     uavtrack_scenarios::builtin_names()
                 )
             })?;
-            print!("{}", b.toml);
+            crate::out!("{}", b.toml);
         }
     }
     Ok(ExitCode::SUCCESS)

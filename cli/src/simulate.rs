@@ -116,7 +116,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     std::fs::rename(&partial, &args.out)
         .with_context(|| format!("renaming {} to {}", partial.display(), args.out.display()))?;
     let bytes = std::fs::metadata(&args.out).map(|m| m.len()).unwrap_or(0);
-    println!(
+    crate::outln!(
         "{}: {} samples, {} s simulated in {:.2} s wall ({:.1}x real time), {} ({:.0} kB)",
         args.out.display(),
         summary.samples,

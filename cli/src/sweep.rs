@@ -193,7 +193,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             written.push(format!("{} plots in {}/plots", plots.len(), args.out.display()));
         }
     }
-    println!(
+    crate::outln!(
         "{} runs ({} failed) in {:.1} s wall, {:.0} s simulated ({:.0}x real time overall); wrote {}",
         results.len(),
         failed,
