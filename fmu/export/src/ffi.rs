@@ -220,12 +220,18 @@ pub fn decode_file_uri(uri: &str) -> Option<std::path::PathBuf> {
             i += 1;
         }
     }
-    // `file:///C:/dir` on Windows: the path is `C:/dir`, not `/C:/dir`.
-    #[cfg(windows)]
-    if out.len() >= 3 && out[0] == b'/' && out[1].is_ascii_alphabetic() && out[2] == b':' {
-        out.remove(0);
+    if cfg!(windows) {
+        drop_slash_before_drive(&mut out);
     }
     path_from_bytes(&out)
+}
+
+/// `file:///C:/dir` names the Windows path `C:/dir`, not `/C:/dir`: the URI path's leading
+/// slash before a drive letter is removed.
+pub(crate) fn drop_slash_before_drive(path: &mut Vec<u8>) {
+    if path.len() >= 3 && path[0] == b'/' && path[1].is_ascii_alphabetic() && path[2] == b':' {
+        path.remove(0);
+    }
 }
 
 /// A path from the bytes of a C string the master passed: the bytes themselves on Unix

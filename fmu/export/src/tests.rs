@@ -409,6 +409,15 @@ fn file_uris_are_decoded() {
     assert_eq!(p("file:/x").as_deref(), Some("/x"));
     assert_eq!(p("http://h/x"), None);
     assert_eq!(p("file:///bad%2"), None);
+    // What Windows does with the path of `file:///C:/Users/me/res` (cfg(windows) only).
+    let drive = |s: &str| {
+        let mut v = s.as_bytes().to_vec();
+        crate::ffi::drop_slash_before_drive(&mut v);
+        String::from_utf8(v).unwrap()
+    };
+    assert_eq!(drive("/C:/Users/me/res"), "C:/Users/me/res");
+    assert_eq!(drive("/tmp/C:"), "/tmp/C:");
+    assert_eq!(drive("/C"), "/C");
 }
 
 // ----------------------------------------------------------------- through the C entry points
