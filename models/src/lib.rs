@@ -14,7 +14,9 @@
 //!   formulates its problems for;
 //! - [`frames`]: the leaf every module may use: rotation conventions and the ground
 //!   geometry of a camera (ray to ground, the nadir footprint, computed once);
-//! - [`error`]: the [`SettingsError`] of every settings struct's `validate()`.
+//! - [`error`]: the [`SettingsError`] of every settings struct's `validate()`;
+//! - [`state`]: saving and restoring the state of the stateful parts (an FMU's
+//!   serialized FMU state), bounded by the settings, never by the run's length.
 //!
 //! Architecture invariant: this crate knows nothing about FMI, MCAP or files. It does
 //! no I/O and holds no global state; randomness comes only from a seeded generator
@@ -57,6 +59,7 @@ pub mod error;
 pub mod frames;
 pub mod qp;
 pub mod servo;
+pub mod state;
 pub mod tracking;
 
 pub use error::SettingsError;

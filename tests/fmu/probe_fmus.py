@@ -13,7 +13,8 @@ asserts the status of each call (fmpy raises FMICallException on Error; `expect_
 checks it is Error, not Fatal) and the log message, then keeps using the FMU (the
 process survives and the instance recovers through reset).
 
-State probes (get/set, serialize, reset, two instances, threads) run on four
+State probes (get/set, serialize, serialize in one FMI version and restore in the other,
+reset, two instances, threads) run on four
 scenarios: the multirotor with varying commands and wind, the targets FMU synthetic
 (with noise and dropouts, so its random generator is part of the state) and replaying
 a CSV file (the DUT roundabout crowd of ../shared/data: skipped when that is absent),
@@ -316,6 +317,25 @@ def probe_serialize_state(v, scenario):
     g.fmu.freeInstance()
 
 
+def probe_cross_version_state(v, scenario):
+    """A state serialized through FMI `v` and deserialized by a fresh instance of the
+    other FMI version (its own archive and binary) continues bit-identically."""
+    sc = SCENARIOS[scenario]
+    ref = reference(sc, v)
+    d = make(sc, v)
+    run(sc, d, sc.warm)
+    s = d.get_state()
+    blob = d.serialize(s)
+    d.free_state(s)
+    n0 = d.n
+    d.free()
+    e = make(sc, 5 - v, "other-version", variant=1)
+    e.set_state(e.deserialize(blob))
+    e.n, e.t = n0, n0 * sc.h
+    assert run(sc, e, sc.n) == ref[sc.warm :], f"FMI {v} state in FMI {5 - v} differs"
+    e.free()
+
+
 def probe_reset_rerun(v, scenario):
     sc = SCENARIOS[scenario]
     d = make(sc, v)
@@ -374,7 +394,9 @@ def probe_threads(v, scenario):
     assert len(results) == 6
 
 
-STATE_PROBES = ["get_set_state", "serialize_state", "reset_rerun", "two_instances", "threads"]
+STATE_PROBES = [
+    "get_set_state", "serialize_state", "cross_version_state", "reset_rerun", "two_instances", "threads",
+]
 
 # ------------------------------------------------------------------ misuse probes
 

@@ -15,14 +15,19 @@
 //! measurement is used when it is newer than the last one seen for that id.
 //!
 //! State save/restore: get/set FMU state clones the controller. Serialization writes
-//! the parameters and the journal of inputs at every controller run; deserializing
-//! rebuilds the controller and replays the journal, which by determinism restores the
-//! state bit for bit.
+//! the FMU's state format version ([`FMU_STATE_VERSION`]), the parameters, the inputs,
+//! the newest measurement time per id, the next sample index, the outputs and the
+//! controller's own state (`uavtrack_models::state`: generator position, measurement
+//! windows, rejection timers, previous plan, wind estimate, solver state); its size
+//! and the time to restore it do not depend on the run's length (about 11 kB with five
+//! targets, see `examples/state_size.rs`). Deserializing builds the controller from the
+//! parameters and restores that state into it, bit for bit.
 
 use uavtrack_fmu_export::{
     ByteReader, DefaultExperiment, Field, FmuModel, InstantiateContext, Logger, ModelError,
     ModelInfo, STANDARD_LOG_CATEGORIES, StepOutcome, Variable, export_fmu, field, fields,
 };
+use uavtrack_models::state::{SaveState as _, StateReader};
 use uavtrack_models::tracking::camera::CameraMount;
 use uavtrack_models::tracking::mpc::MpcStatus;
 use uavtrack_models::tracking::plant::{PlantCommand, PlantState};
@@ -122,9 +127,13 @@ pub struct TrackerFmu {
     /// Sample index of the next controller run.
     next_sample: u64,
     out: Outputs,
-    /// (sample index, inputs) of every controller run, for serialization.
-    journal: Vec<(u64, Inputs)>,
 }
+
+/// Format version of the tracker FMU's model bytes in a serialized FMU state (the first
+/// byte). Version 1 was the journal of inputs replayed on restore; 2 is the state
+/// itself. Raise it when the layout below changes; the controller's own part has its
+/// version inside (`TRACKER_STATE_VERSION`).
+pub const FMU_STATE_VERSION: u8 = 2;
 
 impl TrackerFmu {
     /// The model with every parameter and input at its default (`TrackerSettings::default()`).
@@ -147,7 +156,6 @@ impl TrackerFmu {
             seen: Default::default(),
             next_sample: 0,
             out: Self::hover_outputs(),
-            journal: Vec::new(),
         }
     }
 
@@ -195,7 +203,6 @@ impl TrackerFmu {
         }
         let out = tracker.step(t, &inp.vehicle, &meas);
         self.write_outputs(&out);
-        self.journal.push((k, self.inputs));
     }
 
     fn write_outputs(&mut self, out: &TrackerOutput) {
@@ -294,43 +301,75 @@ impl FmuModel for TrackerFmu {
     }
 
     fn serialize(&self) -> Vec<u8> {
-        let mut b = Vec::new();
+        let mut b = vec![FMU_STATE_VERSION];
         fields::write_parameters(FIELDS, self, &mut b);
-        b.push(u8::from(self.tracker.is_some()));
-        put_u32(&mut b, self.journal.len() as u32);
-        for (k, inp) in &self.journal {
-            b.extend(k.to_le_bytes());
-            write_inputs(&mut b, inp);
-        }
         write_inputs(&mut b, &self.inputs);
+        put_u32(&mut b, self.seen.len() as u32);
+        for (id, t) in &self.seen {
+            b.extend(id.to_le_bytes());
+            b.extend(t.to_le_bytes());
+        }
         b.extend(self.next_sample.to_le_bytes());
+        write_outputs(&mut b, &self.out);
+        b.push(u8::from(self.tracker.is_some()));
+        let tracker = self.tracker.as_ref().map(Tracker::state_bytes).unwrap_or_default();
+        b.extend((tracker.len() as u64).to_le_bytes());
+        b.extend(tracker);
         b
     }
 
     fn deserialize(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
         let mut r = ByteReader::new(bytes, "tracker state");
+        let version = r.u8()?;
+        if version != FMU_STATE_VERSION {
+            return Err(format!(
+                "tracker state: format version {version}, this FMU reads {FMU_STATE_VERSION} \
+                 (a state of another build)"
+            )
+            .into());
+        }
         let mut next = Self::fresh();
         fields::read_parameters(FIELDS, &mut next, &mut r)
             .map_err(|e| format!("tracker state: {e}"))?;
-        let initialized = r.u8()? != 0;
+        next.inputs = read_inputs(&mut r)?;
         let n = r.u32()? as usize;
-        let mut journal = Vec::with_capacity(n.min(1 << 20));
-        for _ in 0..n {
-            let k = r.u64()?;
-            journal.push((k, read_inputs(&mut r)?));
+        if n.saturating_mul(12) > bytes.len() - r.position() {
+            return Err("tracker state: measurement times: count larger than the bytes left".into());
         }
-        let inputs = read_inputs(&mut r)?;
-        let next_sample = r.u64()?;
-        r.finish()?;
-        if initialized {
-            next.exit_initialization(&mut Logger::capture(STANDARD_LOG_CATEGORIES))?;
-            for (k, inp) in journal {
-                next.inputs = inp;
-                next.run_controller(k);
+        for _ in 0..n {
+            let id = r.i32()?;
+            let t = r.f64()?;
+            if next.seen.insert(id, t).is_some() {
+                return Err(format!("tracker state: measurement time of id {id} twice").into());
             }
         }
-        next.inputs = inputs;
-        next.next_sample = next_sample;
+        next.next_sample = r.u64()?;
+        next.out = read_outputs(&mut r)?;
+        let initialized = match r.u8()? {
+            0 => false,
+            1 => true,
+            x => return Err(format!("tracker state: bad initialized flag {x}").into()),
+        };
+        let len = usize::try_from(r.u64()?).map_err(|_| "tracker state: truncated")?;
+        let tracker_bytes = r.take(len)?;
+        r.finish()?;
+        if initialized {
+            let settings = next.settings()?;
+            // The controller of these parameters: this instance's when they agree (no
+            // matrices to compute again), else a new one; its state from the bytes.
+            let mut tracker = match &self.tracker {
+                Some(t) if *t.settings() == settings => t.clone(),
+                _ => Tracker::new(settings).map_err(|e| e.to_string())?,
+            };
+            let mut sr = StateReader::new(tracker_bytes);
+            tracker
+                .restore_state(&mut sr)
+                .and_then(|()| sr.finish("tracker state"))
+                .map_err(|e| format!("tracker state: controller: {e}"))?;
+            next.tracker = Some(tracker);
+        } else if !tracker_bytes.is_empty() {
+            return Err("tracker state: controller state of an uninitialized instance".into());
+        }
         *self = next;
         Ok(())
     }
@@ -373,6 +412,67 @@ fn read_inputs(r: &mut ByteReader<'_>) -> Result<Inputs, String> {
         s.t_meas_s = r.f64()?;
     }
     Ok(inp)
+}
+
+/// The outputs: the nine Float64, the six Int32, then per slot three flags.
+fn write_outputs(b: &mut Vec<u8>, o: &Outputs) {
+    let f = [
+        o.roll_cmd_rad,
+        o.pitch_cmd_rad,
+        o.thrust_cmd,
+        o.ref_x_m,
+        o.ref_y_m,
+        o.ref_z_m,
+        o.z_required_m,
+        o.wind_est_x_m_s,
+        o.wind_est_y_m_s,
+    ];
+    f.iter().for_each(|x| b.extend(x.to_le_bytes()));
+    let i = [
+        o.mpc_status,
+        o.fallback_count,
+        o.active_constraints,
+        o.band,
+        o.tracked_count,
+        o.rejection_events,
+    ];
+    i.iter().for_each(|x| b.extend(x.to_le_bytes()));
+    for s in &o.slots {
+        b.extend([u8::from(s.tracked), u8::from(s.rejected), u8::from(s.predicted_in_view)]);
+    }
+}
+
+fn read_outputs(r: &mut ByteReader<'_>) -> Result<Outputs, String> {
+    let mut o = Outputs::default();
+    for x in [
+        &mut o.roll_cmd_rad,
+        &mut o.pitch_cmd_rad,
+        &mut o.thrust_cmd,
+        &mut o.ref_x_m,
+        &mut o.ref_y_m,
+        &mut o.ref_z_m,
+        &mut o.z_required_m,
+        &mut o.wind_est_x_m_s,
+        &mut o.wind_est_y_m_s,
+    ] {
+        *x = r.f64()?;
+    }
+    for x in [
+        &mut o.mpc_status,
+        &mut o.fallback_count,
+        &mut o.active_constraints,
+        &mut o.band,
+        &mut o.tracked_count,
+        &mut o.rejection_events,
+    ] {
+        *x = r.i32()?;
+    }
+    for s in &mut o.slots {
+        s.tracked = r.u8()? != 0;
+        s.rejected = r.u8()? != 0;
+        s.predicted_in_view = r.u8()? != 0;
+    }
+    Ok(o)
 }
 
 export_fmu!(TrackerFmu);

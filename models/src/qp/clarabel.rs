@@ -165,6 +165,53 @@ impl ClarabelQp {
     }
 }
 
+/// The state of a reused Clarabel solver: the f and b it was built with (a restore
+/// builds it again from them, as `Clone` does, so the in-place updates that follow give
+/// the same iterates), the build count and the last slacks. H and A come from the
+/// settings.
+impl crate::state::SaveState for ClarabelQp {
+    fn save_state(&self, w: &mut crate::state::StateWriter) {
+        w.u32(self.builds);
+        w.bool(self.solver.is_some());
+        if let Some((_, f, b)) = &self.solver {
+            w.f64s(f);
+            w.f64s(b);
+        }
+        w.len(self.slacks.len());
+        w.f64s(&self.slacks);
+    }
+
+    fn restore_state(
+        &mut self,
+        r: &mut crate::state::StateReader<'_>,
+    ) -> Result<(), crate::state::StateError> {
+        use crate::state::StateError;
+        let builds = r.u32("clarabel builds")?;
+        let solver = if r.bool("clarabel built")? {
+            let mut f = vec![0.0; self.n];
+            let mut b = vec![0.0; self.m];
+            r.finite_into("clarabel f", &mut f)?;
+            r.finite_into("clarabel b", &mut b)?;
+            let s = self
+                .build(&f, &b)
+                .map_err(|_| StateError::new("clarabel", "the solver could not be built"))?;
+            Some((s, f, b))
+        } else {
+            None
+        };
+        let n = r.len("clarabel slacks", 8)?;
+        if n != 0 && n != self.m {
+            return Err(StateError::new("clarabel slacks", format!("length {n}, expected {}", self.m)));
+        }
+        let mut slacks = vec![0.0; n];
+        for v in &mut slacks {
+            *v = r.f64("clarabel slacks")?;
+        }
+        (self.builds, self.solver, self.slacks) = (builds, solver, slacks);
+        Ok(())
+    }
+}
+
 impl QpSolver for ClarabelQp {
     fn solve(&mut self, qp: &Qp<'_>, warm: Option<&WarmStart<'_>>) -> QpResult {
         if !check_vectors(self.n, self.m, qp, warm) {

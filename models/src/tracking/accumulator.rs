@@ -372,6 +372,36 @@ impl LineFit {
     }
 }
 
+/// The state of a history is its window of samples (time, east, north); its size is
+/// bounded by `window_s` times the measurement rate. The settings are not in it.
+impl crate::state::SaveState for TargetHistory {
+    fn save_state(&self, w: &mut crate::state::StateWriter) {
+        w.len(self.samples.len());
+        for s in &self.samples {
+            w.f64s(&[s.t_s, s.pos_m[0], s.pos_m[1]]);
+        }
+    }
+
+    fn restore_state(
+        &mut self,
+        r: &mut crate::state::StateReader<'_>,
+    ) -> Result<(), crate::state::StateError> {
+        const WHAT: &str = "accumulator samples";
+        let n = r.len(WHAT, 24)?;
+        let mut samples = VecDeque::with_capacity(n);
+        for _ in 0..n {
+            let mut v = [0.0; 3];
+            r.finite_into(WHAT, &mut v)?;
+            if samples.back().is_some_and(|s: &Sample| v[0] <= s.t_s) {
+                return Err(crate::state::StateError::new(WHAT, "times not increasing"));
+            }
+            samples.push_back(Sample { t_s: v[0], pos_m: [v[1], v[2]] });
+        }
+        self.samples = samples;
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

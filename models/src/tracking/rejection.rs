@@ -267,6 +267,40 @@ impl Rejector {
     }
 }
 
+/// The state of the rejector: the rejected ids with their re-admission timers.
+impl crate::state::SaveState for Rejector {
+    fn save_state(&self, w: &mut crate::state::StateWriter) {
+        w.len(self.rejected.len());
+        for (id, r) in &self.rejected {
+            w.u32(*id);
+            w.bool(r.ok_since_s.is_some());
+            w.f64(r.ok_since_s.unwrap_or(0.0));
+        }
+    }
+
+    fn restore_state(
+        &mut self,
+        r: &mut crate::state::StateReader<'_>,
+    ) -> Result<(), crate::state::StateError> {
+        const WHAT: &str = "rejector";
+        let n = r.len(WHAT, 13)?;
+        let mut rejected = BTreeMap::new();
+        for _ in 0..n {
+            let id = r.u32(WHAT)?;
+            let has = r.bool(WHAT)?;
+            let since = r.f64(WHAT)?;
+            if has && since.is_nan() {
+                return Err(crate::state::StateError::new(WHAT, "re-admission time is NaN"));
+            }
+            if rejected.insert(id, Rejected { ok_since_s: has.then_some(since) }).is_some() {
+                return Err(crate::state::StateError::new(WHAT, format!("target {id} twice")));
+            }
+        }
+        self.rejected = rejected;
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -589,9 +589,139 @@ impl Tracker {
     }
 }
 
+/// Format version of [`Tracker`]'s state bytes (the first byte). Raise it whenever a
+/// field is added to, removed from or reordered in the state of the tracker or of a
+/// part it owns (accumulator, rejector, MPC, …): bytes of another version are refused.
+pub const TRACKER_STATE_VERSION: u8 = 1;
+
+/// The tracker's state: [`TRACKER_STATE_VERSION`], the particle generator's position,
+/// per known target (by id) its last-seen time and measurement window, the rejector,
+/// the commanded angles, the previous plan (the MPC's warm start and fallback), the wind
+/// estimate and the observer's last model state and control, and each band MPC's
+/// solver state. Its size depends on the number of targets, their measurement rate ×
+/// window and the horizon, never on the run's length. Settings, matrices and scratch
+/// are not in it: restore into a tracker built with the same settings.
+impl crate::state::SaveState for Tracker {
+    fn save_state(&self, w: &mut crate::state::StateWriter) {
+        w.u8(TRACKER_STATE_VERSION);
+        w.rng(&self.rng);
+        w.len(self.known.len());
+        for (id, k) in &self.known {
+            w.u32(*id);
+            w.f64(k.last_seen_s);
+            k.history.save_state(w);
+        }
+        self.rejector.save_state(w);
+        w.f64s(&self.commanded);
+        w.bool(self.plan.is_some());
+        if let Some(p) = &self.plan {
+            w.f64s(p.as_slice());
+        }
+        w.f64s(&self.wind_m_s);
+        w.bool(self.last.is_some());
+        if let Some((t, x, u)) = &self.last {
+            w.f64(*t);
+            w.f64s(x.as_slice());
+            w.f64s(u.as_slice());
+        }
+        w.len(self.mpcs.len());
+        for m in &self.mpcs {
+            m.save_state(w);
+        }
+    }
+
+    fn restore_state(
+        &mut self,
+        r: &mut crate::state::StateReader<'_>,
+    ) -> Result<(), crate::state::StateError> {
+        use crate::state::StateError;
+        let version = r.u8("tracker state version")?;
+        if version != TRACKER_STATE_VERSION {
+            return Err(StateError::new(
+                "tracker state version",
+                format!("{version}, this build reads {TRACKER_STATE_VERSION}"),
+            ));
+        }
+        // In place (a copy would rebuild every band's solver): on error the tracker
+        // is valid but its state unspecified, see `SaveState`.
+        let next = self;
+        next.reset();
+        r.rng("tracker rng", &mut next.rng)?;
+        let n = r.len("tracker known targets", 20)?;
+        for _ in 0..n {
+            let id = r.u32("tracker known target id")?;
+            let last_seen_s = r.finite("tracker known target last_seen_s")?;
+            let mut history = TargetHistory::new(next.settings.accumulator);
+            history.restore_state(r)?;
+            let k = Known {
+                history,
+                last_seen_s,
+                prediction: TargetPrediction::default(),
+                estimate_pos_m: None,
+            };
+            if next.known.insert(id, k).is_some() {
+                return Err(StateError::new("tracker known targets", format!("id {id} twice")));
+            }
+        }
+        next.rejector.restore_state(r)?;
+        r.finite_into("tracker commanded", &mut next.commanded)?;
+        let control_len = 3 * next.settings.horizon_steps;
+        next.plan = if r.bool("tracker plan")? {
+            let mut p = DVector::zeros(control_len);
+            r.finite_into("tracker plan", p.as_mut_slice())?;
+            Some(p)
+        } else {
+            None
+        };
+        r.finite_into("tracker wind estimate", &mut next.wind_m_s)?;
+        next.last = if r.bool("tracker last step")? {
+            let t = r.finite("tracker last step time")?;
+            let mut x = DVector::zeros(NX);
+            let mut u = DVector::zeros(3);
+            r.finite_into("tracker last step state", x.as_mut_slice())?;
+            r.finite_into("tracker last step control", u.as_mut_slice())?;
+            Some((t, x, u))
+        } else {
+            None
+        };
+        r.len_eq("tracker band MPCs", next.mpcs.len())?;
+        for m in &mut next.mpcs {
+            m.restore_state(r)?;
+        }
+        Ok(())
+    }
+}
+
+impl Tracker {
+    /// The state as bytes ([`crate::state::SaveState`]).
+    #[must_use]
+    pub fn state_bytes(&self) -> Vec<u8> {
+        use crate::state::SaveState as _;
+        let mut w = crate::state::StateWriter::new();
+        self.save_state(&mut w);
+        w.into_bytes()
+    }
+
+    /// Restores bytes of [`Tracker::state_bytes`] into this tracker (built with the
+    /// same settings); unchanged on error.
+    ///
+    /// # Errors
+    /// Malformed bytes, naming the field.
+    pub fn restore_state_bytes(&mut self, bytes: &[u8]) -> Result<(), crate::state::StateError> {
+        use crate::state::SaveState as _;
+        let mut r = crate::state::StateReader::new(bytes);
+        let mut next = self.clone();
+        next.restore_state(&mut r)?;
+        r.finish("tracker state")?;
+        *self = next;
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::tracking::camera::CameraMount;
     use crate::tracking::mpc::FallbackReason;
 
     fn meas(id: u32, t_s: f64, x: f64, y: f64) -> Measurement {
@@ -706,4 +836,117 @@ mod tests {
             assert_eq!(tr.step(t, &v, &ms(t)), copy.step(t, &v, &ms(t)));
         }
     }
+
+    /// A closed-loop-like feed: a vehicle drifting in wind, five targets of which one
+    /// leaves (rejection), one is lost for a while (timeout), measurements at 5 Hz.
+    fn feed(k: u32) -> (f64, PlantState, Vec<Measurement>) {
+        let t = 0.2 * f64::from(k);
+        let mut v = PlantState::hover_at([0.3 * t, -0.1 * t, 22.0 + (0.1 * t).sin()]);
+        v.vel_m_s = [0.3 + 0.2 * (0.5 * t).cos(), -0.1, 0.0];
+        let mut ms = vec![
+            meas(1, t, 3.0 * (0.2 * t).cos(), 3.0 * (0.2 * t).sin()),
+            meas(2, t, 8.0 + 0.4 * t, 2.0),
+            meas(3, t, -6.0, 4.0 + 0.3 * t),
+            meas(5, t, if t > 8.0 { 15.0 * (t - 8.0) } else { 1.0 }, -5.0),
+        ];
+        if !(10.0..14.0).contains(&t) {
+            ms.push(meas(4, t, -2.0, -3.0 - 0.2 * t));
+        }
+        (t, v, ms)
+    }
+
+    fn settings_variants() -> Vec<TrackerSettings> {
+        let d = TrackerSettings::default();
+        let mut fixed = d.clone();
+        fixed.camera.mount = CameraMount::Fixed { tilt_pitch_rad: 0.1, tilt_roll_rad: 0.0 };
+        fixed.n_particles = 40;
+        let mut clarabel = d.clone();
+        clarabel.mpc.active_set_enable = false;
+        clarabel.n_particles = 40;
+        vec![d, fixed, clarabel]
+    }
+
+    #[test]
+    fn a_restored_tracker_continues_bit_identically() {
+        for s in settings_variants() {
+            let mut tr = Tracker::new(s.clone()).unwrap();
+            let mut saved = Vec::new();
+            let mut outs = Vec::new();
+            for k in 0..120 {
+                if k % 17 == 3 {
+                    saved.push((k, tr.state_bytes()));
+                }
+                let (t, v, ms) = feed(k);
+                outs.push(tr.step(t, &v, &ms));
+            }
+            assert!(outs.iter().any(|o| !o.events.is_empty()), "rejection is exercised");
+            for (k0, bytes) in saved {
+                // A fresh tracker, built from the settings only.
+                let mut fresh = Tracker::new(s.clone()).unwrap();
+                fresh.restore_state_bytes(&bytes).unwrap();
+                assert_eq!(fresh.state_bytes(), bytes, "restore then save is the identity");
+                for k in k0..120 {
+                    let (t, v, ms) = feed(k);
+                    assert_eq!(fresh.step(t, &v, &ms), outs[k as usize], "step {k} after {k0}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_state_size_does_not_grow_with_the_run() {
+        let mut tr = Tracker::new(TrackerSettings::default()).unwrap();
+        let mut sizes = Vec::new();
+        for k in 0..400 {
+            let t = 0.2 * f64::from(k);
+            let v = PlantState::hover_at([0.0, 0.0, 25.0]);
+            tr.step(t, &v, &[meas(1, t, 0.5 * t, 0.0), meas(2, t, 10.0, 0.8 * t)]);
+            sizes.push(tr.state_bytes().len());
+        }
+        // Two targets with full windows: the same size at 20 s and at 80 s.
+        assert_eq!(sizes[99], sizes[399]);
+    }
+
+    #[test]
+    fn malformed_state_bytes_are_refused_by_name_and_leave_the_tracker_alone() {
+        let s = TrackerSettings { n_particles: 20, ..TrackerSettings::default() };
+        let mut tr = Tracker::new(s.clone()).unwrap();
+        for k in 0..30 {
+            let (t, v, ms) = feed(k);
+            tr.step(t, &v, &ms);
+        }
+        let bytes = tr.state_bytes();
+        let mut other = Tracker::new(s.clone()).unwrap();
+        let before = other.state_bytes();
+        // Every truncation, and every byte flipped (some flips are valid states: the
+        // envelope's checksum catches those in an FMU; none may panic).
+        for n in 0..bytes.len() {
+            let e = other.restore_state_bytes(&bytes[..n]).unwrap_err();
+            assert!(!e.what.is_empty(), "{e}");
+            assert_eq!(other.state_bytes(), before);
+        }
+        for i in 0..bytes.len() {
+            let mut b = bytes.clone();
+            b[i] ^= 0xA5;
+            let mut t = Tracker::new(s.clone()).unwrap();
+            if t.restore_state_bytes(&b).is_ok() {
+                let (t_s, v, ms) = feed(30);
+                assert!(t.step(t_s, &v, &ms).command.thrust.is_finite());
+            }
+        }
+        let mut b = bytes.clone();
+        b[0] = TRACKER_STATE_VERSION + 1;
+        let e = other.restore_state_bytes(&b).unwrap_err().to_string();
+        assert!(e.starts_with("tracker state version: "), "{e}");
+        let mut b = bytes;
+        b.push(0);
+        assert!(other.restore_state_bytes(&b).unwrap_err().to_string().contains("trailing"));
+        // Bytes of a tracker with a longer horizon do not fit these settings.
+        let long = Tracker::new(TrackerSettings { horizon_steps: 30, ..s.clone() }).unwrap();
+        let mut l = long;
+        let (t, v, ms) = feed(0);
+        l.step(t, &v, &ms);
+        assert!(other.restore_state_bytes(&l.state_bytes()).is_err());
+    }
+
 }

@@ -460,6 +460,23 @@ impl CondensedMpc {
     }
 }
 
+/// The state of one band's MPC is its Clarabel solver's (the dual active-set solver
+/// keeps nothing from one solve to the next: every solve prepares it anew; the
+/// previous plan, the warm start, is the tracker's). The matrices come from the
+/// settings.
+impl crate::state::SaveState for CondensedMpc {
+    fn save_state(&self, w: &mut crate::state::StateWriter) {
+        self.clarabel.save_state(w);
+    }
+
+    fn restore_state(
+        &mut self,
+        r: &mut crate::state::StateReader<'_>,
+    ) -> Result<(), crate::state::StateError> {
+        self.clarabel.restore_state(r)
+    }
+}
+
 /// Row i of A_in as (distinct row, sign).
 fn row_map(k: usize, i: usize) -> (usize, f64) {
     let ns = NS * k;
