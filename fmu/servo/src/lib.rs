@@ -41,9 +41,12 @@
 //! `*_solutions` (decompositions: 4 in general, 1 for a pure rotation) and
 //! `*_valid_solutions` (those passing the positive-depth test).
 //!
-//! State save/restore: get/set clones the model. Serialization writes the parameters
-//! and the inputs of every controller run; deserializing replays them, which by
-//! determinism restores the selection continuity bit for bit.
+//! State save/restore: get/set clones the model. Serialization writes a format version
+//! ([`FMU_STATE_VERSION`]), the parameters, the inputs, the outputs and, once the
+//! controller runs, its reference image and the selection continuity of its three view
+//! trackers (`uavtrack_models::state`); deserializing builds the controller for that
+//! reference and restores the continuity into it, bit for bit. Its size does not depend
+//! on the run's length.
 
 use nalgebra::{SVD, Vector3};
 use uavtrack_fmu_export::{
@@ -51,6 +54,7 @@ use uavtrack_fmu_export::{
     ModelInfo, STANDARD_LOG_CATEGORIES, StepOutcome, Variable, export_fmu, field, fields,
 };
 use uavtrack_models::servo::camera::{Feature, Intrinsics};
+use uavtrack_models::state::{SaveState as _, StateReader, StateWriter};
 use uavtrack_models::servo::control::{
     DesiredRates, ServoController, ServoOutput, ServoSettings, ServoStatus, View, ViewTracker,
 };
@@ -210,9 +214,12 @@ pub struct ServoFmu {
     settings: Option<ServoSettings>,
     running: Option<Running>,
     out: Outputs,
-    /// Inputs of every controller run, for serialization.
-    journal: Vec<Inputs>,
 }
+
+/// Format version of the servo FMU's model bytes in a serialized FMU state (the first
+/// byte). Version 1 was the inputs of every controller run, replayed on restore; 2 is
+/// the state itself. Raise it when the layout changes.
+pub const FMU_STATE_VERSION: u8 = 2;
 
 fn homography_code(s: HomographyStatus) -> i32 {
     match s {
@@ -271,7 +278,6 @@ impl ServoFmu {
             settings: None,
             running: None,
             out: Outputs::default(),
-            journal: Vec::new(),
         }
     }
 
@@ -362,7 +368,6 @@ impl ServoFmu {
         self.out.desired_h_condition = c;
         self.out.desired_solutions = a;
         self.out.desired_valid_solutions = b;
-        self.journal.push(inp);
         Ok(())
     }
 
@@ -423,7 +428,6 @@ impl FmuModel for ServoFmu {
         self.settings = Some(self.settings_from_params()?);
         self.running = None;
         self.out = Outputs::default();
-        self.journal.clear();
         Ok(())
     }
 
@@ -438,40 +442,138 @@ impl FmuModel for ServoFmu {
     }
 
     fn serialize(&self) -> Vec<u8> {
-        let mut b = Vec::new();
+        let mut b = vec![FMU_STATE_VERSION];
         fields::write_parameters(FIELDS, self, &mut b);
         b.push(u8::from(self.settings.is_some()));
-        b.extend((self.journal.len() as u64).to_le_bytes());
-        self.journal.iter().for_each(|inp| inp.write(&mut b));
         self.inputs.write(&mut b);
+        self.out.write(&mut b);
+        let mut w = StateWriter::new();
+        w.bool(self.running.is_some());
+        if let Some(run) = &self.running {
+            w.len(run.reference.len());
+            run.reference.iter().for_each(|p| w.f64s(p));
+            run.controller.save_state(&mut w);
+            run.rates.save_state(&mut w);
+        }
+        let state = w.into_bytes();
+        b.extend((state.len() as u64).to_le_bytes());
+        b.extend(state);
         b
     }
 
     fn deserialize(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
         let mut r = ByteReader::new(bytes, "servo state");
+        let version = r.u8()?;
+        if version != FMU_STATE_VERSION {
+            return Err(format!(
+                "servo state: format version {version}, this FMU reads {FMU_STATE_VERSION} \
+                 (a state of another build)"
+            )
+            .into());
+        }
         let mut next = Self::fresh();
         fields::read_parameters(FIELDS, &mut next, &mut r)
             .map_err(|e| format!("servo state: {e}"))?;
         let initialized = r.u8()? != 0;
-        let n = r.u64()? as usize;
-        let mut journal = Vec::with_capacity(n.min(1 << 16));
-        for _ in 0..n {
-            journal.push(Inputs::read(&mut r)?);
-        }
-        let inputs = Inputs::read(&mut r)?;
+        next.inputs = Inputs::read(&mut r)?;
+        next.out = Outputs::read(&mut r)?;
+        let len = usize::try_from(r.u64()?).map_err(|_| "servo state: truncated")?;
+        let state = r.take(len)?;
         r.finish()?;
+        let mut sr = StateReader::new(state);
+        let running = sr.bool("servo running").map_err(|e| format!("servo state: {e}"))?;
         if initialized {
-            next.exit_initialization(&mut Logger::capture(STANDARD_LOG_CATEGORIES))?;
-            for inp in journal {
-                next.inputs = inp;
-                next.run_controller()?;
+            let s = next.settings_from_params()?;
+            next.settings = Some(s);
+            if running {
+                next.running = Some(
+                    Self::restore_running(s, &mut sr).map_err(|e| format!("servo state: {e}"))?,
+                );
             }
-        } else if !journal.is_empty() {
-            return Err("servo state: controller runs before initialization".into());
+        } else if running {
+            return Err("servo state: a controller run before initialization".into());
         }
-        next.inputs = inputs;
+        sr.finish("servo state").map_err(|e| e.to_string())?;
         *self = next;
         Ok(())
+    }
+}
+
+impl ServoFmu {
+    /// The running controller of a state: built for its reference image, with the
+    /// selection continuity restored.
+    fn restore_running(s: ServoSettings, r: &mut StateReader<'_>) -> Result<Running, String> {
+        let n = r.len("servo reference", 16).map_err(|e| e.to_string())?;
+        let mut reference = vec![[0.0; 2]; n];
+        for p in &mut reference {
+            r.finite_into("servo reference", p).map_err(|e| e.to_string())?;
+        }
+        let mut controller =
+            ServoController::new(s, reference.clone()).map_err(|e| e.to_string())?;
+        controller.restore_state(r).map_err(|e| e.to_string())?;
+        let mut rates = ViewTracker::new(s.a_d_hat, reference.clone());
+        rates.restore_state(r).map_err(|e| e.to_string())?;
+        Ok(Running { controller, rates, reference })
+    }
+}
+
+impl Outputs {
+    /// The Float64 outputs in declaration order, then the Int32, then the flag.
+    fn write(&self, b: &mut Vec<u8>) {
+        let mid = [self.e_v_norm, self.e_wn_norm_rad, self.z1_hat_m];
+        let cond = [self.live_h_condition, self.desired_h_condition];
+        let f = self
+            .v_c_m_s
+            .iter()
+            .chain(&self.w_c_rad_s)
+            .chain(&self.e_v)
+            .chain(&self.e_wn_rad)
+            .chain(&mid)
+            .chain(&self.de_wd_rad_s)
+            .chain(&self.dm_ed_1_s)
+            .chain(&cond);
+        f.for_each(|v| b.extend(v.to_le_bytes()));
+        let i = [
+            self.status,
+            self.status_index,
+            self.homography_status,
+            self.live_solutions,
+            self.live_valid_solutions,
+            self.desired_solutions,
+            self.desired_valid_solutions,
+        ];
+        i.iter().for_each(|v| b.extend(v.to_le_bytes()));
+        b.push(u8::from(self.live_pure_rotation));
+    }
+
+    fn read(r: &mut ByteReader<'_>) -> Result<Self, String> {
+        let mut o = Self::default();
+        for v in o
+            .v_c_m_s
+            .iter_mut()
+            .chain(&mut o.w_c_rad_s)
+            .chain(&mut o.e_v)
+            .chain(&mut o.e_wn_rad)
+            .chain([&mut o.e_v_norm, &mut o.e_wn_norm_rad, &mut o.z1_hat_m])
+            .chain(&mut o.de_wd_rad_s)
+            .chain(&mut o.dm_ed_1_s)
+            .chain([&mut o.live_h_condition, &mut o.desired_h_condition])
+        {
+            *v = r.f64()?;
+        }
+        for v in [
+            &mut o.status,
+            &mut o.status_index,
+            &mut o.homography_status,
+            &mut o.live_solutions,
+            &mut o.live_valid_solutions,
+            &mut o.desired_solutions,
+            &mut o.desired_valid_solutions,
+        ] {
+            *v = r.i32()?;
+        }
+        o.live_pure_rotation = r.u8()? != 0;
+        Ok(o)
     }
 }
 

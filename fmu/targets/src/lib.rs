@@ -21,9 +21,13 @@
 //! and a logged message naming the file, the limit and the parameter that raises it; the
 //! host process is never at risk (memory stays near 24 bytes per row read).
 //!
-//! Serialization writes the parameters, the parsed recording (not the file: the state
-//! is self-contained) and the journal of output times; deserializing rebuilds the source
-//! and replays the journal, which by determinism restores the state bit for bit.
+//! Serialization writes a format version ([`FMU_STATE_VERSION`]), the parameters, the
+//! parsed recording (not the file: the state is self-contained), the source's state
+//! (synthetic targets: each one's generator position, kinematics and maneuver;
+//! `uavtrack_models::state`), the measurement model's next sample, the measurement
+//! generator's position and the slots; deserializing rebuilds the source from the
+//! parameters and restores that state into it, bit for bit. Its size does not depend
+//! on the run's length.
 
 use std::path::{Path, PathBuf};
 
@@ -34,6 +38,7 @@ use uavtrack_fmu_export::{
     ModelInfo, STANDARD_LOG_CATEGORIES, StepOutcome, Variable, export_fmu, field, fields,
 };
 use uavtrack_io::{LineLimits, Lines};
+use uavtrack_models::state::{SaveState as _, StateError, StateReader, StateWriter};
 use uavtrack_models::tracking::targets::{
     CsvParser, GroupSettings, GroupTargets, Measurement, MeasurementModel, MeasurementSettings,
     RecordedTargets, RogueSettings, SyntheticKind, SyntheticSettings, SyntheticTargets, TargetKind,
@@ -368,9 +373,12 @@ pub struct TargetsFmu {
     slots: [Slot; N_SLOTS],
     truth: Vec<TargetTruth>,
     batch: Vec<Measurement>,
-    /// Every time the outputs were computed for (initialization, then each step end).
-    journal: Vec<f64>,
 }
+
+/// Format version of the targets FMU's model bytes in a serialized FMU state (the first
+/// byte). Version 1 was a journal of output times replayed on restore; 2 is the state
+/// itself. Raise it when the layout changes.
+pub const FMU_STATE_VERSION: u8 = 2;
 
 fn kind_code(k: TargetKind) -> i32 {
     match k {
@@ -394,7 +402,6 @@ impl TargetsFmu {
             slots: [Slot::default(); N_SLOTS],
             truth: Vec::with_capacity(N_SLOTS),
             batch: Vec::with_capacity(N_SLOTS),
-            journal: Vec::new(),
         }
     }
 
@@ -516,7 +523,6 @@ impl TargetsFmu {
         self.rng = ChaCha8Rng::seed_from_u64(self.p.measurement_seed as u64);
         self.source = Some(source);
         self.slots = [Slot::default(); N_SLOTS];
-        self.journal.clear();
         Ok(())
     }
 
@@ -540,7 +546,6 @@ impl TargetsFmu {
                 slot.meas = Some(*m);
             }
         }
-        self.journal.push(t_s);
     }
 }
 
@@ -604,7 +609,7 @@ impl FmuModel for TargetsFmu {
     }
 
     fn serialize(&self) -> Vec<u8> {
-        let mut b = Vec::new();
+        let mut b = vec![FMU_STATE_VERSION];
         fields::write_parameters(FIELDS, self, &mut b);
         b.push(u8::from(self.source.is_some()));
         match &self.source {
@@ -614,13 +619,50 @@ impl FmuModel for TargetsFmu {
             }
             _ => b.push(0),
         }
-        b.extend((self.journal.len() as u64).to_le_bytes());
-        self.journal.iter().for_each(|t| b.extend(t.to_le_bytes()));
+        let mut w = StateWriter::new();
+        match &self.source {
+            Some(Source::Synthetic(s)) => s.save_state(&mut w),
+            Some(Source::Group(g)) => g.save_state(&mut w),
+            Some(Source::Recorded(_)) | None => {} // a recording has no state of its own
+        }
+        if let Some(m) = &self.measure {
+            m.save_state(&mut w);
+        }
+        w.rng(&self.rng);
+        for slot in &self.slots {
+            w.bool(slot.truth.is_some());
+            let t = slot.truth.unwrap_or(TargetTruth {
+                id: 0,
+                kind: TargetKind::Other,
+                pos_m: [0.0; 2],
+                vel_m_s: [0.0; 2],
+                valid: false,
+            });
+            w.u32(t.id);
+            w.u8(kind_code(t.kind) as u8);
+            w.f64s(&[t.pos_m[0], t.pos_m[1], t.vel_m_s[0], t.vel_m_s[1]]);
+            w.bool(t.valid);
+            w.bool(slot.meas.is_some());
+            let m = slot.meas.unwrap_or(Measurement { id: 0, t_s: 0.0, pos_m: [0.0; 2] });
+            w.u32(m.id);
+            w.f64s(&[m.t_s, m.pos_m[0], m.pos_m[1]]);
+        }
+        let state = w.into_bytes();
+        b.extend((state.len() as u64).to_le_bytes());
+        b.extend(state);
         b
     }
 
     fn deserialize(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
         let mut r = ByteReader::new(bytes, "targets state");
+        let version = r.u8()?;
+        if version != FMU_STATE_VERSION {
+            return Err(format!(
+                "targets state: format version {version}, this FMU reads {FMU_STATE_VERSION} \
+                 (a state of another build)"
+            )
+            .into());
+        }
         let mut next = self.clone();
         fields::read_parameters(FIELDS, &mut next, &mut r)
             .map_err(|e| format!("targets state: {e}"))?;
@@ -629,26 +671,71 @@ impl FmuModel for TargetsFmu {
             0 => None,
             _ => Some(read_recording(&mut r)?),
         };
-        let n = r.u64()? as usize;
-        // Bounded by the bytes present, so a corrupt count cannot allocate wildly.
-        let mut times = Vec::with_capacity(n.min(bytes.len() / 8));
-        for _ in 0..n {
-            times.push(r.f64()?);
-        }
+        let len = usize::try_from(r.u64()?).map_err(|_| "targets state: truncated")?;
+        let state = r.take(len)?;
         r.finish()?;
         if built && next.p.source == "csv" && restored.is_none() {
             return Err("targets state: a CSV source without its recording".into());
         }
         next.restored = restored;
         next.source = None;
+        next.measure = None;
         if built {
             next.build()?;
-            for t in times {
-                next.update(t);
-            }
+            next.restore_dynamic(state).map_err(|e| format!("targets state: {e}"))?;
+        } else if !state.is_empty() {
+            return Err("targets state: source state of an uninitialized instance".into());
         }
         *self = next;
         Ok(())
+    }
+}
+
+impl TargetsFmu {
+    /// Restores what `serialize` wrote after the recording into a freshly built source.
+    fn restore_dynamic(&mut self, bytes: &[u8]) -> Result<(), StateError> {
+        let mut r = StateReader::new(bytes);
+        match self.source.as_mut() {
+            Some(Source::Synthetic(s)) => s.restore_state(&mut r)?,
+            Some(Source::Group(g)) => g.restore_state(&mut r)?,
+            Some(Source::Recorded(_)) | None => {}
+        }
+        if let Some(m) = self.measure.as_mut() {
+            m.restore_state(&mut r)?;
+        }
+        r.rng("measurement rng", &mut self.rng)?;
+        for slot in &mut self.slots {
+            let has_truth = r.bool("slot truth")?;
+            let id = r.u32("slot truth id")?;
+            let kind = kind_of_code(r.u8("slot truth kind")?)
+                .ok_or_else(|| StateError::new("slot truth kind", "bad kind code"))?;
+            let mut v = [0.0; 4];
+            r.finite_into("slot truth", &mut v)?;
+            let valid = r.bool("slot truth valid")?;
+            slot.truth = has_truth.then_some(TargetTruth {
+                id,
+                kind,
+                pos_m: [v[0], v[1]],
+                vel_m_s: [v[2], v[3]],
+                valid,
+            });
+            let has_meas = r.bool("slot measurement")?;
+            let id = r.u32("slot measurement id")?;
+            let mut m = [0.0; 3];
+            r.finite_into("slot measurement", &mut m)?;
+            slot.meas = has_meas.then_some(Measurement { id, t_s: m[0], pos_m: [m[1], m[2]] });
+        }
+        r.finish("targets state")
+    }
+}
+
+fn kind_of_code(k: u8) -> Option<TargetKind> {
+    match k {
+        0 => Some(TargetKind::Walk),
+        1 => Some(TargetKind::Bike),
+        2 => Some(TargetKind::Car),
+        3 => Some(TargetKind::Other),
+        _ => None,
     }
 }
 
@@ -672,13 +759,9 @@ fn read_recording(r: &mut ByteReader<'_>) -> Result<RecordedTargets, String> {
     let mut tracks = Vec::new();
     for _ in 0..n {
         let id = r.u32()?;
-        let kind = match r.u8()? {
-            0 => TargetKind::Walk,
-            1 => TargetKind::Bike,
-            2 => TargetKind::Car,
-            3 => TargetKind::Other,
-            k => return Err(format!("targets state: bad kind code {k}")),
-        };
+        let code = r.u8()?;
+        let kind =
+            kind_of_code(code).ok_or_else(|| format!("targets state: bad kind code {code}"))?;
         let samples = usize::try_from(r.u64()?).map_err(|_| "targets state: truncated")?;
         let times = r.take(samples.checked_mul(8).ok_or("targets state: truncated")?)?;
         let pos = r.take(samples.checked_mul(16).ok_or("targets state: truncated")?)?;

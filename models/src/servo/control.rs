@@ -409,6 +409,58 @@ impl ServoController {
     }
 }
 
+/// The state of a view tracker: the previous decomposition (selection continuity).
+/// Intrinsics and the reference image come from the constructor.
+impl crate::state::SaveState for ViewTracker {
+    fn save_state(&self, w: &mut crate::state::StateWriter) {
+        w.bool(self.previous.is_some());
+        if let Some(d) = &self.previous {
+            w.f64s(d.rotation.as_slice());
+            w.f64s(d.x_h.as_slice());
+            w.f64s(d.normal.as_slice());
+            w.bool(d.pure_rotation);
+        }
+    }
+
+    fn restore_state(
+        &mut self,
+        r: &mut crate::state::StateReader<'_>,
+    ) -> Result<(), crate::state::StateError> {
+        self.previous = if r.bool("view tracker previous")? {
+            let mut rotation = Matrix3::zeros();
+            let mut x_h = Vector3::zeros();
+            let mut normal = Vector3::zeros();
+            r.finite_into("view tracker rotation", rotation.as_mut_slice())?;
+            r.finite_into("view tracker x_h", x_h.as_mut_slice())?;
+            r.finite_into("view tracker normal", normal.as_mut_slice())?;
+            let pure_rotation = r.bool("view tracker pure rotation")?;
+            Some(super::homography::Decomposition { rotation, x_h, normal, pure_rotation })
+        } else {
+            None
+        };
+        Ok(())
+    }
+}
+
+/// The state of the controller: its live and desired view trackers'.
+impl crate::state::SaveState for ServoController {
+    fn save_state(&self, w: &mut crate::state::StateWriter) {
+        self.live.save_state(w);
+        self.desired.save_state(w);
+    }
+
+    fn restore_state(
+        &mut self,
+        r: &mut crate::state::StateReader<'_>,
+    ) -> Result<(), crate::state::StateError> {
+        let (mut live, mut desired) = (self.live.clone(), self.desired.clone());
+        live.restore_state(r)?;
+        desired.restore_state(r)?;
+        (self.live, self.desired) = (live, desired);
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -137,6 +137,26 @@ impl TargetSource for GroupTargets {
     }
 }
 
+/// The state of the group: its leader's and the heading it last moved along (members
+/// and ids come from the settings and seed).
+impl crate::state::SaveState for GroupTargets {
+    fn save_state(&self, w: &mut crate::state::StateWriter) {
+        self.leader.save_state(w);
+        w.f64(self.heading_rad);
+    }
+
+    fn restore_state(
+        &mut self,
+        r: &mut crate::state::StateReader<'_>,
+    ) -> Result<(), crate::state::StateError> {
+        let mut leader = self.leader.clone();
+        leader.restore_state(r)?;
+        let heading_rad = r.finite("group heading")?;
+        (self.leader, self.heading_rad) = (leader, heading_rad);
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

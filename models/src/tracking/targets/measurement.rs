@@ -128,6 +128,22 @@ impl MeasurementModel {
     }
 }
 
+/// The state of the measurement model: the index of the next sample time (the noise and
+/// dropout generator is the caller's).
+impl crate::state::SaveState for MeasurementModel {
+    fn save_state(&self, w: &mut crate::state::StateWriter) {
+        w.u64(self.next_k);
+    }
+
+    fn restore_state(
+        &mut self,
+        r: &mut crate::state::StateReader<'_>,
+    ) -> Result<(), crate::state::StateError> {
+        self.next_k = r.u64("measurement next sample")?;
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::super::TargetKind;

@@ -493,6 +493,50 @@ impl TargetSource for SyntheticTargets {
     }
 }
 
+/// The state of the generator: the committed step count and per agent its generator
+/// position, kinematics, current maneuver segment and rogue origin. Kinds, dynamics,
+/// ids and seeds come from the settings: restore into a generator built with the same
+/// settings and seed.
+impl crate::state::SaveState for SyntheticTargets {
+    fn save_state(&self, w: &mut crate::state::StateWriter) {
+        w.u64(self.step);
+        w.len(self.agents.len());
+        for a in &self.agents {
+            w.rng(&a.rng);
+            let s = &a.state;
+            w.f64s(&[s.pos_m[0], s.pos_m[1], s.speed_m_s, s.heading_rad, a.a_lon_m_s2, a.a_lat_m_s2]);
+            w.u64(a.steps_left);
+            w.bool(a.returning);
+            w.bool(a.rogue_origin_m.is_some());
+            w.f64s(&a.rogue_origin_m.unwrap_or_default());
+        }
+    }
+
+    fn restore_state(
+        &mut self,
+        r: &mut crate::state::StateReader<'_>,
+    ) -> Result<(), crate::state::StateError> {
+        let step = r.u64("synthetic targets step")?;
+        r.len_eq("synthetic targets agents", self.agents.len())?;
+        let mut agents = self.agents.clone();
+        for a in &mut agents {
+            r.rng("synthetic target rng", &mut a.rng)?;
+            let mut v = [0.0; 6];
+            r.finite_into("synthetic target kinematics", &mut v)?;
+            a.state = Kinematics { pos_m: [v[0], v[1]], speed_m_s: v[2], heading_rad: v[3] };
+            (a.a_lon_m_s2, a.a_lat_m_s2) = (v[4], v[5]);
+            a.steps_left = r.u64("synthetic target segment")?;
+            a.returning = r.bool("synthetic target returning")?;
+            let rogue = r.bool("synthetic target rogue")?;
+            let mut o = [0.0; 2];
+            r.finite_into("synthetic target rogue origin", &mut o)?;
+            a.rogue_origin_m = rogue.then_some(o);
+        }
+        (self.step, self.agents) = (step, agents);
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
