@@ -406,6 +406,40 @@ impl<'a> Inst<'a> {
         }
     }
 
+    /// Sets Boolean values (FMI 2.0 as 0/1 ints).
+    pub fn set_bool(&mut self, vrs: &[u32], v: &[bool]) -> R {
+        assert_eq!(vrs.len(), v.len());
+        if self.lib.v3 {
+            let f = sym!(self.lib, f3::fmi3SetBooleanTYPE, "fmi3SetBoolean");
+            Ok((unsafe { f(self.ptr, vrs.as_ptr(), vrs.len(), v.as_ptr(), v.len()) }, ()))
+        } else {
+            let f = sym!(self.lib, f2::fmi2SetBooleanTYPE, "fmi2SetBoolean");
+            let b: Vec<i32> = v.iter().map(|&x| i32::from(x)).collect();
+            Ok((unsafe { f(self.ptr, vrs.as_ptr(), vrs.len(), b.as_ptr()) }, ()))
+        }
+    }
+
+    /// FMI 3.0 fmi3SetFloat64 / fmi3GetFloat64 with the counts given apart from the
+    /// buffers (a misuse probe: `n_values` ≠ `n_vrs`), and null arrays when `null`. The
+    /// buffers are at least as long as either count, so an FMU that reads or writes the
+    /// count it was given stays inside them.
+    pub fn float64_counts(&mut self, set: bool, vrs: &[u32], n_values: usize, null: bool) -> R {
+        if !self.lib.v3 {
+            return Err("FMI 3.0 only".into());
+        }
+        let mut v = vec![0.5; n_values.max(vrs.len())];
+        let pv = if null { std::ptr::null() } else { vrs.as_ptr() };
+        if set {
+            let f = sym!(self.lib, f3::fmi3SetFloat64TYPE, "fmi3SetFloat64");
+            let pvals = if null { std::ptr::null() } else { v.as_ptr() };
+            Ok((unsafe { f(self.ptr, pv, vrs.len(), pvals, n_values) }, ()))
+        } else {
+            let f = sym!(self.lib, f3::fmi3GetFloat64TYPE, "fmi3GetFloat64");
+            let pvals = if null { std::ptr::null_mut() } else { v.as_mut_ptr() };
+            Ok((unsafe { f(self.ptr, pv, vrs.len(), pvals, n_values) }, ()))
+        }
+    }
+
     /// GetFMUState; the pointer is freed with [`Inst::free_state`].
     pub fn get_state(&mut self) -> R<*mut c_void> {
         let mut p: *mut c_void = std::ptr::null_mut();

@@ -20,6 +20,7 @@
 pub mod binary;
 pub mod dynamic;
 mod ffi;
+pub mod fuzz;
 pub mod model;
 pub mod statics;
 
@@ -339,6 +340,9 @@ pub fn cli_main(args: &[OsString]) -> ExitCode {
     };
     if args.first().is_some_and(|a| a == "--dynamic-child") {
         return dynamic::child_main(&args[1..]);
+    }
+    if args.first().is_some_and(|a| a == "--fuzz-child") {
+        return fuzz::child_main(&args[1..]);
     }
     let mut files = Vec::new();
     let (mut json, mut junit, mut only) = (false, None::<PathBuf>, Only::All);
