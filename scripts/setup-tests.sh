@@ -5,6 +5,7 @@
 #     FMUs with) and scripts/find-libclang.sh — clang-sys's own search rules — finds no
 #     usable libclang; apt-get as root, else through sudo;
 #   - python3 and its venv module (Debian's python3-venv) when missing, the same way;
+#   - as root, Debian's slurm-wlm and munge for scripts/slurm-test.sh;
 #   - .venv with the pinned Python test tools of tests/requirements.txt (fmpy, pytest…).
 # ../shared/data beside the checkout is optional: without it the tests that read its
 # recordings (not redistributable, fixtures/README.md) are skipped, and test.sh lists them.
@@ -27,6 +28,11 @@ if ! command -v python3 >/dev/null 2>&1; then
   apt_packages+=(python3 python3-venv)
 elif [ ! -x .venv/bin/python ] && ! python3 -c 'import ensurepip, venv' >/dev/null 2>&1; then
   apt_packages+=(python3-venv)
+fi
+# Debian's slurm-wlm and munge for scripts/slurm-test.sh (the README's job array on a
+# single-node Slurm; it runs the daemons, so as root only).
+if [ "$(id -u)" -eq 0 ] && ! { command -v sbatch && command -v munged; } >/dev/null 2>&1; then
+  apt_packages+=(slurm-wlm munge)
 fi
 if [ ${#apt_packages[@]} -gt 0 ]; then
   echo "== installing ${apt_packages[*]} (apt-get)"

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite: formatting, lints, Rust unit/property/closed-loop tests, doc
-# tests, then the FMUs built and exercised through fmpy (Python tests in tests/).
+# tests, then the FMUs built and exercised through fmpy (Python tests in tests/), then the
+# README's Slurm job array on a single-node Slurm (scripts/slurm-test.sh, as root).
 # Usage: scripts/test.sh   — first installs what the tests need (scripts/setup-tests.sh):
 # the pinned Python tools of tests/requirements.txt into .venv, and Debian's libclang-dev
 # while a dependency still runs bindgen.
@@ -55,6 +56,19 @@ rc=0
 .venv/bin/python -m pytest -rs || rc=$?
 if [ "$rc" -eq 5 ]; then
   echo "error: pytest collected no tests (exit code 5)" >&2
+fi
+echo "== the README's Slurm job array on a single-node Slurm (scripts/slurm-test.sh)"
+if [ "$(id -u)" -eq 0 ]; then
+  slurm_log=$(mktemp)
+  if bash scripts/slurm-test.sh >"$slurm_log" 2>&1; then
+    tail -3 "$slurm_log"
+  else
+    cat "$slurm_log"
+    rc=1
+  fi
+  rm -f "$slurm_log"
+else
+  echo "scripts/slurm-test.sh: needs root (it runs slurmctld, slurmd and munged)" >>"$UAVTRACK_SKIP_LOG"
 fi
 skip_summary
 exit "$rc"

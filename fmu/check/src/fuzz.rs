@@ -18,9 +18,8 @@
 //!
 //! Values are chosen so that a legal sequence stays cheap: parameters near their start
 //! values (an Int32 parameter ± 1: `n_particles` at its maximum would make every step
-//! slow, not wrong), legal step sizes up to 10 s. Steps of 1e300 s are left out: the
-//! models integrate with sub-steps of a fixed size and would run for ever (see the
-//! closing note of issue 17); `FMI_FUZZ_HUGE_STEPS=1` puts them in.
+//! slow, not wrong), legal step sizes up to 10 s; a step of 1e300 s is among the wild
+//! values (it made the targets FMU loop for ever before it refused steps over 10⁴ s).
 
 use std::collections::BTreeMap;
 use std::ffi::c_void;
@@ -101,6 +100,8 @@ pub struct Summary {
     pub replayed: u64,
     /// Calls per status name.
     pub statuses: BTreeMap<String, u64>,
+    /// Calls per kind and status (`DoStep OK`, …).
+    pub kinds: BTreeMap<String, u64>,
     /// Violations (empty: passed).
     pub failures: Vec<String>,
 }
@@ -153,7 +154,6 @@ struct Fuzzer<'a> {
     vars: Vars,
     calls_log: std::fs::File,
     summary: Summary,
-    huge_steps: bool,
 }
 
 /// Result of one call: status, the values it returned (as bits), and a label.
@@ -262,6 +262,9 @@ impl Fuzzer<'_> {
                     self.summary.calls -= 1;
                 } else {
                     let name = crate::ffi::status_name(status);
+                    let dbg = format!("{op:?}");
+                    let kind = dbg.split(|c: char| !c.is_alphanumeric()).next().unwrap_or("");
+                    *self.summary.kinds.entry(format!("{kind} {name}")).or_default() += 1;
                     *self.summary.statuses.entry(name).or_default() += 1;
                 }
                 Done { status, trace }
@@ -282,6 +285,25 @@ impl Fuzzer<'_> {
         let vars = &self.vars;
         let wild = !legal_only && r.chance(0.25);
         let n = 1 + r.below(4);
+        // Half of the calls move the instance along its life cycle, so that sequences
+        // spend their calls stepping rather than resetting.
+        if r.chance(0.5) {
+            let h = [1e-3, 0.01, 0.05, 0.2, 0.2, 1.0][r.below(6)];
+            let op = match st {
+                St::Instantiated => Op::EnterInit { start: 0.0, stop: None },
+                St::Init => Op::ExitInit,
+                St::Step if r.chance(0.7) => Op::DoStep { t, h },
+                St::Step => {
+                    let cands: Vec<Var> =
+                        vars.f64s.iter().filter(|v| v.causality == "input").cloned().collect();
+                    let picked: Vec<&Var> = (0..n).filter_map(|_| r.pick(&cands)).collect();
+                    let vals = picked.iter().map(|v| legal_f64(r, v)).collect();
+                    Op::SetF64(picked.iter().map(|v| v.vr).collect(), vals)
+                }
+                St::Terminated | St::Error => Op::Reset,
+            };
+            return op;
+        }
         loop {
             let op = match r.below(16) {
                 0 => Op::EnterInit {
@@ -292,10 +314,7 @@ impl Fuzzer<'_> {
                 2..=4 => {
                     let legal_h = [1e-3, 0.01, 0.05, 0.2, 0.2, 0.3, 1.0, 10.0 * r.unit() + 1e-6][r.below(8)];
                     let h = if wild {
-                        let mut bad = vec![0.0, -0.2, f64::NAN, f64::INFINITY, -f64::INFINITY, f64::MIN_POSITIVE];
-                        if self.huge_steps {
-                            bad.push(1e300);
-                        }
+                        let bad = [0.0, -0.2, f64::NAN, f64::INFINITY, -f64::INFINITY, f64::MIN_POSITIVE, 1e300];
                         bad[r.below(bad.len())]
                     } else {
                         legal_h
@@ -362,7 +381,7 @@ impl Fuzzer<'_> {
                         },
                     }
                 }
-                14 => Op::Reset,
+                14 if r.chance(0.3) => Op::Reset,
                 15 => Op::Terminate,
                 _ => continue,
             };
@@ -537,7 +556,6 @@ pub fn fuzz(fmu: &Path, seed: u64, calls: u64, calls_log: &Path) -> Result<Summa
         vars,
         calls_log: std::fs::File::create(calls_log).map_err(|e| e.to_string())?,
         summary: Summary::default(),
-        huge_steps: std::env::var("FMI_FUZZ_HUGE_STEPS").is_ok_and(|v| v == "1"),
     };
     let mut r = Rng(seed);
     let mut seq = 0;

@@ -3,7 +3,8 @@
 //! hang is a failure naming the FMU, the seed and the calls of the sequence it died in.
 //!
 //! `FMI_FUZZ_CALLS` (default 100000: about 8,300 per FMU and version) and `FMI_FUZZ_SEED`
-//! (default 17) change the run; the summary (calls, statuses seen) is printed.
+//! (default 17) change the run, `FMI_FUZZ_TIMEOUT_S` (default 60) the time a child may
+//! take before it counts as hung; the summary (calls, statuses seen) is printed.
 
 use std::collections::BTreeMap;
 use std::io::Read;
@@ -37,7 +38,7 @@ fn run(job: &Job, calls: u64) -> Result<Summary, String> {
         .spawn()
         .map_err(|e| format!("cannot start fmu-check: {e}"))?;
     let t0 = Instant::now();
-    let limit = Duration::from_secs(env_u64("FMI_FUZZ_TIMEOUT_S", 300));
+    let limit = Duration::from_secs(env_u64("FMI_FUZZ_TIMEOUT_S", 60));
     let status = loop {
         if let Some(s) = child.try_wait().map_err(|e| e.to_string())? {
             break Some(s);

@@ -449,6 +449,17 @@ impl FmuModel for Multirotor {
         h_s: f64,
         _log: &mut Logger,
     ) -> Result<StepOutcome, ModelError> {
+        // The plant integrates in sub-steps of at most max_step_s: a step of 1e300 s
+        // would never return (found by the FMI call fuzzer).
+        let substeps = h_s / self.params.max_step_s;
+        if substeps > MAX_SUBSTEPS {
+            return Err(format!(
+                "communication step {h_s} s needs {substeps:.3e} integration sub-steps of \
+                 max_step_s = {} s; at most {MAX_SUBSTEPS:e} per doStep",
+                self.params.max_step_s
+            )
+            .into());
+        }
         let next = plant::advance(&self.params, &self.state, &self.command, self.wind_m_s, h_s);
         if !next.is_finite() {
             return Err(format!("plant state became non-finite over a {h_s} s step").into());
@@ -487,6 +498,10 @@ impl FmuModel for Multirotor {
         Ok(())
     }
 }
+
+/// Most integration sub-steps one `doStep` takes (longer steps are refused with an
+/// Error, not integrated for hours).
+const MAX_SUBSTEPS: f64 = 1e7;
 
 export_fmu!(Multirotor);
 

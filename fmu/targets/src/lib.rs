@@ -48,6 +48,10 @@ use uavtrack_models::tracking::targets::{
 /// Number of target slots.
 pub const N_SLOTS: usize = 16;
 
+/// Longest communication step one `doStep` takes, s (longer ones are refused with an
+/// Error: the synthetic targets would need more than 10⁵ internal steps).
+pub const MAX_STEP_S: f64 = 1e4;
+
 /// Value-reference stride of the per-slot outputs `target[i].*` (base 100).
 const SLOT: u32 = 11;
 
@@ -604,6 +608,15 @@ impl FmuModel for TargetsFmu {
         h_s: f64,
         _log: &mut Logger,
     ) -> Result<StepOutcome, ModelError> {
+        if h_s > MAX_STEP_S {
+            // Synthetic targets move in internal steps of 0.1 s or less: a step of 1e300 s
+            // would never return (found by the FMI call fuzzer).
+            return Err(format!(
+                "communication step {h_s} s is longer than the {MAX_STEP_S} s this FMU takes \
+                 in one doStep (its targets move in internal steps)"
+            )
+            .into());
+        }
         self.update(t_s + h_s);
         Ok(StepOutcome::Continue)
     }
