@@ -52,7 +52,9 @@ echo "== doc tests"
 cargo test --workspace --locked --doc
 echo "== FMUs through fmpy (pytest)"
 rc=0
-.venv/bin/python -m pytest -rs || rc=$?
+# -n auto: pytest-xdist, one worker per core (most tests wait on a subprocess or run an FMU
+# in-process on one core; tests/conftest.py builds the FMUs once for all workers).
+.venv/bin/python -m pytest -rs -n auto || rc=$?
 if [ "$rc" -eq 5 ]; then
   echo "error: pytest collected no tests (exit code 5)" >&2
 fi

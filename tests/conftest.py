@@ -1,6 +1,7 @@
 """Session fixtures shared by every test folder: what the tests need is built once per run.
 
-- `fmus_built`: `cargo xtask fmu --test-hooks` (debug) once: the FMUs with their test-only
+- `fmus_built`: `cargo xtask fmu --test-hooks` (debug) once per run (with pytest-xdist:
+  once for all workers, under a file lock): the FMUs with their test-only
   variables (`test_panic_in_do_step`); returns `target/fmu` (with `fmi3/` and `fmi2/`,
   one `<id>.fmu` each).
 - `binaries`: `cargo build --locked --bin uavtrack --bin fmu-master` (debug) once; returns
@@ -20,6 +21,7 @@ UAVTRACK_REQUIRE_SHARED=1 (CI). Every skipped test, whatever the reason, is also
 to the file named by UAVTRACK_SKIP_LOG when that is set (scripts/test.sh lists them).
 """
 
+import fcntl
 import json
 import os
 import subprocess
@@ -55,6 +57,8 @@ def shared_data():
 def pytest_runtest_logreport(report):
     """Appends `<test id>: <reason>` of every skipped test to $UAVTRACK_SKIP_LOG."""
     log = os.environ.get("UAVTRACK_SKIP_LOG")
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        return  # under pytest-xdist the controller receives every report and logs it once
     if not (log and report.skipped) or hasattr(report, "wasxfail"):
         return
     reason = report.longrepr[2] if isinstance(report.longrepr, tuple) else str(report.longrepr)
@@ -75,9 +79,21 @@ def fmus_built():
     folder (scripts/cross-test.sh runs the probes on multi-platform archives)."""
     if os.environ.get("UAVTRACK_FMU_DIR"):
         return Path(os.environ["UAVTRACK_FMU_DIR"])
-    subprocess.run(
-        ["cargo", "xtask", "fmu", "--test-hooks"], cwd=ROOT, check=True, stdout=subprocess.DEVNULL
-    )
+    build = ["cargo", "xtask", "fmu", "--test-hooks"]
+    run_id = os.environ.get("PYTEST_XDIST_TESTRUNUID")
+    if run_id is None:
+        subprocess.run(build, cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
+        return target_dir() / "fmu"
+    # Under pytest-xdist (scripts/test.sh runs `-n auto`) every worker gets this fixture,
+    # and `cargo xtask fmu` rewrites the archives in place: the first worker of the run
+    # builds, under a lock, the others wait and then read what it built.
+    target_dir().mkdir(parents=True, exist_ok=True)
+    with open(target_dir() / "pytest-fmu-build.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        done = target_dir() / "pytest-fmu-build.done"
+        if not (done.is_file() and done.read_text() == run_id):
+            subprocess.run(build, cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
+            done.write_text(run_id)
     return target_dir() / "fmu"
 
 

@@ -110,17 +110,17 @@ def test_fmu_master_scenario_file(binaries, bad, tmp_path):
 
 
 def zip_bomb(fmus_dir, out, lie):
-    """The real targets FMU plus `resources/zeros.bin`: 1.5 GiB of zeros (about 1.5 MB
-    deflated) when `lie` is false; with `lie`, 64 MiB of zeros whose central-directory
+    """The real targets FMU plus `resources/zeros.bin`: 1.1 GiB of zeros (about 5 MB
+    deflated at level 1, the fastest to write) when `lie` is false; with `lie`, 64 MiB of zeros whose central-directory
     entry claims 1 kB (an archive that lies about its sizes)."""
     import zipfile
     with zipfile.ZipFile(fmus_dir / "fmi3" / "targets.fmu") as src, \
-            zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as dst:
+            zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED, compresslevel=1) as dst:
         for info in src.infolist():
             dst.writestr(info, src.read(info))
         mib = bytes(1 << 20)
         with dst.open("resources/zeros.bin", "w", force_zip64=not lie) as f:
-            for _ in range(64 if lie else 1536):
+            for _ in range(64 if lie else 1126):
                 f.write(mib)
     if lie:
         data = bytearray(out.read_bytes())
