@@ -370,3 +370,99 @@ proptest::proptest! {
         }
     }
 }
+
+/// A valid CSV of `rows` samples of targets 1..=3, sorted by time.
+fn valid_csv(rows: usize) -> Vec<String> {
+    let mut v = vec!["t_s,target_id,x_m,y_m,kind".to_string()];
+    for k in 0..rows {
+        let kind = ["walk", "bike", "car"][k % 3];
+        v.push(format!("{},{},{},{},{kind}", 0.1 * k as f64, 1 + k % 3, k as f64 * 0.5, -(k as f64)));
+    }
+    v
+}
+
+proptest::proptest! {
+    /// Malformed target CSVs (issue 17): unsorted times, duplicate rows, NaN and infinite
+    /// values, text where a number belongs, empty fields, missing columns, unknown kinds,
+    /// garbage bytes. The parser never panics; a refusal names a line that exists, and the
+    /// refusals the format demands happen, at the line of the damage.
+    #[test]
+    fn malformed_csvs_are_refused_by_line_never_with_a_panic(
+        rows in 2usize..30,
+        what in 0usize..9,
+        at in 0usize..1000,
+        col in 0usize..5,
+        junk in proptest::collection::vec(proptest::num::u8::ANY, 0..12),
+    ) {
+        let mut lines = valid_csv(rows);
+        let row = 1 + at % rows; // a data line (1-based line number row + 1)
+        let mut fields: Vec<String> = lines[row].split(',').map(str::to_string).collect();
+        // (must the file be refused, at which 1-based line)
+        let expect: Option<usize> = match what {
+            0 => {
+                // Unsorted: this row's time earlier than the one before.
+                if row >= 2 {
+                    fields[0] = "-5".into();
+                    Some(row + 1)
+                } else {
+                    None
+                }
+            }
+            1 => {
+                lines.insert(row + 1, lines[row].clone()); // a duplicate row
+                None
+            }
+            2 => {
+                fields[[0, 2, 3][col % 3]] = ["NaN", "inf", "-inf", "1e999"][at % 4].into();
+                Some(row + 1)
+            }
+            3 => {
+                fields[col % 4] = ["abc", "", "1.2.3", "0x10"][at % 4].into();
+                Some(row + 1)
+            }
+            4 => {
+                fields.truncate(col % 4 + 1); // fewer fields than columns
+                Some(row + 1)
+            }
+            5 => {
+                // A required column missing from the header.
+                let mut h: Vec<&str> = lines[0].split(',').collect();
+                h.remove(col % 4);
+                lines[0] = h.join(",");
+                Some(1)
+            }
+            6 => {
+                fields[4] = "spaceship".into();
+                None // an unknown kind may be taken as `other`: no panic is what counts
+            }
+            7 => {
+                fields[1] = ["-1", "4294967296", "1.5"][at % 3].into();
+                Some(row + 1)
+            }
+            _ => {
+                fields[col % 5] = String::from_utf8_lossy(&junk).into_owned();
+                None
+            }
+        };
+        if what != 1 && what != 5 {
+            lines[row] = fields.join(",");
+        }
+        let text = lines.join("\n");
+        let n_lines = text.lines().count();
+        match RecordedTargets::parse_csv(&text) {
+            Ok(_) => proptest::prop_assert!(expect.is_none(), "accepted {what}:\n{text}"),
+            Err(e) => {
+                let msg = e.to_string();
+                let line: usize = msg
+                    .strip_prefix("line ")
+                    .and_then(|r| r.split(|c: char| !c.is_ascii_digit()).next())
+                    .and_then(|d| d.parse().ok())
+                    .unwrap_or(0);
+                proptest::prop_assert!((1..=n_lines).contains(&line), "{msg}");
+                if let Some(l) = expect {
+                    proptest::prop_assert_eq!(line, l, "{}", msg);
+                }
+            }
+        }
+    }
+}
