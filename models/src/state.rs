@@ -203,9 +203,7 @@ impl<'a> StateReader<'a> {
         usize::try_from(n)
             .ok()
             .filter(|&n| n.saturating_mul(item_bytes.max(1)) <= self.remaining())
-            .ok_or_else(|| {
-                StateError::new(what, format!("count {n} larger than the bytes left"))
-            })
+            .ok_or_else(|| StateError::new(what, format!("count {n} larger than the bytes left")))
     }
 
     /// A count that must equal `expected` (a length the settings fix).

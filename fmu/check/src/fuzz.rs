@@ -68,9 +68,15 @@ enum St {
 /// One call, with concrete arguments (so it can be replayed).
 #[derive(Debug, Clone)]
 enum Op {
-    EnterInit { start: f64, stop: Option<f64> },
+    EnterInit {
+        start: f64,
+        stop: Option<f64>,
+    },
     ExitInit,
-    DoStep { t: f64, h: f64 },
+    DoStep {
+        t: f64,
+        h: f64,
+    },
     GetF64(Vec<u32>),
     SetF64(Vec<u32>, Vec<f64>),
     GetI32(Vec<u32>),
@@ -78,13 +84,22 @@ enum Op {
     GetBool(Vec<u32>),
     SetBool(Vec<u32>, Vec<bool>),
     /// FMI 3.0: get (false) or set (true) with a value count other than the references'.
-    Counts { set: bool, vrs: Vec<u32>, n_values: usize, null: bool },
+    Counts {
+        set: bool,
+        vrs: Vec<u32>,
+        n_values: usize,
+        null: bool,
+    },
     GetState,
     SetState(usize),
     FreeState(usize),
     /// Serialize state `i`, then deserialize the bytes, cut to `cut` bytes or with byte
     /// `flip` xor 0x5A when given.
-    RoundTrip { i: usize, cut: Option<usize>, flip: Option<usize> },
+    RoundTrip {
+        i: usize,
+        cut: Option<usize>,
+        flip: Option<usize>,
+    },
     Reset,
     Terminate,
 }
@@ -119,7 +134,8 @@ fn settable(v: &Var) -> bool {
 
 fn legal_f64(r: &mut Rng, v: &Var) -> f64 {
     let start = v.start.as_deref().and_then(|s| s.parse::<f64>().ok()).unwrap_or(0.0);
-    let x = if r.chance(0.5) { start } else { start * (1.0 + 0.2 * (r.unit() - 0.5)) + 0.1 * r.unit() };
+    let x =
+        if r.chance(0.5) { start } else { start * (1.0 + 0.2 * (r.unit() - 0.5)) + 0.1 * r.unit() };
     let lo = v.min.unwrap_or(f64::NEG_INFINITY);
     let hi = v.max.unwrap_or(f64::INFINITY);
     x.clamp(lo, hi)
@@ -183,26 +199,38 @@ impl Fuzzer<'_> {
 
     /// Makes one call. `states`: the live FMU state pointers of this instance (index →
     /// pointer, None once freed).
-    fn call(&mut self, inst: &mut Inst<'_>, op: &Op, states: &mut Vec<Option<*mut c_void>>) -> Done {
+    fn call(
+        &mut self,
+        inst: &mut Inst<'_>,
+        op: &Op,
+        states: &mut Vec<Option<*mut c_void>>,
+    ) -> Done {
         self.summary.calls += 1;
-        let bits = |v: &[f64]| v.iter().map(|x| format!("{:x}", x.to_bits())).collect::<Vec<_>>().join(",");
+        let bits = |v: &[f64]| {
+            v.iter().map(|x| format!("{:x}", x.to_bits())).collect::<Vec<_>>().join(",")
+        };
         let r: Result<(u32, String), String> = match op {
-            Op::EnterInit { start, stop } => inst.enter_init(*start, *stop).map(|(s, ())| (s, String::new())),
+            Op::EnterInit { start, stop } => {
+                inst.enter_init(*start, *stop).map(|(s, ())| (s, String::new()))
+            }
             Op::ExitInit => inst.exit_init().map(|(s, ())| (s, String::new())),
             Op::DoStep { t, h } => inst.do_step(*t, *h).map(|(s, term)| (s, format!("{term}"))),
             Op::GetF64(vrs) => {
                 let mut out = vec![0.0; vrs.len()];
-                inst.get_real(vrs, &mut out).map(|(s, ())| (s, if s <= 1 { bits(&out) } else { String::new() }))
+                inst.get_real(vrs, &mut out)
+                    .map(|(s, ())| (s, if s <= 1 { bits(&out) } else { String::new() }))
             }
             Op::SetF64(vrs, v) => inst.set_real(vrs, v).map(|(s, ())| (s, String::new())),
             Op::GetI32(vrs) => {
                 let mut out = vec![0; vrs.len()];
-                inst.get_int(vrs, &mut out).map(|(s, ())| (s, if s <= 1 { format!("{out:?}") } else { String::new() }))
+                inst.get_int(vrs, &mut out)
+                    .map(|(s, ())| (s, if s <= 1 { format!("{out:?}") } else { String::new() }))
             }
             Op::SetI32(vrs, v) => inst.set_int(vrs, v).map(|(s, ())| (s, String::new())),
             Op::GetBool(vrs) => {
                 let mut out = vec![false; vrs.len()];
-                inst.get_bool(vrs, &mut out).map(|(s, ())| (s, if s <= 1 { format!("{out:?}") } else { String::new() }))
+                inst.get_bool(vrs, &mut out)
+                    .map(|(s, ())| (s, if s <= 1 { format!("{out:?}") } else { String::new() }))
             }
             Op::SetBool(vrs, v) => inst.set_bool(vrs, v).map(|(s, ())| (s, String::new())),
             Op::Counts { set, vrs, n_values, null } => {
@@ -307,14 +335,27 @@ impl Fuzzer<'_> {
         loop {
             let op = match r.below(16) {
                 0 => Op::EnterInit {
-                    start: if wild { [f64::NAN, -1.0, f64::INFINITY, 1e300][r.below(4)] } else { 0.0 },
+                    start: if wild {
+                        [f64::NAN, -1.0, f64::INFINITY, 1e300][r.below(4)]
+                    } else {
+                        0.0
+                    },
                     stop: r.chance(0.5).then(|| if wild { -5.0 } else { 100.0 + 1e3 * r.unit() }),
                 },
                 1 => Op::ExitInit,
                 2..=4 => {
-                    let legal_h = [1e-3, 0.01, 0.05, 0.2, 0.2, 0.3, 1.0, 10.0 * r.unit() + 1e-6][r.below(8)];
+                    let legal_h =
+                        [1e-3, 0.01, 0.05, 0.2, 0.2, 0.3, 1.0, 10.0 * r.unit() + 1e-6][r.below(8)];
                     let h = if wild {
-                        let bad = [0.0, -0.2, f64::NAN, f64::INFINITY, -f64::INFINITY, f64::MIN_POSITIVE, 1e300];
+                        let bad = [
+                            0.0,
+                            -0.2,
+                            f64::NAN,
+                            f64::INFINITY,
+                            -f64::INFINITY,
+                            f64::MIN_POSITIVE,
+                            1e300,
+                        ];
                         bad[r.below(bad.len())]
                     } else {
                         legal_h
@@ -322,11 +363,19 @@ impl Fuzzer<'_> {
                     let t_call = if wild && r.chance(0.3) { t + 1.0 + r.unit() } else { t };
                     Op::DoStep { t: t_call, h }
                 }
-                5 => Op::GetF64(if wild { vec![r.next() as u32 | 0x8000_0000] } else { self.pick_vrs(r, &vars.f64s, n) }),
+                5 => Op::GetF64(if wild {
+                    vec![r.next() as u32 | 0x8000_0000]
+                } else {
+                    self.pick_vrs(r, &vars.f64s, n)
+                }),
                 6 | 7 => {
-                    let cands: Vec<Var> = vars.f64s.iter().filter(|v| settable(v) || wild).cloned().collect();
+                    let cands: Vec<Var> =
+                        vars.f64s.iter().filter(|v| settable(v) || wild).cloned().collect();
                     let picked: Vec<&Var> = (0..n).filter_map(|_| r.pick(&cands)).collect();
-                    let vals = picked.iter().map(|v| if wild { wild_f64(r, v) } else { legal_f64(r, v) }).collect();
+                    let vals = picked
+                        .iter()
+                        .map(|v| if wild { wild_f64(r, v) } else { legal_f64(r, v) })
+                        .collect();
                     Op::SetF64(picked.iter().map(|v| v.vr).collect(), vals)
                 }
                 8 => {
@@ -338,11 +387,18 @@ impl Fuzzer<'_> {
                     }
                 }
                 9 => {
-                    let cands: Vec<Var> = vars.i32s.iter().filter(|v| settable(v)).cloned().collect();
+                    let cands: Vec<Var> =
+                        vars.i32s.iter().filter(|v| settable(v)).cloned().collect();
                     let picked: Vec<&Var> = (0..n).filter_map(|_| r.pick(&cands)).collect();
                     let vals = picked
                         .iter()
-                        .map(|v| if wild { [i32::MIN, i32::MAX, -1, 0][r.below(4)] } else { legal_i32(r, v) })
+                        .map(|v| {
+                            if wild {
+                                [i32::MIN, i32::MAX, -1, 0][r.below(4)]
+                            } else {
+                                legal_i32(r, v)
+                            }
+                        })
                         .collect();
                     Op::SetI32(picked.iter().map(|v| v.vr).collect(), vals)
                 }
@@ -457,12 +513,18 @@ impl Fuzzer<'_> {
     ) -> (St, bool) {
         let what = format!("sequence {seq} call {k} {op:?} in {st:?}");
         if status > 3 {
-            self.fail(format!("{what}: status {} (never allowed here)", crate::ffi::status_name(status)));
+            self.fail(format!(
+                "{what}: status {} (never allowed here)",
+                crate::ffi::status_name(status)
+            ));
             return (st, false);
         }
         let must_fail = must_fail(op, st, t, &self.vars.all_vrs);
         if must_fail && status != 3 {
-            self.fail(format!("{what}: {} where the standard's state machine or the arguments require Error", crate::ffi::status_name(status)));
+            self.fail(format!(
+                "{what}: {} where the standard's state machine or the arguments require Error",
+                crate::ffi::status_name(status)
+            ));
             return (st, false);
         }
         if status == 3 && logged.is_empty() {
@@ -489,7 +551,9 @@ fn must_fail(op: &Op, st: St, t: f64, all_vrs: &[u32]) -> bool {
     let in_error = st == St::Error;
     match op {
         Op::EnterInit { start, stop } => {
-            st != St::Instantiated || !start.is_finite() || stop.is_some_and(|s| !(s >= *start))
+            st != St::Instantiated
+                || !start.is_finite()
+                || stop.is_some_and(|s| s.partial_cmp(start).is_none_or(std::cmp::Ordering::is_lt))
         }
         Op::ExitInit => st != St::Init,
         Op::DoStep { t: t0, h } => {
@@ -500,7 +564,9 @@ fn must_fail(op: &Op, st: St, t: f64, all_vrs: &[u32]) -> bool {
         Op::GetF64(vrs) | Op::GetI32(vrs) | Op::GetBool(vrs) => unknown(vrs),
         Op::SetF64(vrs, v) => in_error || unknown(vrs) || v.iter().any(|x| !x.is_finite()),
         Op::SetI32(vrs, _) | Op::SetBool(vrs, _) => in_error || unknown(vrs),
-        Op::Counts { vrs, n_values, null, .. } => (*null && !vrs.is_empty()) || *n_values != vrs.len(),
+        Op::Counts { vrs, n_values, null, .. } => {
+            (*null && !vrs.is_empty()) || *n_values != vrs.len()
+        }
         Op::GetState => in_error,
         Op::RoundTrip { cut, flip, .. } => cut.is_some() || flip.is_some(),
         Op::Terminate => !matches!(st, St::Step),
@@ -510,7 +576,7 @@ fn must_fail(op: &Op, st: St, t: f64, all_vrs: &[u32]) -> bool {
 
 /// Whether a call is legal in `st` with its arguments (the legal-only sequences).
 fn legal_in(op: &Op, st: St) -> bool {
-    let ok_state = match op {
+    match op {
         Op::EnterInit { start, .. } => st == St::Instantiated && *start == 0.0,
         Op::ExitInit => st == St::Init,
         Op::DoStep { h, .. } => st == St::Step && h.is_finite() && *h > 0.0,
@@ -520,8 +586,7 @@ fn legal_in(op: &Op, st: St) -> bool {
         Op::Reset | Op::SetState(_) | Op::FreeState(_) => true,
         Op::GetF64(_) | Op::GetI32(_) | Op::GetBool(_) => true,
         _ => st != St::Error,
-    };
-    ok_state
+    }
 }
 
 fn fnv(b: &[u8]) -> u64 {
@@ -536,13 +601,21 @@ fn fnv(b: &[u8]) -> u64 {
 pub fn fuzz(fmu: &Path, seed: u64, calls: u64, calls_log: &Path) -> Result<Summary, String> {
     let dir = tempfile::tempdir().map_err(|e| e.to_string())?;
     uavtrack_master::fmu::extract_archive(fmu, dir.path()).map_err(|e| e.to_string())?;
-    let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml")).map_err(|e| e.to_string())?;
+    let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml"))
+        .map_err(|e| e.to_string())?;
     let doc = roxmltree::Document::parse(&xml).map_err(|e| e.to_string())?;
     let m: Model = crate::model::read(&doc);
     let cs = m.cs.as_ref().ok_or("no Co-Simulation interface")?;
-    let p = crate::binary::library_path(dir.path(), &m, &cs.model_identifier).ok_or("no binary for this platform")?;
+    let p = crate::binary::library_path(dir.path(), &m, &cs.model_identifier)
+        .ok_or("no binary for this platform")?;
     let lib = Lib::open(&p, m.v3)?;
-    let of = |ty: &[&str]| m.vars.iter().filter(|v| ty.contains(&v.ty.as_str()) && v.causality != "independent").cloned().collect::<Vec<_>>();
+    let of = |ty: &[&str]| {
+        m.vars
+            .iter()
+            .filter(|v| ty.contains(&v.ty.as_str()) && v.causality != "independent")
+            .cloned()
+            .collect::<Vec<_>>()
+    };
     let vars = Vars {
         f64s: of(&["Float64", "Real"]),
         i32s: of(&["Int32", "Integer"]),

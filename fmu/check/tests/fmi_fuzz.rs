@@ -108,7 +108,11 @@ fn fmi_call_fuzzer_on_every_fmu() {
         let chunks: Vec<&[Job]> = jobs.chunks(jobs.len().div_ceil(2)).collect();
         let handles: Vec<_> = chunks
             .into_iter()
-            .map(|c| s.spawn(move || c.iter().map(|j| (j.label.clone(), run(j, per))).collect::<Vec<_>>()))
+            .map(|c| {
+                s.spawn(move || {
+                    c.iter().map(|j| (j.label.clone(), run(j, per))).collect::<Vec<_>>()
+                })
+            })
             .collect();
         handles.into_iter().flat_map(|h| h.join().unwrap()).collect()
     });
@@ -130,9 +134,14 @@ fn fmi_call_fuzzer_on_every_fmu() {
             Err(e) => failures.push(e.clone()),
         }
     }
-    println!("fuzzer: seed {seed}, {calls} FMI calls, statuses {statuses:?}, {} failing", failures.len());
+    println!(
+        "fuzzer: seed {seed}, {calls} FMI calls, statuses {statuses:?}, {} failing",
+        failures.len()
+    );
     assert!(failures.is_empty(), "{}", failures.join("\n\n"));
     assert!(calls >= total, "{calls} calls, fewer than {total}");
     // Both legal and refused calls were made.
-    assert!(statuses.get("OK").is_some_and(|&n| n > 0) && statuses.get("Error").is_some_and(|&n| n > 0));
+    assert!(
+        statuses.get("OK").is_some_and(|&n| n > 0) && statuses.get("Error").is_some_and(|&n| n > 0)
+    );
 }

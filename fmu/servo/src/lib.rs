@@ -54,11 +54,11 @@ use uavtrack_fmu_export::{
     ModelInfo, STANDARD_LOG_CATEGORIES, StepOutcome, Variable, export_fmu, field, fields,
 };
 use uavtrack_models::servo::camera::{Feature, Intrinsics};
-use uavtrack_models::state::{SaveState as _, StateReader, StateWriter};
 use uavtrack_models::servo::control::{
     DesiredRates, ServoController, ServoOutput, ServoSettings, ServoStatus, View, ViewTracker,
 };
 use uavtrack_models::servo::homography::{HomographyStatus, decompose, euclidean_homography};
+use uavtrack_models::state::{SaveState as _, StateReader, StateWriter};
 
 mod vars;
 use vars::FIELDS;

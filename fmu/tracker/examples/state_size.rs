@@ -47,13 +47,10 @@ fn main() {
         fmi_version: FmiVersion::V3,
     };
     let log = Logger::capture(STANDARD_LOG_CATEGORIES);
-    let mut inst = Instance::<TrackerFmu>::instantiate(
-        ctx,
-        TrackerFmu::INFO.instantiation_token,
-        log,
-    )
-    .map_err(|(_, e)| e)
-    .unwrap();
+    let mut inst =
+        Instance::<TrackerFmu>::instantiate(ctx, TrackerFmu::INFO.instantiation_token, log)
+            .map_err(|(_, e)| e)
+            .unwrap();
     inst.enter_initialization("fmi3EnterInitializationMode", Some((0.0, None))).unwrap();
     let ids: Vec<u32> = (0..5).map(|i| 300 + 5 * i).collect();
     inst.set_i32("fmi3SetInt32", &ids, &[1, 2, 3, 4, 5]).unwrap();

@@ -201,7 +201,10 @@ impl crate::state::SaveState for ClarabelQp {
         };
         let n = r.len("clarabel slacks", 8)?;
         if n != 0 && n != self.m {
-            return Err(StateError::new("clarabel slacks", format!("length {n}, expected {}", self.m)));
+            return Err(StateError::new(
+                "clarabel slacks",
+                format!("length {n}, expected {}", self.m),
+            ));
         }
         let mut slacks = vec![0.0; n];
         for v in &mut slacks {

@@ -948,5 +948,4 @@ mod tests {
         l.step(t, &v, &ms);
         assert!(other.restore_state_bytes(&l.state_bytes()).is_err());
     }
-
 }

@@ -504,7 +504,14 @@ impl crate::state::SaveState for SyntheticTargets {
         for a in &self.agents {
             w.rng(&a.rng);
             let s = &a.state;
-            w.f64s(&[s.pos_m[0], s.pos_m[1], s.speed_m_s, s.heading_rad, a.a_lon_m_s2, a.a_lat_m_s2]);
+            w.f64s(&[
+                s.pos_m[0],
+                s.pos_m[1],
+                s.speed_m_s,
+                s.heading_rad,
+                a.a_lon_m_s2,
+                a.a_lat_m_s2,
+            ]);
             w.u64(a.steps_left);
             w.bool(a.returning);
             w.bool(a.rogue_origin_m.is_some());

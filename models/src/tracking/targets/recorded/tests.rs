@@ -376,7 +376,13 @@ fn valid_csv(rows: usize) -> Vec<String> {
     let mut v = vec!["t_s,target_id,x_m,y_m,kind".to_string()];
     for k in 0..rows {
         let kind = ["walk", "bike", "car"][k % 3];
-        v.push(format!("{},{},{},{},{kind}", 0.1 * k as f64, 1 + k % 3, k as f64 * 0.5, -(k as f64)));
+        v.push(format!(
+            "{},{},{},{},{kind}",
+            0.1 * k as f64,
+            1 + k % 3,
+            k as f64 * 0.5,
+            -(k as f64)
+        ));
     }
     v
 }
