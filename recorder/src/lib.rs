@@ -10,7 +10,8 @@
 //! ([`uavtrack_flightlog::schema_json`]); log time = publish time = nanoseconds of simulation
 //! time since the start. Before the first message: the run's metadata record, one metadata
 //! record per FMU instance ([`uavtrack_flightlog::records`]) and the resolved scenario as the
-//! attachment `scenario.toml`.
+//! attachment `scenario.toml` — or, for a run whose source is another file (an SSP system's
+//! `SystemStructure.ssd`), that file in its place ([`McapRecorder::with_source`]).
 //!
 //! Determinism: nothing reads the wall clock (attachment times are 0), every map is ordered,
 //! messages are written in a fixed topic order per sample, floats are printed in their
@@ -121,6 +122,18 @@ impl From<RecordError> for SinkError {
     fn from(e: RecordError) -> Self {
         SinkError(e.to_string())
     }
+}
+
+/// A file attached to the log as the run's source, in place of `scenario.toml`
+/// ([`McapRecorder::with_source`]).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SourceFile {
+    /// Attachment name, e.g. `SystemStructure.ssd`.
+    pub name: String,
+    /// Media type, e.g. `application/x-ssp-definition`.
+    pub media_type: String,
+    /// The file's bytes.
+    pub data: Vec<u8>,
 }
 
 /// Recorder settings.
@@ -379,6 +392,7 @@ struct Started<W: Write + Seek> {
 /// The MCAP recorder; see the module docs.
 pub struct McapRecorder<W: Write + Seek> {
     options: RecorderOptions,
+    source: Option<SourceFile>,
     pending: Option<W>,
     started: Option<Started<W>>,
     finished: Option<W>,
@@ -400,7 +414,16 @@ impl<W: Write + Seek> McapRecorder<W> {
     /// A recorder writing to `writer`.
     #[must_use]
     pub fn new(writer: W, options: RecorderOptions) -> Self {
-        Self { options, pending: Some(writer), started: None, finished: None }
+        Self { options, source: None, pending: Some(writer), started: None, finished: None }
+    }
+
+    /// Attaches `source` in place of `scenario.toml`: the file the run was read from when
+    /// that is not a scenario TOML (e.g. an SSP system's `SystemStructure.ssd`). Everything
+    /// else of the log stays as it is.
+    #[must_use]
+    pub fn with_source(mut self, source: SourceFile) -> Self {
+        self.source = Some(source);
+        self
     }
 
     /// The underlying writer after [`Sink::finish`] (e.g. the bytes of a `Cursor`).
@@ -443,12 +466,20 @@ impl<W: Write + Seek> McapRecorder<W> {
                 metadata: fmu_metadata(fmu),
             })?;
         }
+        let (name, media_type, data) = match &self.source {
+            Some(f) => (f.name.as_str(), f.media_type.as_str(), f.data.as_slice()),
+            None => (
+                format::records::SCENARIO_ATTACHMENT,
+                "application/toml",
+                info.scenario_toml.as_bytes(),
+            ),
+        };
         writer.attach(&mcap::Attachment {
             log_time: 0,
             create_time: 0,
-            name: format::records::SCENARIO_ATTACHMENT.into(),
-            media_type: "application/toml".into(),
-            data: std::borrow::Cow::Borrowed(info.scenario_toml.as_bytes()),
+            name: name.into(),
+            media_type: media_type.into(),
+            data: std::borrow::Cow::Borrowed(data),
         })?;
         let mut channels = BTreeMap::new();
         for spec in layout.channels() {

@@ -12,7 +12,8 @@
 //!   `zip`, the modelDescription read with `roxmltree`, the binary loaded with `libloading`,
 //!   the functions typed by `uavtrack-fmi-abi`), typed errors with the FMU's log messages.
 //!   Its `ffi` submodule is the master's only `unsafe` code.
-//! - [`sim`]: building and stepping (the documented Gauss–Seidel order), [`Simulation`].
+//! - [`sim`]: building and stepping (the documented Gauss–Seidel or Jacobi order),
+//!   [`Simulation`].
 //! - [`sink`]: the contract with recorders; [`csv`]: a CSV sink and an in-memory sink.
 //!
 //! ```no_run
@@ -40,6 +41,6 @@ pub mod sim;
 pub mod sink;
 
 pub use fmu::{FmiVersion, FmuError, LogMessage};
-pub use scenario::{KeyHook, Keys, ParameterScale, Scenario, ScenarioError};
-pub use sim::{MasterError, RunSummary, SimOptions, Simulation, run};
+pub use scenario::{KeyHook, Keys, ParameterScale, Scenario, ScenarioError, Stepping};
+pub use sim::{MasterError, RunSummary, SimOptions, Simulation, resolved_parameters, run};
 pub use sink::{FmuInfo, InputSource, RunInfo, Sink, SinkError, Snapshot, Value};

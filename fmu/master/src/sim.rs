@@ -15,15 +15,30 @@
 //! # Stepping (documented order, deterministic)
 //!
 //! Time is an integer tick count: t_n = n · step_s. At macro step n (from t_n to t_n+1),
-//! the instances are visited in declared order; an instance whose step is k macro steps is
-//! *due* when n is a multiple of k. A due instance gets each connected input from the
-//! source's latest outputs — those at t_n for sources later in the order (or not due), those
-//! after their step for sources earlier in the order (a Gauss–Seidel sweep; e.g. tracker
-//! before vehicle: the command computed from the state at t_n drives the vehicle over
-//! [t_n, t_n+1], exactly `uavtrack_models::tracking::sim::run`) — then
-//! `doStep(t_n, step_s_i)`, then its outputs are read. After the sweep every instance's outputs form the snapshot at
-//! t_n+1 (an instance stepping k > 1 macro steps shows the outputs of its last step until
-//! its next one). The snapshot at t = 0 is taken after initialization.
+//! an instance whose step is k macro steps is *due* when n is a multiple of k. The
+//! scenario's `stepping` chooses what a due instance's connected inputs are:
+//!
+//! - **Gauss–Seidel** (`stepping = "gauss-seidel"`, the default): the due instances are
+//!   visited in declared order, each gets its inputs from the sources' latest outputs —
+//!   those at t_n for sources later in the order (or not due), those after their step for
+//!   sources earlier in the order — then `doStep(t_n, step_s_i)`, then its outputs are
+//!   read. A connection from an earlier to a later instance has no delay; one from a later
+//!   to an earlier instance is one macro step late. E.g. tracker before vehicle: the
+//!   command computed from the state at t_n drives the vehicle over [t_n, t_n+1] (the state
+//!   reaches the tracker one step late, as it would a sampled controller), exactly
+//!   `uavtrack_models::tracking::sim::run`.
+//! - **Jacobi** (`stepping = "jacobi"`): every due instance gets its inputs from the
+//!   outputs at t_n, then all due instances step, then all outputs are read. Every
+//!   connection is one macro step late, whatever the order, and the declared order no
+//!   longer matters; this is what masters that step all FMUs "in parallel" do (Ecos,
+//!   for one), so with it this master reproduces their trajectories. In the tracking loop
+//!   the command now also reaches the vehicle one step late: the vehicle flies [t_n, t_n+1]
+//!   on the command computed from the state at t_n−1.
+//!
+//! After the macro step every instance's outputs form the snapshot at t_n+1 (an instance
+//! stepping k > 1 macro steps shows the outputs of its last step until its next one). The
+//! snapshot at t = 0 is taken after initialization; the first step's inputs are those
+//! outputs in both orders.
 //!
 //! Same scenario and seed give bit-identical snapshots; FMI 2.0 and 3.0 archives of the
 //! same FMUs give identical snapshots (tested).
@@ -33,7 +48,7 @@ use std::path::PathBuf;
 
 use crate::fmu::{Causality, FmiVersion, FmuError, FmuInstance, LogMessage, VarType};
 use crate::locate::{self, NotFound};
-use crate::scenario::{Scenario, ScenarioError, derive_seed, is_seed_name};
+use crate::scenario::{InstanceSpec, Scenario, ScenarioError, Stepping, derive_seed, is_seed_name};
 use crate::sink::{FmuInfo, InputSource, RunInfo, Sink, SinkError, Snapshot, Value};
 
 /// Options of a run that are not part of the scenario.
@@ -147,6 +162,7 @@ pub struct Simulation {
     info: RunInfo,
     macro_step_s: f64,
     macro_steps: u64,
+    stepping: Stepping,
 }
 
 fn read_outputs(slot: &mut Slot, sc: &mut Scratch) -> Result<(), FmuError> {
@@ -273,32 +289,7 @@ impl Simulation {
                 scenario.base_dir.as_deref(),
             )?;
             let mut fmu = FmuInstance::instantiate(&spec.name, &path, version)?;
-            // Parameters: the scenario's, derived seeds, scaled MPC weights.
-            let mut params = spec.parameters.clone();
-            for (name, v) in fmu.variables() {
-                if v.causality == Causality::Parameter
-                    && v.ty == VarType::Int32
-                    && is_seed_name(name)
-                    && !params.contains_key(name)
-                {
-                    let s = derive_seed(scenario.seed, &spec.name, name);
-                    params.insert(name.clone(), Value::Int(i64::from(s)));
-                }
-            }
-            for sc in scenario.scales.iter().filter(|s| s.instance == spec.name && s.factor != 1.0)
-            {
-                for q in &sc.parameters {
-                    let base = match params.get(q) {
-                        Some(v) => v.as_f64().ok_or_else(|| FmuError::BadValue {
-                            instance: spec.name.clone(),
-                            variable: q.clone(),
-                            reason: format!("{} is not a number", v.to_text()),
-                        })?,
-                        None => fmu.get_value(q)?.as_f64().unwrap_or(f64::NAN),
-                    };
-                    params.insert(q.clone(), Value::Real(base * sc.factor));
-                }
-            }
+            let params = resolved_parameters(scenario, spec, &mut fmu)?;
             for (name, v) in &params {
                 fmu.set_value(name, v)?;
             }
@@ -432,7 +423,13 @@ impl Simulation {
                 .unwrap_or_else(|| format!("uavtrack-master {}", env!("CARGO_PKG_VERSION"))),
             fmus: infos,
         };
-        Ok(Self { slots, info, macro_step_s: scenario.step_s, macro_steps: scenario.macro_steps() })
+        Ok(Self {
+            slots,
+            info,
+            macro_step_s: scenario.step_s,
+            macro_steps: scenario.macro_steps(),
+            stepping: scenario.stepping,
+        })
     }
 
     /// What a sink is told before the first sample.
@@ -477,14 +474,36 @@ impl Simulation {
         progress(0.0);
         for n in 0..n_steps {
             let t = n as f64 * self.macro_step_s;
-            for i in 0..self.slots.len() {
-                if n % self.slots[i].ratio != 0 {
-                    continue;
+            match self.stepping {
+                Stepping::GaussSeidel => {
+                    for i in 0..self.slots.len() {
+                        if n % self.slots[i].ratio != 0 {
+                            continue;
+                        }
+                        write_inputs(&mut self.slots, i, &mut sc)?;
+                        let h = self.slots[i].step_s;
+                        self.slots[i].fmu.do_step(t, h)?;
+                        read_outputs(&mut self.slots[i], &mut sc)?;
+                    }
                 }
-                write_inputs(&mut self.slots, i, &mut sc)?;
-                let h = self.slots[i].step_s;
-                self.slots[i].fmu.do_step(t, h)?;
-                read_outputs(&mut self.slots[i], &mut sc)?;
+                Stepping::Jacobi => {
+                    // Every input from the outputs at t_n: set them all before any step.
+                    for i in 0..self.slots.len() {
+                        if n % self.slots[i].ratio == 0 {
+                            write_inputs(&mut self.slots, i, &mut sc)?;
+                        }
+                    }
+                    for slot in &mut self.slots {
+                        if n % slot.ratio == 0 {
+                            slot.fmu.do_step(t, slot.step_s)?;
+                        }
+                    }
+                    for slot in &mut self.slots {
+                        if n % slot.ratio == 0 {
+                            read_outputs(slot, &mut sc)?;
+                        }
+                    }
+                }
             }
             let t_next = (n + 1) as f64 * self.macro_step_s;
             snap.time_s = t_next;
@@ -509,6 +528,47 @@ impl Simulation {
         sink.finish().map_err(sink_err(stop))?;
         Ok(RunSummary { macro_steps: n_steps, samples: n_steps + 1, stop_time_s: stop, messages })
     }
+}
+
+/// The parameters [`Simulation::new`] sets on one instance, by name: the scenario's, then
+/// [`derive_seed`] for every Int32 seed parameter (see [`is_seed_name`]) the scenario leaves
+/// unset, then the scenario's [`ParameterScale`](crate::ParameterScale)s of the instance
+/// applied (each parameter's scenario value, else the FMU's start value read from `fmu`,
+/// times the factor; only when the factor is not 1). A writer of another system format
+/// (e.g. SSP) sets exactly these and gets the same run.
+///
+/// # Errors
+/// A scaled parameter that is not a number, or that the FMU does not have.
+pub fn resolved_parameters(
+    scenario: &Scenario,
+    spec: &InstanceSpec,
+    fmu: &mut FmuInstance,
+) -> Result<BTreeMap<String, Value>, FmuError> {
+    let mut params = spec.parameters.clone();
+    for (name, v) in fmu.variables() {
+        if v.causality == Causality::Parameter
+            && v.ty == VarType::Int32
+            && is_seed_name(name)
+            && !params.contains_key(name)
+        {
+            let s = derive_seed(scenario.seed, &spec.name, name);
+            params.insert(name.clone(), Value::Int(i64::from(s)));
+        }
+    }
+    for sc in scenario.scales.iter().filter(|s| s.instance == spec.name && s.factor != 1.0) {
+        for q in &sc.parameters {
+            let base = match params.get(q) {
+                Some(v) => v.as_f64().ok_or_else(|| FmuError::BadValue {
+                    instance: spec.name.clone(),
+                    variable: q.clone(),
+                    reason: format!("{} is not a number", v.to_text()),
+                })?,
+                None => fmu.get_value(q)?.as_f64().unwrap_or(f64::NAN),
+            };
+            params.insert(q.clone(), Value::Real(base * sc.factor));
+        }
+    }
+    Ok(params)
 }
 
 /// Sets any variable (parameter or input) from a [`Value`] with the same conversions as

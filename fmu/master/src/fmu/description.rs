@@ -150,7 +150,12 @@ pub(super) fn parse(xml: &str) -> Result<Description, String> {
             }
         }
         .map(str::to_owned);
-        let info = VarInfo { vr, ty, causality: causality(&doc, n, version)?, start };
+        let unit = match version {
+            FmiVersion::V3 => n.attribute("unit"),
+            FmiVersion::V2 => n.children().find(Node::is_element).and_then(|t| t.attribute("unit")),
+        }
+        .map(str::to_owned);
+        let info = VarInfo { vr, ty, causality: causality(&doc, n, version)?, start, unit };
         let line = doc.text_pos_at(n.range().start).row;
         if let Some(first) = lines.insert(name.to_owned(), line) {
             return Err(format!(
@@ -195,7 +200,7 @@ mod tests {
 </fmiModelDescription>"#;
 
     fn var(vr: u32, ty: VarType, causality: Causality, start: Option<&str>) -> VarInfo {
-        VarInfo { vr, ty, causality, start: start.map(str::to_owned) }
+        VarInfo { vr, ty, causality, start: start.map(str::to_owned), unit: None }
     }
 
     #[test]
@@ -206,7 +211,8 @@ mod tests {
         assert_eq!(d.token, "{abc}");
         let names: Vec<&str> = d.vars.keys().map(String::as_str).collect();
         assert_eq!(names, ["b", "k", "n", "s", "time", "y"], "Float32 is left out");
-        assert_eq!(d.vars["k"], var(1, VarType::Float64, Causality::Parameter, Some("1")));
+        let k = VarInfo { unit: Some("m".to_owned()), ..var(1, VarType::Float64, Causality::Parameter, Some("1")) };
+        assert_eq!(d.vars["k"], k, "the unit attribute is read");
         assert_eq!(d.vars["n"], var(2, VarType::Int32, Causality::Input, Some("0")));
         assert_eq!(d.vars["b"], var(3, VarType::Boolean, Causality::Output, None));
         assert_eq!(d.vars["s"], var(4, VarType::String, Causality::Parameter, Some("")));
@@ -219,7 +225,8 @@ mod tests {
         let d = parse(FMI2).unwrap();
         assert_eq!(d.version, FmiVersion::V2);
         assert_eq!((d.model_identifier.as_str(), d.token.as_str()), ("lag", "{g}"));
-        assert_eq!(d.vars["k"], var(1, VarType::Float64, Causality::Parameter, Some("1")));
+        let k = VarInfo { unit: Some("m".to_owned()), ..var(1, VarType::Float64, Causality::Parameter, Some("1")) };
+        assert_eq!(d.vars["k"], k, "the type element's unit is read");
         assert_eq!(d.vars["n"], var(2, VarType::Int32, Causality::Input, Some("0")));
         assert_eq!(d.vars["e"], var(3, VarType::Int32, Causality::Output, None));
         assert_eq!(d.vars["b"], var(4, VarType::Boolean, Causality::Parameter, None));

@@ -103,6 +103,9 @@ pub struct VarInfo {
     pub causality: Causality,
     /// The start value as the modelDescription writes it (`None`: no start value).
     pub start: Option<String>,
+    /// The unit as the modelDescription declares it (FMI 3.0 `unit` attribute, FMI 2.0 the
+    /// type element's; `None`: none declared).
+    pub unit: Option<String>,
 }
 
 /// One log message of an FMU.

@@ -1,8 +1,8 @@
 //! The keys of `--set` and `[settings]`: the master's own (`duration_s`, `step_s`, `seed`,
-//! `fmi_version`, `<instance>.<variable>`), the [`KeyHook`] through which a project adds
+//! `fmi_version`, `stepping`, `<instance>.<variable>`), the [`KeyHook`] through which a project adds
 //! its shortcut keys, and the value parsers those hooks share.
 
-use super::{Scenario, ScenarioError, parse_literal};
+use super::{Scenario, ScenarioError, Stepping, parse_literal};
 use crate::fmu::FmiVersion;
 use crate::sink::Value;
 
@@ -39,7 +39,7 @@ impl PartialEq for Keys {
 }
 
 /// The master's own keys.
-const OWN_KEYS: &str = "duration_s, step_s, seed, fmi_version, <instance>.<variable>";
+const OWN_KEYS: &str = "duration_s, step_s, seed, fmi_version, stepping, <instance>.<variable>";
 
 /// A [`ScenarioError::BadValue`]: `value` of `key` is not `expected` (for [`KeyHook`]s).
 #[must_use]
@@ -106,6 +106,10 @@ impl Scenario {
                     "3" | "3.0" => FmiVersion::V3,
                     _ => return Err(bad(key, raw, "2 or 3")),
                 };
+            }
+            "stepping" => {
+                self.stepping = Stepping::parse(raw)
+                    .ok_or_else(|| bad(key, raw, "gauss-seidel | jacobi"))?;
             }
             _ => {
                 if let Some(k) = self.keys

@@ -10,6 +10,7 @@
 //! step_s = 0.01                      # macro step of the master, s
 //! seed = 42                          # master seed (see derive_seed)
 //! fmi_version = 3                    # 3 or 2: which archive of every FMU is loaded
+//! stepping = "gauss-seidel"          # or "jacobi": the order of a macro step (crate::sim)
 //!
 //! [settings]                         # optional: keys exactly as with --set (the master's
 //! seed = 7                           # own, a project's KeyHook's, <instance>.<variable>)
@@ -33,12 +34,12 @@
 //!
 //! `fmu` is a model identifier (resolved by [`crate::locate`]) unless it contains a path
 //! separator or ends in `.fmu`; a relative path is relative to the scenario file's
-//! directory. SSP `.ssd` system descriptions are not read (yet): the connections are this
-//! section of the scenario.
+//! directory. An SSP system (`.ssp`) is read into this same type by the `uavtrack-ssp`
+//! crate; the master itself reads TOML only.
 //!
 //! # Keys (`--set key=value` and `[settings]`)
 //!
-//! The master's own keys are `duration_s`, `step_s`, `seed`, `fmi_version` and
+//! The master's own keys are `duration_s`, `step_s`, `seed`, `fmi_version`, `stepping` and
 //! `<instance>.<variable>`: the latter sets that FMU parameter directly; its value is read
 //! as a TOML literal (`1.5`, `3`, `true`, `"text"`), else as a bare string, and type-checked
 //! against the modelDescription when the simulation is built. A project adds its own
@@ -66,6 +67,39 @@ mod keys;
 mod write;
 
 pub use keys::{KeyHook, Keys, bad, parse_choice, parse_f64};
+
+/// The order in which a macro step visits the instances (see [`crate::sim`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Stepping {
+    /// In declared order, each instance's inputs from the latest outputs: those of
+    /// instances earlier in the order are already at t_n+1 (the default).
+    #[default]
+    GaussSeidel,
+    /// Every instance's inputs from the outputs at t_n, whatever the order: each connection
+    /// delays by one macro step (what most masters, e.g. Ecos, do).
+    Jacobi,
+}
+
+impl Stepping {
+    /// The scenario-file and `--set` spelling: `gauss-seidel` or `jacobi`.
+    #[must_use]
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::GaussSeidel => "gauss-seidel",
+            Self::Jacobi => "jacobi",
+        }
+    }
+
+    /// Parses [`Stepping::as_str`]'s spelling.
+    #[must_use]
+    pub fn parse(text: &str) -> Option<Self> {
+        match text.trim() {
+            "gauss-seidel" => Some(Self::GaussSeidel),
+            "jacobi" => Some(Self::Jacobi),
+            _ => None,
+        }
+    }
+}
 
 /// One FMU instance of a scenario.
 #[derive(Clone, Debug, PartialEq)]
@@ -110,6 +144,8 @@ pub struct Scenario {
     pub seed: u64,
     /// FMI version of the archives loaded.
     pub fmi_version: FmiVersion,
+    /// The order of a macro step (default Gauss–Seidel).
+    pub stepping: Stepping,
     /// Parameters set relative to their value, applied when the simulation is built (the
     /// master knows no parameter names; the keys that make these do).
     pub scales: Vec<ParameterScale>,
@@ -291,6 +327,7 @@ impl Scenario {
             "step_s",
             "seed",
             "fmi_version",
+            "stepping",
             "settings",
             "instance",
             "connection",
@@ -342,6 +379,13 @@ impl Scenario {
                 .ok_or_else(|| wrong("fmi_version", &t["fmi_version"], "2 or 3"))?,
             Some(v) => return Err(wrong("fmi_version", v, "2 or 3")),
         };
+        let stepping = match t.get("stepping") {
+            None => Stepping::default(),
+            Some(v @ toml::Value::String(s)) => {
+                Stepping::parse(s).ok_or_else(|| wrong("stepping", v, "gauss-seidel | jacobi"))?
+            }
+            Some(v) => return Err(wrong("stepping", v, "gauss-seidel | jacobi")),
+        };
         let mut instances = Vec::new();
         match t.get("instance") {
             Some(toml::Value::Array(a)) => {
@@ -387,6 +431,7 @@ impl Scenario {
             step_s,
             seed,
             fmi_version,
+            stepping,
             scales: Vec::new(),
             instances,
             connections,

@@ -3,7 +3,7 @@
 
 use std::fmt::Write as _;
 
-use super::{ParameterScale, Scenario};
+use super::{ParameterScale, Scenario, Stepping};
 use crate::sink::Value;
 
 impl Scenario {
@@ -21,6 +21,10 @@ impl Scenario {
         let _ = writeln!(s, "step_s = {}", real(self.step_s));
         let _ = writeln!(s, "seed = {}", self.seed);
         let _ = writeln!(s, "fmi_version = {}", self.fmi_version.major());
+        // Only when not the default, so that existing resolved scenarios stay as they were.
+        if self.stepping != Stepping::GaussSeidel {
+            let _ = writeln!(s, "stepping = {}", quote(self.stepping.as_str()));
+        }
         let scales: Vec<&ParameterScale> = self.scales.iter().filter(|s| s.factor != 1.0).collect();
         if !scales.is_empty() {
             let _ = writeln!(s, "\n[settings]");
