@@ -42,5 +42,7 @@ pub mod sink;
 
 pub use fmu::{FmiVersion, FmuError, LogMessage};
 pub use scenario::{KeyHook, Keys, ParameterScale, Scenario, ScenarioError, Stepping};
-pub use sim::{MasterError, RunSummary, SimOptions, Simulation, resolved_parameters, run};
+pub use sim::{
+    MasterError, RunSummary, SimOptions, Simulation, expand_connection, resolved_parameters, run,
+};
 pub use sink::{FmuInfo, InputSource, RunInfo, Sink, SinkError, Snapshot, Value};

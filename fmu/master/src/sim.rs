@@ -46,7 +46,7 @@
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
-use crate::fmu::{Causality, FmiVersion, FmuError, FmuInstance, LogMessage, VarType};
+use crate::fmu::{Causality, FmiVersion, FmuError, FmuInstance, LogMessage, VarInfo, VarType};
 use crate::locate::{self, NotFound};
 use crate::scenario::{InstanceSpec, Scenario, ScenarioError, Stepping, derive_seed, is_seed_name};
 use crate::sink::{FmuInfo, InputSource, RunInfo, Sink, SinkError, Snapshot, Value};
@@ -240,13 +240,15 @@ fn write_inputs(slots: &mut [Slot], i: usize, sc: &mut Scratch) -> Result<(), Fm
     Ok(())
 }
 
-/// Expands `a.b[*].c` against the variables of two instances: the (from, to) variable
-/// names for every index present in both.
-fn expand(
+/// Expands the variable parts of a connection (`target[*].x_meas_m`) against the variables
+/// of its two FMUs: the (from, to) variable names for every slot index present in both, in
+/// index order; a name without `[*]` as it is.
+#[must_use]
+pub fn expand_connection(
     from_var: &str,
     to_var: &str,
-    from: &FmuInstance,
-    to: &FmuInstance,
+    from: &BTreeMap<String, VarInfo>,
+    to: &BTreeMap<String, VarInfo>,
 ) -> Vec<(String, String)> {
     let Some((fp, fs)) = from_var.split_once("[*]") else {
         return vec![(from_var.to_owned(), to_var.to_owned())];
@@ -255,7 +257,6 @@ fn expand(
         return Vec::new();
     };
     let mut idx: Vec<u32> = from
-        .variables()
         .keys()
         .filter_map(|n| {
             let rest = n.strip_prefix(fp)?.strip_prefix('[')?;
@@ -266,7 +267,7 @@ fn expand(
     idx.sort_unstable();
     idx.into_iter()
         .map(|i| (format!("{fp}[{i}]{fs}"), format!("{tp}[{i}]{ts}")))
-        .filter(|(_, t)| to.variables().contains_key(t))
+        .filter(|(_, t)| to.contains_key(t))
         .collect()
 }
 
@@ -373,7 +374,8 @@ impl Simulation {
             let (Some(fs), Some(ts)) = (index(fi), index(ti)) else {
                 return Err(err("unknown instance".to_owned()));
             };
-            let pairs = expand(fv, tv, &slots[fs].fmu, &slots[ts].fmu);
+            let pairs =
+                expand_connection(fv, tv, slots[fs].fmu.variables(), slots[ts].fmu.variables());
             if pairs.is_empty() {
                 return Err(err("no matching variables in the two FMUs".to_owned()));
             }

@@ -13,9 +13,9 @@ use roxmltree::{Document, Node};
 
 use super::{Causality, FmiVersion, VarInfo, VarType};
 
-/// The parts of a modelDescription the master uses.
+/// The parts of a modelDescription the master uses ([`super::describe`]).
 #[derive(Debug, Clone, PartialEq)]
-pub(super) struct Description {
+pub struct Description {
     /// `fmiVersion` (3.0 or 2.0).
     pub version: FmiVersion,
     /// `modelIdentifier` of `<CoSimulation>`: the name of the binary and its symbols.

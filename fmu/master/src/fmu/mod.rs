@@ -51,6 +51,22 @@ pub use archive::{
     MAX_ARCHIVE_ENTRIES, MAX_EXTRACTED_BYTES, extract_archive, file_uri, peek_version, platform_dir,
 };
 use archive::{MODEL_DESCRIPTION, extract_bounded, open_archive, read_model_description};
+pub use description::Description;
+
+/// The modelDescription of the archive at `path`, without loading its binary: what the
+/// master reads of it, and its text (within the archive's limits; for writers of system
+/// files that need more, e.g. unit definitions).
+///
+/// # Errors
+/// [`FmuError::Load`] naming the archive: not a regular file or not a zip archive, too
+/// many entries, no or too large a modelDescription, or one the master refuses.
+pub fn describe(path: &Path) -> Result<(Description, String), FmuError> {
+    let mut archive = open_archive(path)?;
+    let xml = read_model_description(path, &mut archive)?;
+    let md = description::parse(&xml)
+        .map_err(|e| load_error(path, format!("{MODEL_DESCRIPTION}: {e}")))?;
+    Ok((md, xml))
+}
 
 /// Type of a variable (FMI 3.0 names; FMI 2.0 Real/Integer/Enumeration/Boolean/String map
 /// onto Float64/Int32/Int32/Boolean/String).
