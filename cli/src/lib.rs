@@ -8,11 +8,13 @@
 pub mod analyze;
 pub mod convert;
 pub mod dump;
+pub mod export_ssp;
 pub mod info;
 pub mod merge;
 pub mod scenarios;
 pub mod simulate;
 pub mod sweep;
+pub mod system;
 
 use clap::{Parser, Subcommand};
 
@@ -62,8 +64,10 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Run a scenario through the FMUs and write an MCAP flight log.
+    /// Run a scenario (or an SSP system) through the FMUs and write an MCAP flight log.
     Simulate(simulate::Args),
+    /// Write a scenario as an SSP 1.0 system (.ssp: the FMUs, connections, parameters).
+    ExportSsp(export_ssp::Args),
     /// List the built-in scenarios (or print one as TOML).
     Scenarios(scenarios::Args),
     /// Score flight logs: field-of-view retention and servo convergence.
@@ -102,6 +106,7 @@ pub enum FmuCommand {
 pub fn run(cli: Cli) -> anyhow::Result<std::process::ExitCode> {
     match cli.command {
         Command::Simulate(a) => simulate::run(a),
+        Command::ExportSsp(a) => export_ssp::run(a),
         Command::Scenarios(a) => scenarios::run(a),
         Command::Analyze(a) => analyze::run(a),
         Command::Info(a) => info::run(a),

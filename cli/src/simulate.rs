@@ -1,4 +1,4 @@
-//! `uavtrack simulate`: runs a scenario through the FMUs (the co-simulation master of
+//! `uavtrack simulate`: runs a scenario (or an SSP system, [`crate::system`]) through the FMUs (the co-simulation master of
 //! `uavtrack-master`) and writes an MCAP flight log ([`uavtrack_recorder::McapRecorder`]).
 //!
 //! The log is written to `<out>.partial` and renamed to `<out>` when the run has finished,
@@ -38,7 +38,8 @@ fn keys_help() -> String {
 #[derive(Debug, clap::Args)]
 #[command(after_long_help = keys_help())]
 pub struct Args {
-    /// A built-in scenario name (see `uavtrack scenarios`) or a scenario TOML file.
+    /// A built-in scenario name (see `uavtrack scenarios`), a scenario TOML file, or an SSP
+    /// system (`.ssp`, e.g. from `uavtrack export-ssp` or another SSP tool).
     pub scenario: String,
     /// The MCAP log to write.
     #[arg(long, short)]
@@ -49,6 +50,11 @@ pub struct Args {
     /// FMI version of the archives to load (default: the scenario's, normally 3).
     #[arg(long, value_parser = ["2", "3"])]
     pub fmi: Option<String>,
+    /// Order of a macro step: `gauss-seidel` (default: in declared order, each instance sees
+    /// the outputs of those before it) or `jacobi` (every instance from the previous step's
+    /// outputs, as most other masters); the `stepping` key.
+    #[arg(long, value_parser = ["gauss-seidel", "jacobi"])]
+    pub stepping: Option<String>,
     /// Directory holding `fmi3/<id>.fmu` and `fmi2/<id>.fmu`.
     #[arg(long, value_name = "DIR")]
     pub fmu_dir: Option<PathBuf>,
@@ -68,20 +74,23 @@ pub fn software_version() -> String {
 /// # Errors
 /// Unknown scenario or key, bad value, missing file or FMU, an FMU failure, a write error.
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
-    let mut scenario = uavtrack_scenarios::load(&args.scenario)?;
-    if let Some(v) = &args.fmi {
-        scenario.set("fmi_version", v)?;
+    let mut loaded = crate::system::load(&args.scenario, args.fmi.as_deref(), &args.sets)?;
+    if let Some(s) = &args.stepping {
+        loaded.scenario.set("stepping", s)?;
     }
-    scenario.apply_sets(&args.sets)?;
+    let scenario = &loaded.scenario;
     let options =
         SimOptions { fmu_dir: args.fmu_dir.clone(), software_version: Some(software_version()) };
-    let sim = Simulation::new(&scenario, &options)?;
+    let sim = Simulation::new(scenario, &options)?;
 
     let partial = partial_path(&args.out);
     let mut recorder = McapRecorder::create(
         &partial,
         if args.full_rate { RecorderOptions::full_rate() } else { RecorderOptions::default() },
     )?;
+    if let Some(source) = loaded.source.clone() {
+        recorder = recorder.with_source(source);
+    }
     let bar = std::io::stderr().is_terminal().then(|| {
         let bar = indicatif::ProgressBar::new(1000);
         bar.set_style(

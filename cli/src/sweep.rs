@@ -31,7 +31,8 @@ A key named seed (or *seed) is averaged over in the plots.";
 #[derive(Debug, clap::Args)]
 #[command(after_long_help = AFTER_HELP)]
 pub struct Args {
-    /// The base scenario: a built-in name (`uavtrack scenarios`) or a TOML file.
+    /// The base scenario: a built-in name (`uavtrack scenarios`), a TOML file or an SSP
+    /// system (`.ssp`).
     pub scenario: String,
     /// One grid axis, `key=v1,v2,…` or `key=start:stop:step` (repeatable; keys as for --set).
     #[arg(long = "grid", value_name = "KEY=VALUES")]
@@ -79,11 +80,18 @@ pub struct Args {
 /// # Errors
 /// Unknown scenario or key, bad grid or shard, a grid value the scenario refuses.
 pub fn spec_of(args: &Args) -> anyhow::Result<SweepSpec> {
-    let mut base = uavtrack_scenarios::load(&args.scenario)?;
-    if let Some(v) = &args.fmi {
-        base.set("fmi_version", v)?;
-    }
-    base.apply_sets(&args.sets)?;
+    let (spec, _) = spec_and_system(args)?;
+    Ok(spec)
+}
+
+/// [`spec_of`], and what loaded the base scenario (for an SSP: the extracted archive,
+/// which must outlive the sweep).
+///
+/// # Errors
+/// As [`spec_of`].
+pub fn spec_and_system(args: &Args) -> anyhow::Result<(SweepSpec, crate::system::Loaded)> {
+    let loaded = crate::system::load(&args.scenario, args.fmi.as_deref(), &args.sets)?;
+    let base = loaded.scenario.clone();
     let axes = args.grid.iter().map(|g| Axis::parse(g)).collect::<Result<Vec<_>, _>>()?;
     let grid = Grid::new(axes)?;
     // Every value of every axis must be accepted by the scenario (fail now, not at run 731).
@@ -106,7 +114,7 @@ pub fn spec_of(args: &Args) -> anyhow::Result<SweepSpec> {
         .jobs
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, std::num::NonZero::get));
     anyhow::ensure!(jobs >= 1, "--jobs must be at least 1");
-    Ok(SweepSpec {
+    let spec = SweepSpec {
         base,
         grid,
         shard,
@@ -118,7 +126,8 @@ pub fn spec_of(args: &Args) -> anyhow::Result<SweepSpec> {
         analyze,
         log_dir: args.out.join("logs"),
         keep_logs: args.keep_logs,
-    })
+    };
+    Ok((spec, loaded))
 }
 
 /// Runs `uavtrack sweep`.
@@ -126,7 +135,7 @@ pub fn spec_of(args: &Args) -> anyhow::Result<SweepSpec> {
 /// # Errors
 /// A bad specification, an unwritable output folder.
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
-    let spec = spec_of(&args)?;
+    let (spec, _system) = spec_and_system(&args)?;
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;
     let n = spec.grid.shard(spec.shard).count() as u64;
