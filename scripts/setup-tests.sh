@@ -4,6 +4,8 @@
 #     (today fmi-sys, of the `fmi` crate that fmu/reference/tests/fmi_import.rs imports the
 #     FMUs with) and scripts/find-libclang.sh — clang-sys's own search rules — finds no
 #     usable libclang; apt-get as root, else through sudo;
+#   - Debian's libtbb12 when the system has no libtbb.so.12: the Ecos co-simulation engine
+#     (ecospy, tests/ssp/test_ecos.py) links it;
 #   - python3 and its venv module (Debian's python3-venv) when missing, the same way;
 #   - .venv with the pinned Python test tools of tests/requirements.txt (fmpy, pytest…).
 # ../shared/data beside the checkout is optional: without it the tests that read its
@@ -22,6 +24,9 @@ bindgen_users=$(awk '/^name = /{n=$3} /^ "bindgen[ "]/{gsub(/"/, "", n); print n
 if [ -n "$bindgen_users" ] && ! libclang_missing=$(scripts/find-libclang.sh 2>&1 >/dev/null); then
   echo "== libclang-dev needed: bindgen runs for $bindgen_users; $libclang_missing"
   apt_packages+=(libclang-dev)
+fi
+if ! ldconfig -p 2>/dev/null | grep -q 'libtbb\.so\.12 '; then
+  apt_packages+=(libtbb12)
 fi
 if ! command -v python3 >/dev/null 2>&1; then
   apt_packages+=(python3 python3-venv)
