@@ -45,10 +45,10 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     if let Some(s) = &args.stepping {
         loaded.scenario.set("stepping", s)?;
     }
-    let options =
-        SimOptions { fmu_dir: args.fmu_dir.clone(), software_version: None };
-    let bytes = uavtrack_ssp::export(&loaded.scenario, &options, &crate::simulate::software_version())
-        .with_context(|| format!("exporting {}", loaded.scenario.name))?;
+    let options = SimOptions { fmu_dir: args.fmu_dir.clone(), software_version: None };
+    let bytes =
+        uavtrack_ssp::export(&loaded.scenario, &options, &crate::simulate::software_version())
+            .with_context(|| format!("exporting {}", loaded.scenario.name))?;
     let mut partial = args.out.file_name().map(|n| n.to_os_string()).unwrap_or_default();
     partial.push(".partial");
     let partial = args.out.with_file_name(partial);

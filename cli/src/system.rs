@@ -65,7 +65,8 @@ pub fn load(arg: &str, fmi: Option<&str>, sets: &[String]) -> anyhow::Result<Loa
             scenario.fmi_version.as_str()
         );
     }
-    let sets_step = sets.iter().any(|s| s.split_once('=').is_some_and(|(k, _)| k.trim() == "step_s"));
+    let sets_step =
+        sets.iter().any(|s| s.split_once('=').is_some_and(|(k, _)| k.trim() == "step_s"));
     if !ssp.has_step && !sets_step {
         anyhow::bail!(
             "{arg}: the system gives no macro step (SSP 1.0 has none; uavtrack writes it in the \
@@ -104,7 +105,9 @@ pub fn load(arg: &str, fmi: Option<&str>, sets: &[String]) -> anyhow::Result<Loa
     if scenario.duration_s.is_nan()
         && !sets.iter().any(|s| s.split_once('=').is_some_and(|(k, _)| k.trim() == "duration_s"))
     {
-        anyhow::bail!("{arg}: the system's DefaultExperiment gives no stopTime: give one with --set duration_s=…");
+        anyhow::bail!(
+            "{arg}: the system's DefaultExperiment gives no stopTime: give one with --set duration_s=…"
+        );
     }
     scenario.apply_sets(sets)?;
     let source = SourceFile {

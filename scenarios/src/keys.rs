@@ -60,6 +60,13 @@ const KEYS: &[KeyDoc] = &[
         description: "Which archive of every FMU is loaded (target/fmu/fmiN/ID.fmu)",
     },
     KeyDoc {
+        key: "stepping",
+        values: "gauss-seidel | jacobi",
+        unit: "-",
+        default: "gauss-seidel",
+        description: "Order of a macro step: declared order, each instance sees the outputs of those before it; or every instance from the previous step's outputs (as Ecos and most masters)",
+    },
+    KeyDoc {
         key: "camera",
         values: "gimbaled | fixed",
         unit: "-",

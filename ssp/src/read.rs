@@ -86,7 +86,13 @@ fn only(ctx: &Ctx<'_>, n: Node<'_, '_>, allowed: &[&str]) -> Result<(), SspError
                 (Some(NS_SSD), "Enumerations") | (Some(NS_SSC), "Enumerations") => {
                     "enumerations".to_owned()
                 }
-                (Some(NS_SSC), t @ ("LinearTransformation" | "BooleanMappingTransformation" | "IntegerMappingTransformation" | "EnumerationMappingTransformation")) => {
+                (
+                    Some(NS_SSC),
+                    t @ ("LinearTransformation"
+                    | "BooleanMappingTransformation"
+                    | "IntegerMappingTransformation"
+                    | "EnumerationMappingTransformation"),
+                ) => {
                     format!("a connection transformation ({t})")
                 }
                 (ns, t) => format!("the element {t} (namespace {})", ns.unwrap_or("none")),
@@ -189,7 +195,10 @@ fn entry_name(source: &str) -> Option<String> {
     (!bad).then(|| s.to_owned())
 }
 
-fn connector_type(ctx: &Ctx<'_>, c: Node<'_, '_>) -> Result<Option<(VarType, Option<String>)>, SspError> {
+fn connector_type(
+    ctx: &Ctx<'_>,
+    c: Node<'_, '_>,
+) -> Result<Option<(VarType, Option<String>)>, SspError> {
     let Some(t) = elements(c).find(|t| t.tag_name().namespace() == Some(NS_SSC)) else {
         return Ok(None);
     };
@@ -240,18 +249,40 @@ pub fn open(path: &Path, options: &ReadOptions) -> Result<SspSystem, SspError> {
     let ctx = Ctx { file: file.clone(), doc: &doc };
     let root = doc.root_element();
     if !is(root, NS_SSD, "SystemStructureDescription") {
-        return Err(ctx.invalid(root, format!("the root element must be ssd:SystemStructureDescription (namespace {NS_SSD})")));
+        return Err(ctx.invalid(
+            root,
+            format!("the root element must be ssd:SystemStructureDescription (namespace {NS_SSD})"),
+        ));
     }
     let version = ctx.attr(root, "version")?;
     if version != "1.0" {
         return Err(ctx.unsupported(root, format!("SSP version {version} (this reader reads 1.0)")));
     }
     let name = ctx.attr(root, "name")?.to_owned();
-    only(&ctx, root, &["System", "Units", "DefaultExperiment", "Annotations", "MetaData", "Signature"])?;
-    let system = elements(root).find(|n| is(*n, NS_SSD, "System")).ok_or_else(|| ctx.invalid(root, "no <ssd:System>"))?;
-    only(&ctx, system, &["Elements", "Connections", "SystemGeometry", "GraphicalElements", "Annotations", "ParameterBindings"])?;
+    only(
+        &ctx,
+        root,
+        &["System", "Units", "DefaultExperiment", "Annotations", "MetaData", "Signature"],
+    )?;
+    let system = elements(root)
+        .find(|n| is(*n, NS_SSD, "System"))
+        .ok_or_else(|| ctx.invalid(root, "no <ssd:System>"))?;
+    only(
+        &ctx,
+        system,
+        &[
+            "Elements",
+            "Connections",
+            "SystemGeometry",
+            "GraphicalElements",
+            "Annotations",
+            "ParameterBindings",
+        ],
+    )?;
     if let Some(pb) = elements(system).find(|n| is(*n, NS_SSD, "ParameterBindings")) {
-        return Err(ctx.unsupported(pb, "parameter bindings of the system (bind them on the components)"));
+        return Err(
+            ctx.unsupported(pb, "parameter bindings of the system (bind them on the components)")
+        );
     }
     // Units of the .ssd, by name: only compared, never converted.
     let mut units: BTreeMap<String, Vec<(String, String)>> = BTreeMap::new();
@@ -259,7 +290,9 @@ pub fn open(path: &Path, options: &ReadOptions) -> Result<SspSystem, SspError> {
         for u in elements(us).filter(|n| is(*n, NS_SSC, "Unit")) {
             let def = elements(u)
                 .find(|b| is(*b, NS_SSC, "BaseUnit"))
-                .map(|b| b.attributes().map(|a| (a.name().to_owned(), a.value().to_owned())).collect())
+                .map(|b| {
+                    b.attributes().map(|a| (a.name().to_owned(), a.value().to_owned())).collect()
+                })
                 .unwrap_or_default();
             units.insert(ctx.attr(u, "name")?.to_owned(), def);
         }
@@ -290,12 +323,19 @@ pub fn open(path: &Path, options: &ReadOptions) -> Result<SspSystem, SspError> {
                 && imp != "CoSimulation"
                 && imp != "any"
             {
-                return Err(ctx.unsupported(c, format!("implementation=\"{imp}\" (only Co-Simulation)")));
+                return Err(
+                    ctx.unsupported(c, format!("implementation=\"{imp}\" (only Co-Simulation)"))
+                );
             }
             only(&ctx, c, &["Connectors", "ElementGeometry", "ParameterBindings", "Annotations"])?;
             let source = ctx.attr(c, "source")?;
             let entry = entry_name(source).ok_or_else(|| {
-                ctx.unsupported(c, format!("source=\"{source}\" (only a relative path to an FMU inside the archive)"))
+                ctx.unsupported(
+                    c,
+                    format!(
+                        "source=\"{source}\" (only a relative path to an FMU inside the archive)"
+                    ),
+                )
             })?;
             let idx = ar.index(&entry).ok_or_else(|| {
                 ctx.invalid(c, format!("source=\"{source}\": the FMU is not in the archive"))
@@ -305,14 +345,24 @@ pub fn open(path: &Path, options: &ReadOptions) -> Result<SspSystem, SspError> {
                 let bytes = ar.read(idx, extracted_left)?;
                 extracted_left -= bytes.len() as u64;
                 if let Some(p) = out.parent() {
-                    std::fs::create_dir_all(p).map_err(|e| ar.err(format!("extracting {entry}: {e}")))?;
+                    std::fs::create_dir_all(p)
+                        .map_err(|e| ar.err(format!("extracting {entry}: {e}")))?;
                 }
-                std::fs::write(&out, &bytes).map_err(|e| ar.err(format!("extracting {entry}: {e}")))?;
+                std::fs::write(&out, &bytes)
+                    .map_err(|e| ar.err(format!("extracting {entry}: {e}")))?;
             }
-            let (md, _) = describe(&out).map_err(|e| ctx.invalid(c, format!("source=\"{source}\": {e}")))?;
+            let (md, _) =
+                describe(&out).map_err(|e| ctx.invalid(c, format!("source=\"{source}\": {e}")))?;
             match &fmi {
                 Some((v, by)) if *v != md.version => {
-                    return Err(ctx.unsupported(c, format!("FMI {} next to FMI {} ({by}): one FMI version per system", md.version.as_str(), v.as_str())));
+                    return Err(ctx.unsupported(
+                        c,
+                        format!(
+                            "FMI {} next to FMI {} ({by}): one FMI version per system",
+                            md.version.as_str(),
+                            v.as_str()
+                        ),
+                    ));
                 }
                 Some(_) => {}
                 None => fmi = Some((md.version, cname.clone())),
@@ -327,25 +377,48 @@ pub fn open(path: &Path, options: &ReadOptions) -> Result<SspSystem, SspError> {
                         "input" => Causality::Input,
                         "output" => Causality::Output,
                         "parameter" | "calculatedParameter" => Causality::Parameter,
-                        other => return Err(ctx.unsupported(k, format!("a connector of kind {other}"))),
+                        other => {
+                            return Err(ctx.unsupported(k, format!("a connector of kind {other}")));
+                        }
                     };
                     let var = md.vars.get(kname).ok_or_else(|| {
-                        ctx.invalid(k, format!("unknown connector: the FMU of `{cname}` has no variable `{kname}`"))
+                        ctx.invalid(
+                            k,
+                            format!(
+                                "unknown connector: the FMU of `{cname}` has no variable `{kname}`"
+                            ),
+                        )
                     })?;
                     if var.causality != kind {
-                        return Err(ctx.invalid(k, format!("kind does not match the FMU variable's causality ({:?})", var.causality)));
+                        return Err(ctx.invalid(
+                            k,
+                            format!(
+                                "kind does not match the FMU variable's causality ({:?})",
+                                var.causality
+                            ),
+                        ));
                     }
                     let (ty, unit) = match connector_type(&ctx, k)? {
                         Some((ty, unit)) => (ty, unit),
                         None => (var.ty, var.unit.clone()),
                     };
                     if ty != var.ty {
-                        return Err(ctx.invalid(k, format!("type mismatch: the connector is {} but the FMU variable is {}", ty.name(), var.ty.name())));
+                        return Err(ctx.invalid(
+                            k,
+                            format!(
+                                "type mismatch: the connector is {} but the FMU variable is {}",
+                                ty.name(),
+                                var.ty.name()
+                            ),
+                        ));
                     }
                     if let (Some(u), Some(fu)) = (&unit, &var.unit)
                         && u != fu
                     {
-                        return Err(ctx.unsupported(k, format!("a unit conversion (connector in {u}, FMU variable in {fu})")));
+                        return Err(ctx.unsupported(
+                            k,
+                            format!("a unit conversion (connector in {u}, FMU variable in {fu})"),
+                        ));
                     }
                     m.insert(kname.to_owned(), (kind, ty, unit));
                 }
@@ -362,14 +435,25 @@ pub fn open(path: &Path, options: &ReadOptions) -> Result<SspSystem, SspError> {
                     {
                         return Err(ctx.unsupported(pb, format!("a parameter binding of type {t}")));
                     }
-                    let read_set = |ctx: &Ctx<'_>, set: Node<'_, '_>, out: &mut Vec<(String, Value, Option<String>, String)>| -> Result<(), SspError> {
+                    let read_set = |ctx: &Ctx<'_>,
+                                    set: Node<'_, '_>,
+                                    out: &mut Vec<(String, Value, Option<String>, String)>|
+                     -> Result<(), SspError> {
                         if !is(set, NS_SSV, "ParameterSet") {
                             return Err(ctx.invalid(set, "expected ssv:ParameterSet"));
                         }
                         for e in elements(set) {
                             match (e.tag_name().namespace(), e.tag_name().name()) {
                                 (Some(NS_SSV), "Parameters" | "Annotations" | "Units") => {}
-                                _ => return Err(ctx.unsupported(e, format!("the element {} in a parameter set", e.tag_name().name()))),
+                                _ => {
+                                    return Err(ctx.unsupported(
+                                        e,
+                                        format!(
+                                            "the element {} in a parameter set",
+                                            e.tag_name().name()
+                                        ),
+                                    ));
+                                }
                             }
                         }
                         let Some(ps) = elements(set).find(|n| is(*n, NS_SSV, "Parameters")) else {
@@ -380,24 +464,47 @@ pub fn open(path: &Path, options: &ReadOptions) -> Result<SspSystem, SspError> {
                                 return Err(ctx.invalid(p, "expected ssv:Parameter"));
                             }
                             let pname = ctx.attr(p, "name")?;
-                            let v = elements(p).find(|n| n.tag_name().namespace() == Some(NS_SSV) && n.tag_name().name() != "Annotations")
+                            let v = elements(p)
+                                .find(|n| {
+                                    n.tag_name().namespace() == Some(NS_SSV)
+                                        && n.tag_name().name() != "Annotations"
+                                })
                                 .ok_or_else(|| ctx.invalid(p, "no value element (ssv:Real, …)"))?;
                             let value = match v.tag_name().name() {
                                 "Real" => Value::Real(parse_f64(ctx, v, "value")?),
                                 "Integer" => {
                                     let t = ctx.attr(v, "value")?;
-                                    Value::Int(i64::from(t.trim().parse::<i32>().map_err(|_| ctx.invalid(v, format!("value=\"{t}\" is not a 32-bit integer")))?))
+                                    Value::Int(i64::from(t.trim().parse::<i32>().map_err(
+                                        |_| {
+                                            ctx.invalid(
+                                                v,
+                                                format!("value=\"{t}\" is not a 32-bit integer"),
+                                            )
+                                        },
+                                    )?))
                                 }
                                 "Boolean" => match ctx.attr(v, "value")?.trim() {
                                     "true" | "1" => Value::Bool(true),
                                     "false" | "0" => Value::Bool(false),
-                                    t => return Err(ctx.invalid(v, format!("value=\"{t}\" is not a boolean"))),
+                                    t => {
+                                        return Err(ctx
+                                            .invalid(v, format!("value=\"{t}\" is not a boolean")));
+                                    }
                                 },
                                 "String" => Value::Str(ctx.attr(v, "value")?.to_owned()),
-                                other => return Err(ctx.unsupported(v, format!("a parameter of type {other}"))),
+                                other => {
+                                    return Err(
+                                        ctx.unsupported(v, format!("a parameter of type {other}"))
+                                    );
+                                }
                             };
                             let full = pname.strip_prefix(prefix).ok_or_else(|| ctx.invalid(p, format!("the name does not start with the binding's prefix \"{prefix}\"")))?;
-                            out.push((full.to_owned(), value, v.attribute("unit").map(str::to_owned), ctx.at(v)));
+                            out.push((
+                                full.to_owned(),
+                                value,
+                                v.attribute("unit").map(str::to_owned),
+                                ctx.at(v),
+                            ));
                         }
                         Ok(())
                     };
@@ -405,18 +512,37 @@ pub fn open(path: &Path, options: &ReadOptions) -> Result<SspSystem, SspError> {
                         if pb.attribute("source").is_some() {
                             return Err(ctx.invalid(pb, "both a source and inline ParameterValues"));
                         }
-                        let set = elements(pv).next().ok_or_else(|| ctx.invalid(pv, "no ssv:ParameterSet"))?;
+                        let set = elements(pv)
+                            .next()
+                            .ok_or_else(|| ctx.invalid(pv, "no ssv:ParameterSet"))?;
                         read_set(&ctx, set, &mut bindings)?;
                     } else if let Some(src) = pb.attribute("source") {
                         if pb.attribute("sourceBase").is_some_and(|b| b != "SSD") {
                             return Err(ctx.unsupported(pb, "sourceBase other than SSD"));
                         }
-                        let entry = entry_name(src).ok_or_else(|| ctx.unsupported(pb, format!("source=\"{src}\" (only a relative path inside the archive)")))?;
-                        let idx = ar.index(&entry).ok_or_else(|| ctx.invalid(pb, format!("source=\"{src}\" is not in the archive")))?;
+                        let entry = entry_name(src).ok_or_else(|| {
+                            ctx.unsupported(
+                                pb,
+                                format!(
+                                    "source=\"{src}\" (only a relative path inside the archive)"
+                                ),
+                            )
+                        })?;
+                        let idx = ar.index(&entry).ok_or_else(|| {
+                            ctx.invalid(pb, format!("source=\"{src}\" is not in the archive"))
+                        })?;
                         let bytes = ar.read(idx, limits::XML_BYTES)?;
                         let sfile = format!("{}: {entry}", path.display());
-                        let stext = std::str::from_utf8(&bytes).map_err(|e| SspError::Invalid { file: sfile.clone(), at: "the file".to_owned(), reason: format!("not UTF-8: {e}") })?;
-                        let sdoc = Document::parse(stext).map_err(|e| SspError::Invalid { file: sfile.clone(), at: "the file".to_owned(), reason: format!("not well-formed XML: {e}") })?;
+                        let stext = std::str::from_utf8(&bytes).map_err(|e| SspError::Invalid {
+                            file: sfile.clone(),
+                            at: "the file".to_owned(),
+                            reason: format!("not UTF-8: {e}"),
+                        })?;
+                        let sdoc = Document::parse(stext).map_err(|e| SspError::Invalid {
+                            file: sfile.clone(),
+                            at: "the file".to_owned(),
+                            reason: format!("not well-formed XML: {e}"),
+                        })?;
                         let sctx = Ctx { file: sfile, doc: &sdoc };
                         read_set(&sctx, sdoc.root_element(), &mut bindings)?;
                     } else {
@@ -438,10 +564,32 @@ pub fn open(path: &Path, options: &ReadOptions) -> Result<SspSystem, SspError> {
     if comps.is_empty() {
         return Err(ctx.invalid(system, "no components"));
     }
-    let connector = |ctx: &Ctx<'_>, n: Node<'_, '_>, comp: &Comp, k: &str| -> Result<(Causality, VarType, Option<String>), SspError> {
+    let connector = |ctx: &Ctx<'_>,
+                     n: Node<'_, '_>,
+                     comp: &Comp,
+                     k: &str|
+     -> Result<(Causality, VarType, Option<String>), SspError> {
         match &comp.connectors {
-            Some(m) => m.get(k).cloned().ok_or_else(|| ctx.invalid(n, format!("unknown connector: `{k}` is not a connector of component `{}`", comp.name))),
-            None => comp.vars.get(k).map(|v| (v.causality, v.ty, v.unit.clone())).ok_or_else(|| ctx.invalid(n, format!("unknown connector: the FMU of `{}` has no variable `{k}`", comp.name))),
+            Some(m) => m.get(k).cloned().ok_or_else(|| {
+                ctx.invalid(
+                    n,
+                    format!(
+                        "unknown connector: `{k}` is not a connector of component `{}`",
+                        comp.name
+                    ),
+                )
+            }),
+            None => {
+                comp.vars.get(k).map(|v| (v.causality, v.ty, v.unit.clone())).ok_or_else(|| {
+                    ctx.invalid(
+                        n,
+                        format!(
+                            "unknown connector: the FMU of `{}` has no variable `{k}`",
+                            comp.name
+                        ),
+                    )
+                })
+            }
         }
     };
     // Connections.
@@ -451,12 +599,21 @@ pub fn open(path: &Path, options: &ReadOptions) -> Result<SspSystem, SspError> {
         only(&ctx, cs, &["Connection"])?;
         for c in elements(cs) {
             only(&ctx, c, &["ConnectionGeometry", "Annotations"])?;
-            let (Some(se), Some(ee)) = (c.attribute("startElement"), c.attribute("endElement")) else {
-                return Err(ctx.unsupported(c, "a connection to the system's own connectors (no startElement or endElement)"));
+            let (Some(se), Some(ee)) = (c.attribute("startElement"), c.attribute("endElement"))
+            else {
+                return Err(ctx.unsupported(
+                    c,
+                    "a connection to the system's own connectors (no startElement or endElement)",
+                ));
             };
             let sc = ctx.attr(c, "startConnector")?;
             let ec = ctx.attr(c, "endConnector")?;
-            let find = |e: &str| comps.iter().find(|k| k.name == e).ok_or_else(|| ctx.invalid(c, format!("unknown component `{e}`")));
+            let find = |e: &str| {
+                comps
+                    .iter()
+                    .find(|k| k.name == e)
+                    .ok_or_else(|| ctx.invalid(c, format!("unknown component `{e}`")))
+            };
             let (a, b) = (find(se)?, find(ee)?);
             let (ak, at, au) = connector(&ctx, c, a, sc)?;
             let (bk, bt, bu) = connector(&ctx, c, b, ec)?;
@@ -467,7 +624,14 @@ pub fn open(path: &Path, options: &ReadOptions) -> Result<SspSystem, SspError> {
                 return Err(ctx.invalid(c, format!("{ee}.{ec} is not an input")));
             }
             if at != bt {
-                return Err(ctx.invalid(c, format!("type mismatch: {se}.{sc} is {} but {ee}.{ec} is {}", at.name(), bt.name())));
+                return Err(ctx.invalid(
+                    c,
+                    format!(
+                        "type mismatch: {se}.{sc} is {} but {ee}.{ec} is {}",
+                        at.name(),
+                        bt.name()
+                    ),
+                ));
             }
             if c.attribute("suppressUnitConversion") != Some("true")
                 && let (Some(x), Some(y)) = (&au, &bu)
@@ -479,7 +643,8 @@ pub fn open(path: &Path, options: &ReadOptions) -> Result<SspSystem, SspError> {
             if driven.insert((ee.to_owned(), ec.to_owned()), ()).is_some() {
                 return Err(ctx.invalid(c, format!("{ee}.{ec} is driven by a second connection")));
             }
-            connections.push(ConnectionSpec { from: format!("{se}.{sc}"), to: format!("{ee}.{ec}") });
+            connections
+                .push(ConnectionSpec { from: format!("{se}.{sc}"), to: format!("{ee}.{ec}") });
         }
     }
     // Default experiment and the master's annotation.
@@ -500,11 +665,15 @@ pub fn open(path: &Path, options: &ReadOptions) -> Result<SspSystem, SspError> {
                         step_s = Some(parse_f64(&ctx, m, "step_s")?);
                     }
                     if let Some(s) = m.attribute("seed") {
-                        seed = s.trim().parse().map_err(|_| ctx.invalid(m, format!("seed=\"{s}\" is not an integer >= 0")))?;
+                        seed = s.trim().parse().map_err(|_| {
+                            ctx.invalid(m, format!("seed=\"{s}\" is not an integer >= 0"))
+                        })?;
                     }
                     kind = m.attribute("kind").map(str::to_owned);
                     if let Some(s) = m.attribute("stepping") {
-                        stepping = Stepping::parse(s).ok_or_else(|| ctx.invalid(m, format!("stepping=\"{s}\": gauss-seidel | jacobi")))?;
+                        stepping = Stepping::parse(s).ok_or_else(|| {
+                            ctx.invalid(m, format!("stepping=\"{s}\": gauss-seidel | jacobi"))
+                        })?;
                     }
                 }
             }
@@ -517,16 +686,33 @@ pub fn open(path: &Path, options: &ReadOptions) -> Result<SspSystem, SspError> {
         let mut parameters = BTreeMap::new();
         let mut inputs = BTreeMap::new();
         for (n, v, unit, at) in &c.bindings {
-            let err = |reason: String| SspError::Invalid { file: file.clone(), at: at.clone(), reason };
-            let var = c.vars.get(n).ok_or_else(|| err(format!("`{n}` is no variable of the FMU of `{}`", c.name)))?;
-            let fits = matches!((var.ty, v), (VarType::Float64, Value::Real(_)) | (VarType::Int32, Value::Int(_)) | (VarType::Boolean, Value::Bool(_)) | (VarType::String, Value::Str(_)));
+            let err =
+                |reason: String| SspError::Invalid { file: file.clone(), at: at.clone(), reason };
+            let var = c
+                .vars
+                .get(n)
+                .ok_or_else(|| err(format!("`{n}` is no variable of the FMU of `{}`", c.name)))?;
+            let fits = matches!(
+                (var.ty, v),
+                (VarType::Float64, Value::Real(_))
+                    | (VarType::Int32, Value::Int(_))
+                    | (VarType::Boolean, Value::Bool(_))
+                    | (VarType::String, Value::Str(_))
+            );
             if !fits {
                 return Err(err(format!("type mismatch: `{}.{n}` is {}", c.name, var.ty.name())));
             }
             if let Some(u) = unit
                 && var.unit.as_deref() != Some(u.as_str())
             {
-                return Err(SspError::Unsupported { file: file.clone(), at: at.clone(), what: format!("a unit conversion ({u} to the FMU's {})", var.unit.as_deref().unwrap_or("no unit")) });
+                return Err(SspError::Unsupported {
+                    file: file.clone(),
+                    at: at.clone(),
+                    what: format!(
+                        "a unit conversion ({u} to the FMU's {})",
+                        var.unit.as_deref().unwrap_or("no unit")
+                    ),
+                });
             }
             match var.causality {
                 Causality::Parameter => {
@@ -534,11 +720,19 @@ pub fn open(path: &Path, options: &ReadOptions) -> Result<SspSystem, SspError> {
                 }
                 Causality::Input => {
                     if driven.contains_key(&(c.name.clone(), n.clone())) {
-                        return Err(err(format!("`{}.{n}` is driven by a connection; a binding would be overwritten", c.name)));
+                        return Err(err(format!(
+                            "`{}.{n}` is driven by a connection; a binding would be overwritten",
+                            c.name
+                        )));
                     }
                     inputs.insert(n.clone(), v.clone());
                 }
-                _ => return Err(err(format!("`{}.{n}` is neither a parameter nor an input", c.name))),
+                _ => {
+                    return Err(err(format!(
+                        "`{}.{n}` is neither a parameter nor an input",
+                        c.name
+                    )));
+                }
             }
         }
         instances.push(InstanceSpec {

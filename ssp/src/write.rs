@@ -18,7 +18,8 @@ use crate::{MASTER_ANNOTATION, NS_SSC, NS_SSD, NS_SSV, SSD_NAME, SspError, UAVTR
 /// the order SSP lists them.
 type UnitDef = Vec<(String, String)>;
 
-const BASE_UNIT_ATTRS: [&str; 10] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad", "factor", "offset"];
+const BASE_UNIT_ATTRS: [&str; 10] =
+    ["kg", "m", "s", "A", "K", "mol", "cd", "rad", "factor", "offset"];
 
 struct Component {
     name: String,
@@ -49,9 +50,8 @@ fn ssc_type(ty: VarType) -> &'static str {
 }
 
 fn units_of(xml: &str, path: &std::path::Path) -> Result<BTreeMap<String, UnitDef>, SspError> {
-    let doc = Document::parse(xml).map_err(|e| {
-        SspError::Export(format!("{}: modelDescription.xml: {e}", path.display()))
-    })?;
+    let doc = Document::parse(xml)
+        .map_err(|e| SspError::Export(format!("{}: modelDescription.xml: {e}", path.display())))?;
     let mut out = BTreeMap::new();
     let Some(defs) = doc.root_element().children().find(|n| n.has_tag_name("UnitDefinitions"))
     else {
@@ -163,8 +163,8 @@ pub fn export(
                 r
             }
         };
-        let mut fmu = FmuInstance::instantiate(&spec.name, &path, version)
-            .map_err(MasterError::from)?;
+        let mut fmu =
+            FmuInstance::instantiate(&spec.name, &path, version).map_err(MasterError::from)?;
         let params = resolved_parameters(scenario, spec, &mut fmu).map_err(MasterError::from)?;
         drop(fmu);
         let mut bindings = BTreeMap::new();
@@ -212,7 +212,8 @@ pub fn export(
     let index = |n: &str| components.iter().position(|c| c.name == n);
     let mut connections = Vec::new();
     for c in &scenario.connections {
-        let err = |reason: &str| SspError::Export(format!("connection {} -> {}: {reason}", c.from, c.to));
+        let err =
+            |reason: &str| SspError::Export(format!("connection {} -> {}: {reason}", c.from, c.to));
         let (fi, fv) = c.from.split_once('.').ok_or_else(|| err("no `.`"))?;
         let (ti, tv) = c.to.split_once('.').ok_or_else(|| err("no `.`"))?;
         let (Some(f), Some(t)) = (index(fi), index(ti)) else {
@@ -231,7 +232,11 @@ pub fn export(
                 return Err(err(&format!("{fi}.{a} must be an output and {ti}.{b} an input")));
             }
             if av.ty != bv.ty {
-                return Err(err(&format!("{fi}.{a} is {} but {ti}.{b} is {}", av.ty.name(), bv.ty.name())));
+                return Err(err(&format!(
+                    "{fi}.{a} is {} but {ti}.{b} is {}",
+                    av.ty.name(),
+                    bv.ty.name()
+                )));
             }
             connections.push((fi.to_owned(), a, ti.to_owned(), b));
         }
@@ -243,7 +248,8 @@ pub fn export(
             .map_err(|e| SspError::Export(e.to_string()))?;
         entries.push((r.clone(), bytes));
     }
-    zip_bytes(&entries).map_err(|e| SspError::Write { path: "the .ssp archive".to_owned(), reason: e.to_string() })
+    zip_bytes(&entries)
+        .map_err(|e| SspError::Write { path: "the .ssp archive".to_owned(), reason: e.to_string() })
 }
 
 /// The archive: entries in the order given, stored (the FMUs are compressed already) except
@@ -301,7 +307,11 @@ fn write_ssd(
     for c in components {
         x.open(
             "ssd:Component",
-            &[("name", &c.name), ("type", "application/x-fmu-sharedlibrary"), ("source", &c.resource)],
+            &[
+                ("name", &c.name),
+                ("type", "application/x-fmu-sharedlibrary"),
+                ("source", &c.resource),
+            ],
         );
         let connectors: Vec<(&String, &VarInfo)> =
             c.vars.iter().filter(|(_, v)| v.causality != Causality::Other).collect();
@@ -343,7 +353,10 @@ fn write_ssd(
         if let Some(step) = c.step_s {
             x.open("ssd:Annotations", &[]);
             x.open("ssc:Annotation", &[("type", MASTER_ANNOTATION)]);
-            x.empty("uavtrack:Component", &[("xmlns:uavtrack", UAVTRACK_NS), ("step_s", &real(step))]);
+            x.empty(
+                "uavtrack:Component",
+                &[("xmlns:uavtrack", UAVTRACK_NS), ("step_s", &real(step))],
+            );
             x.close();
             x.close();
         }
@@ -355,21 +368,25 @@ fn write_ssd(
         for (fe, fc, te, tc) in connections {
             x.empty(
                 "ssd:Connection",
-                &[("startElement", fe), ("startConnector", fc), ("endElement", te), ("endConnector", tc)],
+                &[
+                    ("startElement", fe),
+                    ("startConnector", fc),
+                    ("endElement", te),
+                    ("endConnector", tc),
+                ],
             );
         }
         x.close();
     }
     x.close();
-    let used: Vec<(&String, &UnitDef)> = used_units
-        .keys()
-        .filter_map(|u| units.get(u).map(|(d, _)| (u, d)))
-        .collect();
+    let used: Vec<(&String, &UnitDef)> =
+        used_units.keys().filter_map(|u| units.get(u).map(|(d, _)| (u, d))).collect();
     if !used.is_empty() {
         x.open("ssd:Units", &[]);
         for (u, def) in used {
             x.open("ssc:Unit", &[("name", u)]);
-            let attrs: Vec<(&str, &str)> = def.iter().map(|(k, v)| (k.as_str(), v.as_str())).collect();
+            let attrs: Vec<(&str, &str)> =
+                def.iter().map(|(k, v)| (k.as_str(), v.as_str())).collect();
             x.empty("ssc:BaseUnit", &attrs);
             x.close();
         }

@@ -211,7 +211,10 @@ mod tests {
         assert_eq!(d.token, "{abc}");
         let names: Vec<&str> = d.vars.keys().map(String::as_str).collect();
         assert_eq!(names, ["b", "k", "n", "s", "time", "y"], "Float32 is left out");
-        let k = VarInfo { unit: Some("m".to_owned()), ..var(1, VarType::Float64, Causality::Parameter, Some("1")) };
+        let k = VarInfo {
+            unit: Some("m".to_owned()),
+            ..var(1, VarType::Float64, Causality::Parameter, Some("1"))
+        };
         assert_eq!(d.vars["k"], k, "the unit attribute is read");
         assert_eq!(d.vars["n"], var(2, VarType::Int32, Causality::Input, Some("0")));
         assert_eq!(d.vars["b"], var(3, VarType::Boolean, Causality::Output, None));
@@ -225,7 +228,10 @@ mod tests {
         let d = parse(FMI2).unwrap();
         assert_eq!(d.version, FmiVersion::V2);
         assert_eq!((d.model_identifier.as_str(), d.token.as_str()), ("lag", "{g}"));
-        let k = VarInfo { unit: Some("m".to_owned()), ..var(1, VarType::Float64, Causality::Parameter, Some("1")) };
+        let k = VarInfo {
+            unit: Some("m".to_owned()),
+            ..var(1, VarType::Float64, Causality::Parameter, Some("1"))
+        };
         assert_eq!(d.vars["k"], k, "the type element's unit is read");
         assert_eq!(d.vars["n"], var(2, VarType::Int32, Causality::Input, Some("0")));
         assert_eq!(d.vars["e"], var(3, VarType::Int32, Causality::Output, None));

@@ -108,8 +108,8 @@ impl Scenario {
                 };
             }
             "stepping" => {
-                self.stepping = Stepping::parse(raw)
-                    .ok_or_else(|| bad(key, raw, "gauss-seidel | jacobi"))?;
+                self.stepping =
+                    Stepping::parse(raw).ok_or_else(|| bad(key, raw, "gauss-seidel | jacobi"))?;
             }
             _ => {
                 if let Some(k) = self.keys
