@@ -212,14 +212,19 @@ fn connector_type(
     Ok(Some((ty, t.attribute("unit").map(str::to_owned))))
 }
 
+/// A declared connector: kind, type, unit.
+type ConnectorInfo = (Causality, VarType, Option<String>);
+/// A binding as read: variable, value, unit, where.
+type Binding = (String, Value, Option<String>, String);
+
 struct Comp {
     name: String,
     entry: String,
     vars: BTreeMap<String, VarInfo>,
     /// Declared connectors: name → (kind, type, unit); `None` when the component declares
     /// no `<Connectors>` (the FMU's variables are its connectors).
-    connectors: Option<BTreeMap<String, (Causality, VarType, Option<String>)>>,
-    bindings: Vec<(String, Value, Option<String>, String)>,
+    connectors: Option<BTreeMap<String, ConnectorInfo>>,
+    bindings: Vec<Binding>,
     step_s: Option<f64>,
 }
 
@@ -437,7 +442,7 @@ pub fn open(path: &Path, options: &ReadOptions) -> Result<SspSystem, SspError> {
                     }
                     let read_set = |ctx: &Ctx<'_>,
                                     set: Node<'_, '_>,
-                                    out: &mut Vec<(String, Value, Option<String>, String)>|
+                                    out: &mut Vec<Binding>|
                      -> Result<(), SspError> {
                         if !is(set, NS_SSV, "ParameterSet") {
                             return Err(ctx.invalid(set, "expected ssv:ParameterSet"));
@@ -487,8 +492,10 @@ pub fn open(path: &Path, options: &ReadOptions) -> Result<SspSystem, SspError> {
                                     "true" | "1" => Value::Bool(true),
                                     "false" | "0" => Value::Bool(false),
                                     t => {
-                                        return Err(ctx
-                                            .invalid(v, format!("value=\"{t}\" is not a boolean")));
+                                        return Err(ctx.invalid(
+                                            v,
+                                            format!("value=\"{t}\" is not a boolean"),
+                                        ));
                                     }
                                 },
                                 "String" => Value::Str(ctx.attr(v, "value")?.to_owned()),
