@@ -21,6 +21,7 @@
 //! | `step_s` | real > 0 | s | 0.01 | Macro step of the master; every instance's step_s must be a multiple |
 //! | `seed` | integer >= 0 | - | 42 | Master seed; every FMU seed not set explicitly is derive_seed(seed, instance, parameter) |
 //! | `fmi_version` | 2 \| 3 | - | 3 | Which archive of every FMU is loaded (target/fmu/fmiN/ID.fmu) |
+//! | `stepping` | gauss-seidel \| jacobi | - | gauss-seidel | Order of a macro step: declared order, each instance sees the outputs of those before it; or every instance from the previous step's outputs (as Ecos and most masters) |
 //! | `camera` | gimbaled \| fixed | - | gimbaled | Camera mount of the tracker (tracker.camera) |
 //! | `targets.source` | synthetic \| group \| csv | - | synthetic | Where the targets come from (targets.source) |
 //! | `targets.path` | file path | - | "" | CSV t_s,target_id,x_m,y_m,kind replayed with targets.source=csv (targets.csv_path) |
