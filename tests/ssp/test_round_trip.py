@@ -56,3 +56,26 @@ def test_ssp_run_equals_the_direct_run(uavtrack, tmp_path, args):
         assert y.chunk_start_offset - x.chunk_start_offset == shift
         assert (x.message_start_time, x.message_end_time, x.chunk_length, x.compressed_size) == \
             (y.message_start_time, y.message_end_time, y.chunk_length, y.compressed_size)
+
+
+def test_set_and_sweep_on_an_ssp(uavtrack, tmp_path):
+    """`--set` on an SSP's parameters is the same override as on the scenario; a sweep runs
+    over an SSP and reports the grid values it set."""
+    ssp, direct, via = tmp_path / "s.ssp", tmp_path / "direct.mcap", tmp_path / "via.mcap"
+    subprocess.run([str(uavtrack), "export-ssp", "tracking-gimbaled", "--set", "duration_s=2", "--out", str(ssp)],
+                   check=True, capture_output=True)
+    sets = ["--set", "tracker.buffer_m=6", "--set", "targets.count=3"]
+    subprocess.run([str(uavtrack), "simulate", "tracking-gimbaled", "--set", "duration_s=2", *sets, "--out",
+                    str(direct)], check=True, capture_output=True)
+    subprocess.run([str(uavtrack), "simulate", str(ssp), *sets, "--out", str(via)], check=True, capture_output=True)
+    a = [r for r in records(direct) if not isinstance(r, LENGTH_DEPENDENT)]
+    b = [r for r in records(via) if not isinstance(r, LENGTH_DEPENDENT)]
+    assert a == b
+    out = tmp_path / "sweep"
+    subprocess.run([str(uavtrack), "sweep", str(ssp), "--grid", "tracker.buffer_m=2,6", "--from", "0", "--out",
+                    str(out)], check=True, capture_output=True)
+    rows = (out / "runs.csv").read_text().splitlines()
+    assert len(rows) == 3 and all(",ok," in r for r in rows[1:]), rows
+    r = subprocess.run([str(uavtrack), "simulate", str(ssp), "--fmi", "2", "--out", str(via)], capture_output=True,
+                       text=True)
+    assert r.returncode != 0 and "the FMUs in the archive are FMI 3.0" in r.stderr, r.stderr
