@@ -25,7 +25,9 @@ if [ -n "$bindgen_users" ] && ! libclang_missing=$(scripts/find-libclang.sh 2>&1
   echo "== libclang-dev needed: bindgen runs for $bindgen_users; $libclang_missing"
   apt_packages+=(libclang-dev)
 fi
-if ! ldconfig -p 2>/dev/null | grep -q 'libtbb\.so\.12 '; then
+# (grep without -q reads all of ldconfig's output: under pipefail an early exit of grep
+# would fail the pipeline through ldconfig's SIGPIPE.)
+if ! ldconfig -p 2>/dev/null | grep 'libtbb\.so\.12 ' >/dev/null; then
   apt_packages+=(libtbb12)
 fi
 if ! command -v python3 >/dev/null 2>&1; then
