@@ -7,6 +7,9 @@
 //! | module | paper | spec | contents |
 //! |---|---|---|---|
 //! | [`plant`] | Eqs. 1, 3, 5–7 | §1 | the nonlinear 5-DOF plant, RK4 |
+//! | [`rigid_body`] | Eqs. 1–5 | §1 | the 6-DOF rigid body with its inner loop: the truth plant |
+//! | [`identify`] | Sec. III | §1 | the lag model's constants fitted to the rigid body's step responses |
+//! | [`dryden`] | — | — | Dryden turbulence (MIL-F-8785C low altitude), seeded |
 //! | [`camera`] | Eqs. 6–7 | §1 | mounting, field of view, exact in-view test, footprint |
 //! | [`linear`] | Eqs. 9–22 | §2 | the linear model about hover, ZOH, altitude bands |
 //! | [`target_motion`] | Eqs. 23–26 | §3 | constant-acceleration target motion, closed form |
@@ -24,6 +27,9 @@
 //! ```text
 //! crate::frames, crate::error      leaves: rotations, ground geometry, SettingsError
 //! plant        → frames
+//! rigid_body   → frames, plant            (its pose is a PlantState)
+//! identify     → rigid_body, plant
+//! dryden                                  (no crate module)
 //! camera       → frames, plant            (a PlantState is a camera pose)
 //! linear       → plant, camera            (LinearParams from PlantParams; the mount
 //!                                          picks the outputs)
@@ -44,12 +50,15 @@
 
 pub mod accumulator;
 pub mod camera;
+pub mod dryden;
 pub mod linear;
 pub mod mpc;
 pub mod particles;
 pub mod plant;
 pub mod reference;
 pub mod rejection;
+pub mod rigid_body;
+pub mod identify;
 pub mod sim;
 pub mod target_motion;
 pub mod targets;

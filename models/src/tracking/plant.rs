@@ -23,23 +23,26 @@ use crate::SettingsError;
 use crate::error::{in_range, non_negative, positive};
 use crate::frames::{body_axes, nadir_boresight_ground_point};
 
-/// Physical parameters of the plant. Defaults are typical of a 1.5 kg quadrotor (the
-/// paper's table is not in the extract).
+/// Physical parameters of the plant. The lag and drag defaults are the values
+/// identified from the rigid-body plant's step responses (`tracking::identify`, the
+/// paper's Sec. III; `docs/tracking.md`), rounded to three digits; the rest is typical
+/// of a 1.5 kg quadrotor. These are also the controller's model
+/// (`TrackerSettings::plant`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PlantParams {
     /// Vehicle mass, kg (default 1.5). Cancels in the dynamics; kept for force outputs.
     pub mass_kg: f64,
     /// Gravitational acceleration, m/s² (default 9.81).
     pub g_m_s2: f64,
-    /// Induced-drag coefficient along I_B, s/m (default 0.03).
+    /// Induced-drag coefficient along I_B, s/m (default 0.0298, identified).
     pub c_dx_s_m: f64,
-    /// Induced-drag coefficient along J_B, s/m (default 0.03).
+    /// Induced-drag coefficient along J_B, s/m (default 0.0298, identified).
     pub c_dy_s_m: f64,
-    /// Roll lag time constant, s (default 0.15).
+    /// Roll lag time constant, s (default 0.154, identified).
     pub tau_roll_s: f64,
-    /// Pitch lag time constant, s (default 0.15).
+    /// Pitch lag time constant, s (default 0.154, identified).
     pub tau_pitch_s: f64,
-    /// Thrust lag time constant, s (default 0.08).
+    /// Thrust lag time constant, s (default 0.040, identified).
     pub tau_thrust_s: f64,
     /// Command saturation |φ_c|, |θ_c| ≤ tilt_max, rad (default 30° = 0.5236).
     pub tilt_max_rad: f64,
@@ -56,11 +59,11 @@ impl Default for PlantParams {
         Self {
             mass_kg: 1.5,
             g_m_s2: 9.81,
-            c_dx_s_m: 0.03,
-            c_dy_s_m: 0.03,
-            tau_roll_s: 0.15,
-            tau_pitch_s: 0.15,
-            tau_thrust_s: 0.08,
+            c_dx_s_m: 0.0298,
+            c_dy_s_m: 0.0298,
+            tau_roll_s: 0.154,
+            tau_pitch_s: 0.154,
+            tau_thrust_s: 0.040,
             tilt_max_rad: 30f64.to_radians(),
             thrust_min: 0.3,
             thrust_max: 2.0,
