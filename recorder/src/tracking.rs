@@ -4,7 +4,7 @@
 //! |---|---|---|
 //! | `/tf` | world→vehicle: the multirotor's position and R_y(pitch) R_x(roll); vehicle→camera: the mount in the optical convention ([`geometry::Mount`]: the gimbal angles of the multirotor for `camera = gimbaled`, the tracker's `camera_tilt_*` for `fixed`), zero translation (the camera sits at the mass center) | every `state_period_s` |
 //! | `/vehicle/pose` | the vehicle pose in world | every `state_period_s` |
-//! | `/vehicle/state` | multirotor outputs, the tracker's commands, the wind (the multirotor instance's `wind_*` inputs: the scenario's constants, else the FMU's start values; an error when connected), gimbal angles (0 for a fixed camera) | every `state_period_s` |
+//! | `/vehicle/state` | multirotor outputs, the tracker's commands, the wind (the multirotor instance's `wind_*` inputs: the scenario's constants, else the FMU's start values, else the outputs that drive them, e.g. the `wind` FMU's), gimbal angles (0 for a fixed camera) | every `state_period_s` |
 //! | `/camera/calibration` | the pinhole derived from the tracker's `fov_x_rad`, `fov_y_rad` ([`geometry::TrackingIntrinsics`]) | first sample, then every whole second |
 //! | `/targets/truth` | every slot of the targets FMU (kind codes 0 walk, 1 bike, 2 car, 3 other) | every `targets_period_s` |
 //! | `/targets/measured` | the newest measurement of every slot | every `targets_period_s` |
@@ -68,7 +68,7 @@ pub struct TrackingLayout {
     tilt_max_rad: f64,
     thrust_min: f64,
     thrust_max: f64,
-    wind_m_s: [f64; 3],
+    wind: [WindAxis; 3],
     calibration: Every,
     state_clock: Every,
     targets_clock: Every,
@@ -132,7 +132,7 @@ impl TrackingLayout {
             tilt_max_rad: p.real("tilt_max_rad")?,
             thrust_min: p.real("thrust_min")?,
             thrust_max: p.real("thrust_max")?,
-            wind_m_s: run_wind(vehicle)?,
+            wind: run_wind(vehicle)?,
             calibration: Every::new(1.0),
             state_clock: Every::new(options.state_period_s),
             targets_clock: Every::new(options.targets_period_s),
@@ -192,6 +192,13 @@ impl TrackingLayout {
         let cmd =
             [o.real(tr, "roll_cmd_rad")?, o.real(tr, "pitch_cmd_rad")?, o.real(tr, "thrust_cmd")?];
         if state_due {
+            let mut wind = [0.0; 3];
+            for (w, axis) in wind.iter_mut().zip(&self.wind) {
+                *w = match axis {
+                    WindAxis::Constant(x) => *x,
+                    WindAxis::Output { instance, variable } => o.real(instance, variable)?,
+                };
+            }
             batch.push(
                 topics::TF,
                 &FrameTransforms {
@@ -233,7 +240,7 @@ impl TrackingLayout {
                     roll_cmd_rad: cmd[0],
                     pitch_cmd_rad: cmd[1],
                     thrust_cmd: cmd[2],
-                    wind_m_s: geometry::vector3(self.wind_m_s),
+                    wind_m_s: geometry::vector3(wind),
                     gimbal_roll_rad: g_roll,
                     gimbal_pitch_rad: g_pitch,
                 },
@@ -473,15 +480,25 @@ pub fn mpc_status_text(code: i64) -> &'static str {
     }
 }
 
+/// Where one axis of the wind on the vehicle comes from.
+#[derive(Debug, Clone, PartialEq)]
+enum WindAxis {
+    /// A constant of the run.
+    Constant(f64),
+    /// An output, read at every snapshot (e.g. the `wind` FMU's turbulence).
+    Output { instance: String, variable: String },
+}
+
 /// The wind of the run: the multirotor instance's inputs `wind_x_m_s`, `wind_y_m_s`,
 /// `wind_z_m_s` as the master reports them ([`FmuInfo::inputs`]): a constant input of the
-/// scenario, else the FMU's start value.
+/// scenario, else the FMU's start value, else the output that drives it (read at every
+/// snapshot).
 ///
 /// # Errors
-/// An axis that is not an input of the instance, is driven by a connection (the log has one
-/// constant wind per run), or whose value is not a finite number.
-fn run_wind(vehicle: &FmuInfo) -> Result<[f64; 3], RecordError> {
-    let mut wind = [0.0; 3];
+/// An axis that is not an input of the instance, a connection that does not name
+/// `instance.variable`, or a constant that is not a finite number.
+fn run_wind(vehicle: &FmuInfo) -> Result<[WindAxis; 3], RecordError> {
+    let mut wind = [const { WindAxis::Constant(0.0) }; 3];
     for (w, axis) in wind.iter_mut().zip(["wind_x_m_s", "wind_y_m_s", "wind_z_m_s"]) {
         let bad = |reason: String| RecordError::BadParameter {
             instance: vehicle.instance.clone(),
@@ -493,14 +510,18 @@ fn run_wind(vehicle: &FmuInfo) -> Result<[f64; 3], RecordError> {
             Some(InputSource::Constant(v)) => v.as_f64(),
             Some(InputSource::Start(start)) => start.as_deref().and_then(|s| s.parse().ok()),
             Some(InputSource::Connection(from)) => {
-                return Err(bad(format!(
-                    "is driven by {from}; the recorder logs a constant wind only"
-                )));
+                let (instance, variable) = from.split_once('.').ok_or_else(|| {
+                    bad(format!("is driven by `{from}`, not an instance.variable"))
+                })?;
+                *w = WindAxis::Output { instance: instance.into(), variable: variable.into() };
+                continue;
             }
         };
-        *w = value
-            .filter(|x: &f64| x.is_finite())
-            .ok_or_else(|| bad("has no finite numeric value".into()))?;
+        *w = WindAxis::Constant(
+            value
+                .filter(|x: &f64| x.is_finite())
+                .ok_or_else(|| bad("has no finite numeric value".into()))?,
+        );
     }
     Ok(wind)
 }
@@ -536,11 +557,17 @@ mod tests {
                 ("wind_z_m_s".into(), InputSource::Start(Some("0.0".into()))),
             ]),
         };
-        assert_eq!(run_wind(&vehicle).unwrap(), [2.0, 1.0, 0.0]);
+        let c = WindAxis::Constant;
+        assert_eq!(run_wind(&vehicle).unwrap(), [c(2.0), c(1.0), c(0.0)]);
         vehicle.inputs.insert("wind_z_m_s".into(), InputSource::Start(None));
         assert!(run_wind(&vehicle).unwrap_err().to_string().contains("wind_z_m_s"));
         vehicle.inputs.insert("wind_z_m_s".into(), InputSource::Connection("gust.w".into()));
-        assert!(run_wind(&vehicle).unwrap_err().to_string().contains("gust.w"));
+        assert_eq!(
+            run_wind(&vehicle).unwrap()[2],
+            WindAxis::Output { instance: "gust".into(), variable: "w".into() }
+        );
+        vehicle.inputs.insert("wind_z_m_s".into(), InputSource::Connection("gust".into()));
+        assert!(run_wind(&vehicle).unwrap_err().to_string().contains("gust"));
         vehicle.inputs.remove("wind_z_m_s");
         assert!(run_wind(&vehicle).is_err());
     }

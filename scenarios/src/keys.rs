@@ -1,6 +1,6 @@
-//! The shortcut keys of `--set` and `[settings]` (`camera`, `targets.*`, `tracker.*`): the
-//! project's names for FMU parameters of the instances named `tracker`, `targets` and
-//! `vehicle`, and the table that documents every key ([`keys`], [`keys_markdown`]: the one
+//! The shortcut keys of `--set` and `[settings]` (`camera`, `plant`, `targets.*`,
+//! `tracker.*`, `wind.*`): the project's names for FMU parameters of the instances named
+//! `tracker`, `targets`, `vehicle` and `wind`, and the table that documents every key ([`keys`], [`keys_markdown`]: the one
 //! list that validation, `uavtrack scenarios --keys` and the README table come from).
 //!
 //! The one place that knows the project's FMUs' parameter names; the master's scenario
@@ -137,6 +137,34 @@ const KEYS: &[KeyDoc] = &[
         description: "Factor on the MPC state weights q_xy, q_z, q_attitude, q_footprint (value in the scenario, else the FMU's start value), for sweeps",
     },
     KeyDoc {
+        key: "plant",
+        values: "rigid-body | lag",
+        unit: "-",
+        default: "rigid-body",
+        description: "Truth plant of the multirotor: the 6-DOF rigid body with its inner loop, or the controller's own lag model (vehicle.plant)",
+    },
+    KeyDoc {
+        key: "wind.mean_m_s",
+        values: "real in [0, 50]",
+        unit: "m/s",
+        default: "2.236 (2 east + 1 north)",
+        description: "Mean wind speed (wind.mean_speed_m_s)",
+    },
+    KeyDoc {
+        key: "wind.direction_deg",
+        values: "real in [-360, 360]",
+        unit: "deg",
+        default: "243.43 (blowing toward east-north-east)",
+        description: "Direction the mean wind blows from, clockwise from north (wind.direction_deg)",
+    },
+    KeyDoc {
+        key: "wind.turbulence",
+        values: "none | light | moderate | severe",
+        unit: "-",
+        default: "light",
+        description: "Dryden turbulence severity, MIL-F-8785C low altitude: W20 = 0, 15, 30, 45 kt (wind.turbulence)",
+    },
+    KeyDoc {
         key: "<instance>.<variable>",
         values: "TOML literal of the variable's type (or a bare string)",
         unit: "the variable's",
@@ -202,6 +230,10 @@ const SHORTCUTS: &[&str] = &[
     "tracker.ceiling_m",
     "tracker.rejection",
     "tracker.mpc_weight_scale",
+    "plant",
+    "wind.mean_m_s",
+    "wind.direction_deg",
+    "wind.turbulence",
 ];
 
 /// Applies one shortcut key to `s` (see [`keys`]).
@@ -273,6 +305,22 @@ fn apply_shortcut(s: &mut Scenario, key: &str, raw: &str) -> Result<(), Scenario
                 parameters: MPC_STATE_WEIGHTS.iter().map(|q| (*q).to_owned()).collect(),
                 factor,
             });
+        }
+        "plant" => {
+            let c = parse_choice(key, raw, &["rigid-body", "lag"])?;
+            s.set_parameter(key, "vehicle", "plant", Value::Str(c.to_owned()))?;
+        }
+        "wind.mean_m_s" => {
+            let x = parse_f64(key, raw, 0.0, 50.0, false)?;
+            s.set_parameter(key, "wind", "mean_speed_m_s", Value::Real(x))?;
+        }
+        "wind.direction_deg" => {
+            let x = parse_f64(key, raw, -360.0, 360.0, false)?;
+            s.set_parameter(key, "wind", "direction_deg", Value::Real(x))?;
+        }
+        "wind.turbulence" => {
+            let c = parse_choice(key, raw, &["none", "light", "moderate", "severe"])?;
+            s.set_parameter(key, "wind", "turbulence", Value::Str(c.to_owned()))?;
         }
         _ => unreachable!("not a shortcut key: {key}"),
     }

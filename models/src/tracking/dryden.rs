@@ -219,6 +219,26 @@ impl Dryden {
         [self.u, y(self.v), y(self.w)]
     }
 
+    /// The filter states (u, v₁, v₂, w₁, w₂), whether the stationary state was drawn,
+    /// and the generator's word position (for FMU state serialization).
+    #[must_use]
+    pub fn snapshot(&self) -> ([f64; 5], bool, u128) {
+        (
+            [self.u, self.v[0], self.v[1], self.w[0], self.w[1]],
+            self.started,
+            self.rng.get_word_pos(),
+        )
+    }
+
+    /// Restores a [`Dryden::snapshot`] into a generator of the same seed.
+    pub fn restore(&mut self, x: [f64; 5], started: bool, word_pos: u128) {
+        self.u = x[0];
+        self.v = [x[1], x[2]];
+        self.w = [x[3], x[4]];
+        self.started = started;
+        self.rng.set_word_pos(word_pos);
+    }
+
     fn normal(&mut self) -> f64 {
         StandardNormal.sample(&mut self.rng)
     }
