@@ -148,23 +148,23 @@
     </ScalarVariable>
     <!-- index="26" -->
     <ScalarVariable name="model_c_dx_s_m" valueReference="25" description="Planning model: drag coefficient along body x" causality="parameter" variability="fixed">
-      <Real unit="s/m" min="0.0" max="10.0" start="0.03"/>
+      <Real unit="s/m" min="0.0" max="10.0" start="0.0298"/>
     </ScalarVariable>
     <!-- index="27" -->
     <ScalarVariable name="model_c_dy_s_m" valueReference="26" description="Planning model: drag coefficient along body y" causality="parameter" variability="fixed">
-      <Real unit="s/m" min="0.0" max="10.0" start="0.03"/>
+      <Real unit="s/m" min="0.0" max="10.0" start="0.0298"/>
     </ScalarVariable>
     <!-- index="28" -->
     <ScalarVariable name="model_tau_roll_s" valueReference="27" description="Planning model: roll lag time constant" causality="parameter" variability="fixed">
-      <Real unit="s" min="0.0001" max="100.0" start="0.15"/>
+      <Real unit="s" min="0.0001" max="100.0" start="0.154"/>
     </ScalarVariable>
     <!-- index="29" -->
     <ScalarVariable name="model_tau_pitch_s" valueReference="28" description="Planning model: pitch lag time constant" causality="parameter" variability="fixed">
-      <Real unit="s" min="0.0001" max="100.0" start="0.15"/>
+      <Real unit="s" min="0.0001" max="100.0" start="0.154"/>
     </ScalarVariable>
     <!-- index="30" -->
     <ScalarVariable name="model_tau_thrust_s" valueReference="29" description="Planning model: thrust lag time constant" causality="parameter" variability="fixed">
-      <Real unit="s" min="0.0001" max="100.0" start="0.08"/>
+      <Real unit="s" min="0.0001" max="100.0" start="0.04"/>
     </ScalarVariable>
     <!-- index="31" -->
     <ScalarVariable name="tilt_max_rad" valueReference="30" description="Limit of the commanded roll and pitch" causality="parameter" variability="fixed">

@@ -71,11 +71,11 @@
     <Float64 name="wind_observer_gain" valueReference="22" description="Gain of the wind observer per step (0 = off)" causality="parameter" variability="fixed" unit="1" min="0.0" max="1.0" start="0.3"/>
     <Float64 name="window_s" valueReference="23" description="Accumulator window of measured positions" causality="parameter" variability="fixed" unit="s" min="0.05" max="100.0" start="2.0"/>
     <Float64 name="model_g_m_s2" valueReference="24" description="Planning model: gravitational acceleration" causality="parameter" variability="fixed" unit="m/s2" min="0.1" max="100.0" start="9.81"/>
-    <Float64 name="model_c_dx_s_m" valueReference="25" description="Planning model: drag coefficient along body x" causality="parameter" variability="fixed" unit="s/m" min="0.0" max="10.0" start="0.03"/>
-    <Float64 name="model_c_dy_s_m" valueReference="26" description="Planning model: drag coefficient along body y" causality="parameter" variability="fixed" unit="s/m" min="0.0" max="10.0" start="0.03"/>
-    <Float64 name="model_tau_roll_s" valueReference="27" description="Planning model: roll lag time constant" causality="parameter" variability="fixed" unit="s" min="0.0001" max="100.0" start="0.15"/>
-    <Float64 name="model_tau_pitch_s" valueReference="28" description="Planning model: pitch lag time constant" causality="parameter" variability="fixed" unit="s" min="0.0001" max="100.0" start="0.15"/>
-    <Float64 name="model_tau_thrust_s" valueReference="29" description="Planning model: thrust lag time constant" causality="parameter" variability="fixed" unit="s" min="0.0001" max="100.0" start="0.08"/>
+    <Float64 name="model_c_dx_s_m" valueReference="25" description="Planning model: drag coefficient along body x" causality="parameter" variability="fixed" unit="s/m" min="0.0" max="10.0" start="0.0298"/>
+    <Float64 name="model_c_dy_s_m" valueReference="26" description="Planning model: drag coefficient along body y" causality="parameter" variability="fixed" unit="s/m" min="0.0" max="10.0" start="0.0298"/>
+    <Float64 name="model_tau_roll_s" valueReference="27" description="Planning model: roll lag time constant" causality="parameter" variability="fixed" unit="s" min="0.0001" max="100.0" start="0.154"/>
+    <Float64 name="model_tau_pitch_s" valueReference="28" description="Planning model: pitch lag time constant" causality="parameter" variability="fixed" unit="s" min="0.0001" max="100.0" start="0.154"/>
+    <Float64 name="model_tau_thrust_s" valueReference="29" description="Planning model: thrust lag time constant" causality="parameter" variability="fixed" unit="s" min="0.0001" max="100.0" start="0.04"/>
     <Float64 name="tilt_max_rad" valueReference="30" description="Limit of the commanded roll and pitch" causality="parameter" variability="fixed" unit="rad" min="0.001" max="1.5" start="0.5235987755982988"/>
     <Float64 name="thrust_min" valueReference="31" description="Lower limit of the normalized thrust command" causality="parameter" variability="fixed" unit="1" min="0.0" max="1.0" start="0.3"/>
     <Float64 name="thrust_max" valueReference="32" description="Upper limit of the normalized thrust command" causality="parameter" variability="fixed" unit="1" min="1.0" max="10.0" start="2.0"/>

@@ -155,7 +155,7 @@ const KEYS: &[KeyDoc] = &[
         values: "real in [-360, 360]",
         unit: "deg",
         default: "243.43 (blowing toward east-north-east)",
-        description: "Direction the mean wind blows from, clockwise from north (wind.direction_deg)",
+        description: "Direction the mean wind blows from, clockwise from north (wind.direction_rad)",
     },
     KeyDoc {
         key: "wind.turbulence",
@@ -316,7 +316,7 @@ fn apply_shortcut(s: &mut Scenario, key: &str, raw: &str) -> Result<(), Scenario
         }
         "wind.direction_deg" => {
             let x = parse_f64(key, raw, -360.0, 360.0, false)?;
-            s.set_parameter(key, "wind", "direction_deg", Value::Real(x))?;
+            s.set_parameter(key, "wind", "direction_rad", Value::Real(x.to_radians()))?;
         }
         "wind.turbulence" => {
             let c = parse_choice(key, raw, &["none", "light", "moderate", "severe"])?;

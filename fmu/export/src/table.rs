@@ -43,6 +43,8 @@ pub const KNOWN_UNITS: &[UnitDef] = &[
     unit("m2", 0, 2, 0, 0),
     unit("s/m", 0, -1, 1, 0),
     unit("kg.m2", 1, 2, 0, 0),
+    unit("N.m", 1, 2, -2, 0),
+    unit("N.m/s", 1, 2, -3, 0),
     unit("px", 0, 0, 0, 0),
     unit("px/s", 0, 0, -1, 0),
     unit("1/m2", 0, -2, 0, 0),

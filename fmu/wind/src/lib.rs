@@ -35,12 +35,12 @@ const FIELDS: &[Field<WindFmu>] = &[
     ),
     field!(
         f64,
-        Variable::float64(2, "direction_deg")
+        Variable::float64(2, "direction_rad")
             .parameter()
-            .range(-360.0, 360.0)
-            .unit("deg")
-            .description("Direction the mean wind blows from, clockwise from north (270 = west wind, blowing east)"),
-        |m, _| m.direction_deg
+            .range(-7.0, 7.0)
+            .unit("rad")
+            .description("Direction the mean wind blows from, clockwise from north (3*pi/2 = west wind, blowing east)"),
+        |m, _| m.direction_rad
     ),
     Field::str(
         Variable::string(3, "turbulence")
@@ -147,7 +147,7 @@ const FIELDS: &[Field<WindFmu>] = &[
 #[derive(Debug, Clone)]
 pub struct WindFmu {
     mean_speed_m_s: f64,
-    direction_deg: f64,
+    direction_rad: f64,
     turbulence: Turbulence,
     seed: i32,
     airspeed_floor_m_s: f64,
@@ -161,7 +161,7 @@ impl WindFmu {
     fn fresh() -> Self {
         Self {
             mean_speed_m_s: 0.0,
-            direction_deg: 270.0,
+            direction_rad: 1.5 * std::f64::consts::PI,
             turbulence: Turbulence::Light,
             seed: 1,
             airspeed_floor_m_s: DrydenParams::default().airspeed_floor_m_s,
@@ -172,7 +172,7 @@ impl WindFmu {
     }
 
     fn mean(&self) -> [f64; 3] {
-        dryden::mean_wind_from(self.mean_speed_m_s, self.direction_deg)
+        dryden::mean_wind_from(self.mean_speed_m_s, self.direction_rad.to_degrees())
     }
 
     fn gust(&self) -> [f64; 3] {
@@ -228,8 +228,8 @@ impl FmuModel for WindFmu {
     }
 
     fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), ModelError> {
-        if !(self.mean_speed_m_s.is_finite() && self.direction_deg.is_finite()) {
-            return Err("mean_speed_m_s and direction_deg must be finite".into());
+        if !(self.mean_speed_m_s.is_finite() && self.direction_rad.is_finite()) {
+            return Err("mean_speed_m_s and direction_rad must be finite".into());
         }
         if self.seed < 0 {
             return Err(format!("seed = {}: must be >= 0", self.seed).into());
