@@ -161,8 +161,16 @@ def fmus(built_fmus):
 # ------------------------------------------------------------------ multirotor
 
 MR_INPUTS = ["roll_cmd_rad", "pitch_cmd_rad", "thrust_cmd", "wind_x_m_s", "wind_y_m_s", "wind_z_m_s"]
-MR_STATES = ["x_m", "y_m", "z_m", "vx_m_s", "vy_m_s", "vz_m_s", "roll_rad", "pitch_rad", "thrust"]
-MR_START = {"z_m": 35.0, "vx_m_s": 1.5, "tau_roll_s": 0.2, "c_dx_s_m": 0.05, "thrust_min": 0.4}
+MR_STATES = ["x_m", "y_m", "z_m", "vx_m_s", "vy_m_s", "vz_m_s", "roll_rad", "pitch_rad", "thrust",
+             "yaw_rad", "p_rad_s", "q_rad_s", "r_rad_s", "torque_x_n_m", "torque_y_n_m", "torque_z_n_m"]
+# Per plant: the start values (a parameter the comparison must see is `sensitive`), the
+# parameter that refines the internal step for the Model Exchange reference.
+MR_CASES = {
+    "lag": ({"plant": "lag", "z_m": 35.0, "vx_m_s": 1.5, "tau_roll_s": 0.2, "c_dx_s_m": 0.05,
+             "thrust_min": 0.4}, "tau_roll_s", "max_step_s"),
+    "rigid-body": ({"plant": "rigid-body", "z_m": 35.0, "vx_m_s": 1.5, "yaw_rad": 0.1,
+                    "k_rate_1_s": 25.0, "c_dx_s_m": 0.05, "thrust_min": 0.4}, "k_rate_1_s", "rb_max_step_s"),
+}
 MR_STOP = 10.0
 MR_STEP = 0.02
 
@@ -184,25 +192,31 @@ def multirotor_csv(tmp_path_factory):
 
 
 @pytest.mark.parametrize("version", [3, 2])
-def test_multirotor_cs(fmus, multirotor_csv, tmp_path, version):
-    names, ref = reference("multirotor", multirotor_csv, MR_START, MR_STEP, MR_STOP, tmp_path / "ref.csv")
-    r = simulate(fmus("multirotor", version), "CoSimulation", multirotor_csv, MR_START, MR_STEP, MR_STOP, names[1:])
-    compare(r, names, ref, CS_TOL, f"multirotor FMI {version}.0 CS")
-    assert_sensitive("multirotor", r, multirotor_csv, MR_START, "tau_roll_s", MR_STEP, MR_STOP, tmp_path, 1e-3)
+@pytest.mark.parametrize("plant", list(MR_CASES))
+def test_multirotor_cs(fmus, multirotor_csv, tmp_path, version, plant):
+    start, sensitive, _ = MR_CASES[plant]
+    names, ref = reference("multirotor", multirotor_csv, start, MR_STEP, MR_STOP, tmp_path / "ref.csv")
+    r = simulate(fmus("multirotor", version), "CoSimulation", multirotor_csv, start, MR_STEP, MR_STOP, names[1:])
+    compare(r, names, ref, CS_TOL, f"multirotor[{plant}] FMI {version}.0 CS")
+    assert_sensitive("multirotor", r, multirotor_csv, start, sensitive, MR_STEP, MR_STOP, tmp_path, 1e-3)
     # The case is not trivial: the vehicle left its start altitude and drifted.
     assert abs(ref[-1, names.index("z_m")] - 35.0) > 1.0
     assert abs(ref[-1, names.index("y_m")]) > 1.0
 
 
 @pytest.mark.parametrize("version", [3, 2])
-def test_multirotor_me(fmus, multirotor_csv, tmp_path, version):
-    fine = dict(MR_START, max_step_s=0.0005)
+@pytest.mark.parametrize("plant", list(MR_CASES))
+def test_multirotor_me(fmus, multirotor_csv, tmp_path, version, plant):
+    start, _, fine_step = MR_CASES[plant]
+    # The rigid body's limits (rate, torque) are kinks: RK4 is first order across them, so
+    # its reference takes a finer step than the lag plant's.
+    fine = dict(start, **{fine_step: 0.0005 if plant == "lag" else 0.00005})
     names, ref = reference("multirotor", multirotor_csv, fine, MR_STEP, MR_STOP, tmp_path / "ref.csv")
     r = simulate(
-        fmus("multirotor", version), "ModelExchange", multirotor_csv, MR_START, MR_STEP, MR_STOP, names[1:],
+        fmus("multirotor", version), "ModelExchange", multirotor_csv, start, MR_STEP, MR_STOP, names[1:],
         solver="CVode", relative_tolerance=1e-10, record_events=False,
     )
-    compare(r, names, ref, ME_TOL, f"multirotor FMI {version}.0 ME (CVode rtol 1e-10)", states=MR_STATES)
+    compare(r, names, ref, ME_TOL, f"multirotor[{plant}] FMI {version}.0 ME (CVode rtol 1e-10)", states=MR_STATES)
 
 
 # ------------------------------------------------------------------ targets
