@@ -445,7 +445,7 @@ def probe_out_of_range_parameter(v):
     expect_error(d.set_named, "tau_roll_s", 1e6)
     assert '"tau_roll_s"' in d.last() and "above max" in d.last(), d.last()
     d.fmu.reset()
-    assert d.get_named("tau_roll_s") == 0.15  # unchanged (start value)
+    assert d.get_named("tau_roll_s") == 0.154  # unchanged (start value)
     expect_error(d.set_named, "mass_kg", -1.0)
     assert '"mass_kg"' in d.last() and "below min" in d.last(), d.last()
     d.fmu.reset()

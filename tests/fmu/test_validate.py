@@ -31,11 +31,11 @@ def test_multirotor_description_carries_units_ranges_and_both_interfaces(built_f
     assert md.coSimulation is not None and md.modelExchange is not None
     v = {sv.name: sv for sv in md.modelVariables}
     tau = v["tau_roll_s"]
-    assert (tau.causality, tau.unit, float(tau.start)) == ("parameter", "s", 0.15)
+    assert (tau.causality, tau.unit, float(tau.start)) == ("parameter", "s", 0.154)
     assert float(tau.min) > 0 and "seconds" in tau.description
     assert v["thrust_cmd"].causality == "input"
     assert {u.name for u in md.unitDefinitions} >= {"m", "s", "rad", "m/s", "s/m"}
-    assert len(md.derivatives) == 9
+    assert len(md.derivatives) == 16  # the lag plant's nine and the rigid body's seven
     assert md.defaultExperiment is not None
 
 
