@@ -358,10 +358,19 @@ mod tests {
     #[test]
     fn zoh_of_the_tracking_model_matches_the_reference_case() {
         // The discrete matrices of fixtures/mpc/qp_case_gimbaled.json were computed
-        // independently (scipy) for the default parameters; 1e-12 absolute.
+        // independently (scipy) for the spec's parameters (τ_φ = τ_θ = 0.15 s, τ_T =
+        // 0.08 s, c_d = 0.03 s/m; the defaults before they were identified from the
+        // rigid body); 1e-12 absolute.
         let text = uavtrack_fixtures::read("mpc/qp_case_gimbaled.json");
         let case: serde_json::Value = serde_json::from_str(&text).unwrap();
-        let p = LinearParams::default();
+        let p = LinearParams::from(&PlantParams {
+            tau_roll_s: 0.15,
+            tau_pitch_s: 0.15,
+            tau_thrust_s: 0.08,
+            c_dx_s_m: 0.03,
+            c_dy_s_m: 0.03,
+            ..PlantParams::default()
+        });
         let a = DMatrix::from_row_slice(NX, NX, p.a().transpose().as_slice());
         let b = DMatrix::from_row_slice(NX, NU, p.b().transpose().as_slice());
         let d = zoh(&a, &b, 0.2);
