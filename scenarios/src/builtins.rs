@@ -17,12 +17,12 @@ pub struct Builtin {
 pub const BUILTINS: &[Builtin] = &[
     Builtin {
         name: "tracking-gimbaled",
-        description: "5 walkers roaming within 20 m, gimbaled nadir camera, 2 m/s east + 1 m/s north wind, 120 s",
+        description: "5 walkers roaming within 20 m, gimbaled nadir camera, 2 m/s east + 1 m/s north wind with light turbulence, rigid-body plant, 120 s",
         toml: include_str!("../builtin/tracking-gimbaled.toml"),
     },
     Builtin {
         name: "tracking-fixed",
-        description: "5 walkers roaming within 20 m, body-fixed nadir camera, 2 m/s east + 1 m/s north wind, 120 s",
+        description: "5 walkers roaming within 20 m, body-fixed nadir camera, 2 m/s east + 1 m/s north wind with light turbulence, rigid-body plant, 120 s",
         toml: include_str!("../builtin/tracking-fixed.toml"),
     },
     Builtin {

@@ -84,7 +84,9 @@ fn every_builtin_runs_two_seconds() {
         let sink = run(&s);
         let info = sink.info.as_ref().unwrap();
         assert_eq!(info.scenario_name, b.name);
-        assert_eq!(info.fmus.len(), 3);
+        // tracking: tracker, vehicle, targets, wind; servo: three.
+        let n = if b.name.starts_with("tracking") { 4 } else { 3 };
+        assert_eq!(info.fmus.len(), n, "{}", b.name);
         assert_eq!(sink.snapshots.len(), 201, "{}", b.name);
         for (k, snap) in sink.snapshots.iter().enumerate() {
             assert_eq!(snap.time_s, k as f64 * 0.01);
