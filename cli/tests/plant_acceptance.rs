@@ -16,7 +16,12 @@ fn root() -> PathBuf {
 }
 
 /// Simulates `scenario` with `sets` and returns the analyzer's `tracking` object.
-fn simulate_and_analyze(dir: &Path, name: &str, scenario: &str, sets: &[String]) -> serde_json::Value {
+fn simulate_and_analyze(
+    dir: &Path,
+    name: &str,
+    scenario: &str,
+    sets: &[String],
+) -> serde_json::Value {
     let out = dir.join(format!("{name}.mcap"));
     let mut cmd = Command::new(env!("CARGO_BIN_EXE_uavtrack"));
     cmd.arg("simulate").arg(scenario).arg("--out").arg(&out).current_dir(root());
@@ -51,7 +56,10 @@ fn builtins_on_the_rigid_body_in_light_turbulence() {
     {
         let t = simulate_and_analyze(tmp.path(), scenario, scenario, &[]);
         let all = frac(&t, "all_in_view_fraction");
-        println!("{scenario}: all in view {all:.3}, mean retention {:.3}", frac(&t, "mean_retention"));
+        println!(
+            "{scenario}: all in view {all:.3}, mean retention {:.3}",
+            frac(&t, "mean_retention")
+        );
         assert!(all >= bound, "{scenario}: all in view {all:.3} < {bound}");
     }
 }

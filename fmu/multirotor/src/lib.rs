@@ -132,13 +132,10 @@ const FIELDS: &[Field<Multirotor>] = &[
         |m, _| m.params.max_step_s
     ),
     Field::str(
-        Variable::string(12, "plant")
-            .parameter()
-            .start_str("rigid-body")
-            .description(
-                "Truth plant: rigid-body (6-DOF with its attitude inner loop, the default) or \
-                 lag (the controller's own first-order lag model, for comparisons)"
-            ),
+        Variable::string(12, "plant").parameter().start_str("rigid-body").description(
+            "Truth plant: rigid-body (6-DOF with its attitude inner loop, the default) or \
+                 lag (the controller's own first-order lag model, for comparisons)",
+        ),
         |m, _| m.plant,
         Some(|m, _, v| {
             m.plant = match v {
@@ -718,7 +715,11 @@ impl Multirotor {
             let d = rigid_body::derivative(&p, &self.rigid_state(), &c, self.wind_m_s);
             (
                 d.pose(),
-                Extra { euler_rad: d.euler_rad, rate_rad_s: d.rate_rad_s, torque_n_m: d.torque_n_m },
+                Extra {
+                    euler_rad: d.euler_rad,
+                    rate_rad_s: d.rate_rad_s,
+                    torque_n_m: d.torque_n_m,
+                },
             )
         } else {
             let c = self.params.saturate(self.command);
@@ -781,7 +782,9 @@ impl FmuModel for Multirotor {
         self.params.validate().map_err(|e| e.to_string())?;
         self.rigid_params().validate().map_err(|e| e.to_string())?;
         if !self.rigid_state().is_finite() {
-            return Err("the initial state (start values of x_m … torque_z_n_m) must be finite".into());
+            return Err(
+                "the initial state (start values of x_m … torque_z_n_m) must be finite".into()
+            );
         }
         Ok(())
     }
@@ -801,8 +804,7 @@ impl FmuModel for Multirotor {
             }
             self.set_rigid_state(&next);
         } else {
-            let next =
-                plant::advance(&self.params, &self.state, &self.command, self.wind_m_s, h_s);
+            let next = plant::advance(&self.params, &self.state, &self.command, self.wind_m_s, h_s);
             if !next.is_finite() {
                 return Err(format!("plant state became non-finite over a {h_s} s step").into());
             }

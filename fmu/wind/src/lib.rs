@@ -15,9 +15,8 @@
 //! `uavtrack-fmu-export`.
 
 use uavtrack_fmu_export::{
-    ByteReader, DefaultExperiment, Field, FmuModel, InstantiateContext, Logger,
-    ModelError, ModelInfo, STANDARD_LOG_CATEGORIES, StepOutcome, Variable, export_fmu, field,
-    fields,
+    ByteReader, DefaultExperiment, Field, FmuModel, InstantiateContext, Logger, ModelError,
+    ModelInfo, STANDARD_LOG_CATEGORIES, StepOutcome, Variable, export_fmu, field, fields,
 };
 use uavtrack_models::tracking::dryden::{self, Dryden, DrydenParams, Turbulence};
 

@@ -315,11 +315,7 @@ pub fn wind_in_inertial(mean_m_s: [f64; 3], gust_m_s: [f64; 3]) -> [f64; 3] {
     let d = if n > 1e-12 { [mean_m_s[0] / n, mean_m_s[1] / n] } else { [1.0, 0.0] };
     let left = [-d[1], d[0]];
     let [u, v, w] = gust_m_s;
-    [
-        mean_m_s[0] + u * d[0] + v * left[0],
-        mean_m_s[1] + u * d[1] + v * left[1],
-        mean_m_s[2] + w,
-    ]
+    [mean_m_s[0] + u * d[0] + v * left[0], mean_m_s[1] + u * d[1] + v * left[1], mean_m_s[2] + w]
 }
 
 /// The mean wind vector in I for a speed and the direction it blows **from**, clockwise
@@ -484,10 +480,12 @@ mod tests {
     fn same_seed_same_gusts_and_none_is_calm() {
         let run = |seed| {
             let mut d = Dryden::new(DrydenParams::default(), seed).unwrap();
-            (0..100).map(|_| {
-                d.step(0.01, 20.0, 3.0);
-                d.gust_m_s()
-            }).collect::<Vec<_>>()
+            (0..100)
+                .map(|_| {
+                    d.step(0.01, 20.0, 3.0);
+                    d.gust_m_s()
+                })
+                .collect::<Vec<_>>()
         };
         assert_eq!(run(5), run(5));
         assert_ne!(run(5), run(6));

@@ -224,9 +224,8 @@ mod tests {
         let tilt = vec![0.05; 600];
         let (g, c) = (9.81, 0.04);
         let k = g * c;
-        let v: Vec<f64> = (0..=600)
-            .map(|i| g * 0.05 / k * (1.0 - (-(k * h * i as f64)).exp()))
-            .collect();
+        let v: Vec<f64> =
+            (0..=600).map(|i| g * 0.05 / k * (1.0 - (-(k * h * i as f64)).exp())).collect();
         let f = fit_drag(&v, &tilt, g, h);
         assert_relative_eq!(f.value, c, max_relative = 1e-7);
     }

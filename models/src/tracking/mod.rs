@@ -51,6 +51,7 @@
 pub mod accumulator;
 pub mod camera;
 pub mod dryden;
+pub mod identify;
 pub mod linear;
 pub mod mpc;
 pub mod particles;
@@ -58,7 +59,6 @@ pub mod plant;
 pub mod reference;
 pub mod rejection;
 pub mod rigid_body;
-pub mod identify;
 pub mod sim;
 pub mod target_motion;
 pub mod targets;

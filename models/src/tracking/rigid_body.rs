@@ -281,7 +281,8 @@ pub fn torque_command(p: &RigidBodyParams, s: &RigidBodyState, c: &PlantCommand)
     let mut m = [0.0; 3];
     for i in 0..3 {
         let wc = w[i].clamp(-lim[i], lim[i]);
-        m[i] = (p.inertia_kg_m2[i] * p.k_rate_1_s * (wc - s.rate_rad_s[i])).clamp(-tlim[i], tlim[i]);
+        m[i] =
+            (p.inertia_kg_m2[i] * p.k_rate_1_s * (wc - s.rate_rad_s[i])).clamp(-tlim[i], tlim[i]);
     }
     m
 }
@@ -306,7 +307,8 @@ pub fn derivative(
     let i = p.inertia_kg_m2;
     let w = s.rate_rad_s;
     let iw = [i[0] * w[0], i[1] * w[1], i[2] * w[2]];
-    let gyro = [w[1] * iw[2] - w[2] * iw[1], w[2] * iw[0] - w[0] * iw[2], w[0] * iw[1] - w[1] * iw[0]];
+    let gyro =
+        [w[1] * iw[2] - w[2] * iw[1], w[2] * iw[0] - w[0] * iw[2], w[0] * iw[1] - w[1] * iw[0]];
     let m = s.torque_n_m;
     let mc = torque_command(p, s, c);
     let tr = p.tau_rotor_s;
@@ -443,7 +445,11 @@ mod tests {
         let mut w = [1.0, -0.5, 0.3];
         let f = |w: [f64; 3]| {
             let iw = [i[0] * w[0], i[1] * w[1], i[2] * w[2]];
-            let g = [w[1] * iw[2] - w[2] * iw[1], w[2] * iw[0] - w[0] * iw[2], w[0] * iw[1] - w[1] * iw[0]];
+            let g = [
+                w[1] * iw[2] - w[2] * iw[1],
+                w[2] * iw[0] - w[0] * iw[2],
+                w[0] * iw[1] - w[1] * iw[0],
+            ];
             [-g[0] / i[0], -g[1] / i[1], -g[2] / i[2]]
         };
         let inv = |w: [f64; 3]| {
@@ -458,13 +464,16 @@ mod tests {
             let k2 = f(std::array::from_fn(|k| w[k] + h / 2.0 * k1[k]));
             let k3 = f(std::array::from_fn(|k| w[k] + h / 2.0 * k2[k]));
             let k4 = f(std::array::from_fn(|k| w[k] + h * k3[k]));
-            w = std::array::from_fn(|k| w[k] + h / 6.0 * (k1[k] + 2.0 * k2[k] + 2.0 * k3[k] + k4[k]));
+            w = std::array::from_fn(|k| {
+                w[k] + h / 6.0 * (k1[k] + 2.0 * k2[k] + 2.0 * k3[k] + k4[k])
+            });
         }
         let (l1, e1) = inv(w);
         assert_relative_eq!(l1, l0, max_relative = 1e-9);
         assert_relative_eq!(e1, e0, max_relative = 1e-9);
         // And the plant's own derivative has exactly this ω̇ when M = 0.
-        let s = RigidBodyState { rate_rad_s: [1.0, -0.5, 0.3], ..RigidBodyState::hover_at([0.0; 3]) };
+        let s =
+            RigidBodyState { rate_rad_s: [1.0, -0.5, 0.3], ..RigidBodyState::hover_at([0.0; 3]) };
         let d = derivative(&p, &s, &PlantCommand::HOVER, [0.0; 3]);
         let expect = f([1.0, -0.5, 0.3]);
         for k in 0..3 {
