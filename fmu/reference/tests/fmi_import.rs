@@ -344,6 +344,7 @@ impl Fmu {
 
 /// Hover inputs: the multirotor stays where it starts (RK4 keeps an equilibrium exactly).
 fn check_multirotor(f: &mut Fmu) {
+    f.set_str("plant", "lag"); // the lag plant: its roll is a known closed form
     f.set_f64("z_m", 12.5); // start value of a state
     f.set_f64("tau_roll_s", 0.2); // parameter
     f.initialize();
