@@ -115,7 +115,7 @@ fn export_is_deterministic_and_round_trips_both_orders_and_versions() {
         let names: Vec<&str> = r.instances.iter().map(|i| i.name.as_str()).collect();
         assert_eq!(
             names,
-            ["tracker", "vehicle", "targets"],
+            ["tracker", "vehicle", "targets", "wind"],
             "the component order is the stepping order"
         );
         // The scaled MPC weights and the derived seeds became plain parameters.
@@ -124,9 +124,11 @@ fn export_is_deterministic_and_round_trips_both_orders_and_versions() {
             r.instances[0].parameters.contains_key("q_xy")
                 && r.instances[0].parameters.contains_key("seed")
         );
-        assert_eq!(r.instances[1].inputs.len(), 3, "the wind as constant inputs");
-        // 12 scalar connections and 5 per-slot connections over 16 slots.
-        assert_eq!(r.connections.len(), 12 + 5 * 16);
+        // The wind comes from the wind FMU (its parameters carried), not constant inputs.
+        assert!(r.instances[1].inputs.is_empty(), "the vehicle's wind is connected");
+        assert!(r.instances[3].parameters.contains_key("turbulence"));
+        // 12 scalar connections, 7 of the wind loop and 5 per-slot connections over 16 slots.
+        assert_eq!(r.connections.len(), 12 + 7 + 5 * 16);
         let (info_a, snaps_a) = run(&s);
         let (info_b, snaps_b) = run(r);
         assert_eq!(snaps_a.len(), 101);
