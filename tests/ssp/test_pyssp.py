@@ -36,7 +36,7 @@ def test_export_validates_against_the_ssp_1_0_schemas(uavtrack, tmp_path, fmi):
         ssd_text = z.read("SystemStructure.ssd").decode()
         infos = z.infolist()
     assert names == ["SystemStructure.ssd", "resources/multirotor.fmu", "resources/targets.fmu",
-                     "resources/tracker.fmu"]
+                     "resources/tracker.fmu", "resources/wind.fmu"]
     assert all(i.date_time == (1980, 1, 1, 0, 0, 0) for i in infos)
     schema = xmlschema.XMLSchema(str(ModelicaStandard.schemas["ssd"]))
     errors = [f"{e.reason} at {e.path}" for e in schema.iter_errors(ssd_text)]
@@ -48,9 +48,9 @@ def test_export_validates_against_the_ssp_1_0_schemas(uavtrack, tmp_path, fmi):
     (tmp_path / "SystemStructure.ssd").write_text(ssd_text)
     with SSD(tmp_path / "SystemStructure.ssd") as ssd:
         comps = {c.name: c for c in ssd.system.elements}
-        assert sorted(comps) == ["targets", "tracker", "vehicle"]
+        assert sorted(comps) == ["targets", "tracker", "vehicle", "wind"]
         assert comps["vehicle"].source == "resources/multirotor.fmu"
-        assert len(ssd.system.connections) == 12 + 5 * 16
+        assert len(ssd.system.connections) == 12 + 7 + 5 * 16  # 7: the wind loop
         assert ssd.default_experiment.stop_time == 5.0
         kinds = {k.name: k.kind for k in comps["vehicle"].connectors}
         assert kinds["x_m"] == "output" and kinds["wind_x_m_s"] == "input" and kinds["mass_kg"] == "parameter"
