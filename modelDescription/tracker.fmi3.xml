@@ -29,6 +29,9 @@
     <Unit name="1/m2">
       <BaseUnit m="-2"/>
     </Unit>
+    <Unit name="m2/s5">
+      <BaseUnit m="2" s="-5"/>
+    </Unit>
     <Unit name="1/rad2">
       <BaseUnit rad="-2"/>
     </Unit>
@@ -70,6 +73,8 @@
     <Float64 name="target_timeout_s" valueReference="21" description="A target not measured for this long is dropped" causality="parameter" variability="fixed" unit="s" min="0.001" max="1000.0" start="1.0"/>
     <Float64 name="wind_observer_gain" valueReference="22" description="Gain of the wind observer per step (0 = off)" causality="parameter" variability="fixed" unit="1" min="0.0" max="1.0" start="0.3"/>
     <Float64 name="window_s" valueReference="23" description="Accumulator window of measured positions" causality="parameter" variability="fixed" unit="s" min="0.05" max="100.0" start="2.0"/>
+    <Float64 name="meas_noise_m" valueReference="33" description="Measurement noise sigma per axis the estimator assumes (0: exact, finite differences; above 0: Kalman filter)" causality="parameter" variability="fixed" unit="m" min="0.0" max="10000.0" start="0.0"/>
+    <Float64 name="jerk_psd_m2_s5" valueReference="34" description="Kalman filter: power spectral density of the targets&apos; white jerk" causality="parameter" variability="fixed" unit="m2/s5" min="1e-9" max="1000000.0" start="0.1"/>
     <Float64 name="model_g_m_s2" valueReference="24" description="Planning model: gravitational acceleration" causality="parameter" variability="fixed" unit="m/s2" min="0.1" max="100.0" start="9.81"/>
     <Float64 name="model_c_dx_s_m" valueReference="25" description="Planning model: drag coefficient along body x" causality="parameter" variability="fixed" unit="s/m" min="0.0" max="10.0" start="0.03"/>
     <Float64 name="model_c_dy_s_m" valueReference="26" description="Planning model: drag coefficient along body y" causality="parameter" variability="fixed" unit="s/m" min="0.0" max="10.0" start="0.03"/>

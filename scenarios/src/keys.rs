@@ -102,6 +102,20 @@ const KEYS: &[KeyDoc] = &[
         description: "Kind of the synthetic targets (targets.kind)",
     },
     KeyDoc {
+        key: "targets.noise_m",
+        values: "real in [0, 100]",
+        unit: "m",
+        default: "0",
+        description: "Measurement noise σ per axis (targets.noise_sigma_m) and the σ the tracker's estimator assumes (tracker.meas_noise_m; above 0 its Kalman filter runs)",
+    },
+    KeyDoc {
+        key: "targets.dropout",
+        values: "real in [0, 1]",
+        unit: "-",
+        default: "0",
+        description: "Probability that a measurement is dropped (targets.dropout_prob)",
+    },
+    KeyDoc {
         key: "tracker.fov_deg",
         values: "real in [1, 170]",
         unit: "deg",
@@ -197,6 +211,8 @@ const SHORTCUTS: &[&str] = &[
     "targets.ids",
     "targets.count",
     "targets.kind",
+    "targets.noise_m",
+    "targets.dropout",
     "tracker.fov_deg",
     "tracker.buffer_m",
     "tracker.ceiling_m",
@@ -240,6 +256,15 @@ fn apply_shortcut(s: &mut Scenario, key: &str, raw: &str) -> Result<(), Scenario
         "targets.kind" => {
             let c = parse_choice(key, raw, &["walk", "bike", "car", "mixed"])?;
             s.set_parameter(key, "targets", "kind", Value::Str(c.to_owned()))?;
+        }
+        "targets.noise_m" => {
+            let x = parse_f64(key, raw, 0.0, 100.0, false)?;
+            s.set_parameter(key, "targets", "noise_sigma_m", Value::Real(x))?;
+            s.set_parameter(key, "tracker", "meas_noise_m", Value::Real(x))?;
+        }
+        "targets.dropout" => {
+            let x = parse_f64(key, raw, 0.0, 1.0, false)?;
+            s.set_parameter(key, "targets", "dropout_prob", Value::Real(x))?;
         }
         "tracker.fov_deg" => {
             let deg = parse_f64(key, raw, 1.0, 170.0, false)?;

@@ -46,6 +46,7 @@ pub const KNOWN_UNITS: &[UnitDef] = &[
     unit("px", 0, 0, 0, 0),
     unit("px/s", 0, 0, -1, 0),
     unit("1/m2", 0, -2, 0, 0),
+    unit("m2/s5", 0, 2, -5, 0),
     unit("1/rad2", 0, 0, 0, -2),
     unit("s2/rad2", 0, 0, 2, -2),
 ];

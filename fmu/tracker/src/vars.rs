@@ -224,6 +224,24 @@ pub(crate) const FIELDS: &[Field<TrackerFmu>] = &[
     ),
     field!(
         f64,
+        Variable::float64(33, "meas_noise_m")
+            .parameter()
+            .range(0.0, 10000.0)
+            .unit("m")
+            .description("Measurement noise sigma per axis the estimator assumes (0: exact, finite differences; above 0: Kalman filter)"),
+        |m, _| m.settings.accumulator.meas_noise_m
+    ),
+    field!(
+        f64,
+        Variable::float64(34, "jerk_psd_m2_s5")
+            .parameter()
+            .range(1e-9, 1e6)
+            .unit("m2/s5")
+            .description("Kalman filter: power spectral density of the targets' white jerk"),
+        |m, _| m.settings.accumulator.jerk_psd_m2_s5
+    ),
+    field!(
+        f64,
         Variable::float64(24, "model_g_m_s2")
             .parameter()
             .range(0.1, 100.0)

@@ -29,6 +29,19 @@
 //! target), the heading is unknown: ψ₀ = the latest usable difference heading (or 0),
 //! a_lat = 0, σ_ψ = π, σ_lat = its floor.
 //!
+//! **Noisy measurements** (`meas_noise_m` > 0): the differences above amplify noise
+//! (0.3 m at 5 Hz gives speeds off by ~2 m/s), so instead a constant-acceleration
+//! Kalman filter ([`crate::tracking::ca_filter`]) runs over every measurement as it
+//! arrives, with measurement σ = `meas_noise_m` and white jerk of PSD `jerk_psd_m2_s5`.
+//! Its state predicted to "now" gives position, velocity v = (v_e, v_n) and
+//! acceleration a; with t̂ = v/|v| and the right normal n̂ = (t̂_n, −t̂_e):
+//! v₀ = |v|, ψ₀ = atan2(v_e, v_n), a_lon = a·t̂, a_lat = a·n̂, and, to first order in the
+//! filter's covariance (P_vv, P_va, P_aa, the same on both axes):
+//! σ_v² = P_vv, σ_ψ² = P_vv / v₀², σ_lon² = P_aa + P_vv a_lat²/v₀²,
+//! σ_lat² = P_aa − 2 P_va a_lon/v₀ + P_vv a_lon²/v₀² (each floored as above). Below
+//! `heading_speed_min_m_s` the heading is unknown (σ_ψ = π, a_lon = a_lat = 0). Fewer
+//! than `min_samples` updates: position (filtered) only, as above.
+//!
 //! Memory: the samples live in a `VecDeque` whose capacity settles at the window's
 //! size; in steady state neither `push` nor `estimate` allocates.
 
@@ -37,6 +50,7 @@ use std::f64::consts::PI;
 
 use crate::SettingsError;
 use crate::error::{non_negative, positive};
+use crate::tracking::ca_filter::CaFilter;
 use crate::tracking::target_motion::{MotionParams, MotionState};
 
 /// Settings of the accumulator.
@@ -64,6 +78,18 @@ pub struct AccumulatorSettings {
     pub sigma_lon_unknown_m_s2: f64,
     /// σ_lat when unknown, m/s² (default 0.5).
     pub sigma_lat_unknown_m_s2: f64,
+    /// Standard deviation of the measurement noise per axis the estimator assumes, m
+    /// (default 0: exact measurements, the finite-difference fits). Above 0 the
+    /// constant-acceleration Kalman filter runs instead, with this as its r.
+    pub meas_noise_m: f64,
+    /// Kalman filter: power spectral density q of the white jerk, m²/s⁵ (default 0.01,
+    /// tuned for walkers: the acceleration may wander by √(q t) ≈ 0.2 m/s² in 4 s, about
+    /// a synthetic walker's change per manoeuvre; bikes and cars want ~0.5–1.5).
+    pub jerk_psd_m2_s5: f64,
+    /// Kalman filter: σ of the velocity at the first measurement, m/s (default 5.0).
+    pub sigma_v_init_m_s: f64,
+    /// Kalman filter: σ of the acceleration at the first measurement, m/s² (default 1.0).
+    pub sigma_a_init_m_s2: f64,
 }
 
 impl Default for AccumulatorSettings {
@@ -79,6 +105,10 @@ impl Default for AccumulatorSettings {
             sigma_v_unknown_m_s: 1.0,
             sigma_lon_unknown_m_s2: 0.5,
             sigma_lat_unknown_m_s2: 0.5,
+            meas_noise_m: 0.0,
+            jerk_psd_m2_s5: 0.01,
+            sigma_v_init_m_s: 5.0,
+            sigma_a_init_m_s2: 1.0,
         }
     }
 }
@@ -97,7 +127,17 @@ impl AccumulatorSettings {
         non_negative("sigma_lat_floor_m_s2", self.sigma_lat_floor_m_s2)?;
         non_negative("sigma_v_unknown_m_s", self.sigma_v_unknown_m_s)?;
         non_negative("sigma_lon_unknown_m_s2", self.sigma_lon_unknown_m_s2)?;
-        non_negative("sigma_lat_unknown_m_s2", self.sigma_lat_unknown_m_s2)
+        non_negative("sigma_lat_unknown_m_s2", self.sigma_lat_unknown_m_s2)?;
+        crate::error::in_range("meas_noise_m", self.meas_noise_m, 0.0, 1e4)?;
+        crate::error::in_range("jerk_psd_m2_s5", self.jerk_psd_m2_s5, 1e-9, 1e6)?;
+        positive("sigma_v_init_m_s", self.sigma_v_init_m_s)?;
+        positive("sigma_a_init_m_s2", self.sigma_a_init_m_s2)
+    }
+
+    /// Whether the Kalman filter estimates (measurement noise assumed above 0).
+    #[must_use]
+    pub fn filtered(&self) -> bool {
+        self.meas_noise_m > 0.0
     }
 }
 
@@ -145,6 +185,9 @@ struct Diff {
 pub struct TargetHistory {
     settings: AccumulatorSettings,
     samples: VecDeque<Sample>,
+    /// The Kalman filter's state (only with `meas_noise_m` > 0; None before the first
+    /// measurement).
+    filter: Option<CaFilter>,
 }
 
 impl TargetHistory {
@@ -152,7 +195,7 @@ impl TargetHistory {
     /// [`AccumulatorSettings::validate`]; invalid values give poor estimates, never panics.
     #[must_use]
     pub fn new(settings: AccumulatorSettings) -> Self {
-        Self { settings, samples: VecDeque::with_capacity(32) }
+        Self { settings, samples: VecDeque::with_capacity(32), filter: None }
     }
 
     /// The settings in use.
@@ -171,6 +214,21 @@ impl TargetHistory {
             return;
         }
         self.samples.push_back(Sample { t_s, pos_m });
+        let st = &self.settings;
+        if st.filtered() {
+            match &mut self.filter {
+                Some(f) => f.update(st.jerk_psd_m2_s5, st.meas_noise_m, t_s, pos_m),
+                None => {
+                    self.filter = Some(CaFilter::start(
+                        t_s,
+                        pos_m,
+                        st.meas_noise_m,
+                        st.sigma_v_init_m_s,
+                        st.sigma_a_init_m_s2,
+                    ));
+                }
+            }
+        }
         let oldest = t_s - self.settings.window_s;
         while self.samples.front().is_some_and(|s| s.t_s < oldest) {
             self.samples.pop_front();
@@ -189,9 +247,16 @@ impl TargetHistory {
         self.samples.is_empty()
     }
 
-    /// Drops all samples (keeps the allocation).
+    /// Drops all samples and the filter state (keeps the allocation).
     pub fn clear(&mut self) {
         self.samples.clear();
+        self.filter = None;
+    }
+
+    /// The Kalman filter's state (None without noise or before the first measurement).
+    #[must_use]
+    pub fn filter(&self) -> Option<&CaFilter> {
+        self.filter.as_ref()
     }
 
     /// Time of the newest sample, s.
@@ -217,6 +282,9 @@ impl TargetHistory {
                 a_lat_m_s2: st.sigma_lat_unknown_m_s2,
             },
         };
+        if let Some(f) = &self.filter {
+            return Some(self.filtered_estimate(f, t_now_s, position_only));
+        }
         if self.samples.len() < st.min_samples.max(3) {
             return Some(position_only);
         }
@@ -272,6 +340,64 @@ impl TargetHistory {
                 a_lat_m_s2: sigma_lat,
             },
         })
+    }
+
+    /// The estimate from the Kalman filter's state predicted to `t_now_s` (see the module
+    /// doc); `unknown` supplies the position-only sigmas.
+    fn filtered_estimate(
+        &self,
+        f: &CaFilter,
+        t_now_s: f64,
+        unknown: MotionEstimate,
+    ) -> MotionEstimate {
+        let st = &self.settings;
+        let (e, n, p) = f.predicted(st.jerk_psd_m2_s5, t_now_s);
+        let pos_m = [e[0], n[0]];
+        if (f.updates as usize) < st.min_samples {
+            return MotionEstimate { pos_m, ..unknown };
+        }
+        let (p_vv, p_va, p_aa) = (p[1][1].max(0.0), p[1][2], p[2][2].max(0.0));
+        let v0 = e[1].hypot(n[1]);
+        let sigma_v = p_vv.sqrt().max(st.sigma_v_floor_m_s);
+        if !(v0 >= st.heading_speed_min_m_s && v0 > 0.0) {
+            let psi = if v0 > 0.0 { e[1].atan2(n[1]) } else { 0.0 };
+            return MotionEstimate {
+                pos_m,
+                params: MotionParams {
+                    v0_m_s: v0,
+                    psi0_rad: psi,
+                    a_lon_m_s2: 0.0,
+                    a_lat_m_s2: 0.0,
+                },
+                sigma: MotionSigma {
+                    v0_m_s: sigma_v,
+                    psi0_rad: PI,
+                    a_lon_m_s2: p_aa.sqrt().max(st.sigma_lon_floor_m_s2),
+                    a_lat_m_s2: p_aa.sqrt().max(st.sigma_lat_floor_m_s2),
+                },
+            };
+        }
+        let t_hat = [e[1] / v0, n[1] / v0];
+        let n_hat = [t_hat[1], -t_hat[0]];
+        let a_lon = e[2] * t_hat[0] + n[2] * t_hat[1];
+        let a_lat = e[2] * n_hat[0] + n[2] * n_hat[1];
+        let var_lon = p_aa + p_vv * (a_lat / v0).powi(2);
+        let var_lat = p_aa - 2.0 * p_va * a_lon / v0 + p_vv * (a_lon / v0).powi(2);
+        MotionEstimate {
+            pos_m,
+            params: MotionParams {
+                v0_m_s: v0,
+                psi0_rad: e[1].atan2(n[1]),
+                a_lon_m_s2: a_lon,
+                a_lat_m_s2: a_lat,
+            },
+            sigma: MotionSigma {
+                v0_m_s: sigma_v,
+                psi0_rad: (p_vv.sqrt() / v0).clamp(st.sigma_psi_floor_rad, PI),
+                a_lon_m_s2: var_lon.max(0.0).sqrt().max(st.sigma_lon_floor_m_s2),
+                a_lat_m_s2: var_lat.max(0.0).sqrt().max(st.sigma_lat_floor_m_s2),
+            },
+        }
     }
 
     /// Finite differences of consecutive samples, midpoint times relative to `t_ref`.
@@ -622,6 +748,179 @@ mod tests {
         assert_eq!(e.params.a_lat_m_s2, 0.0);
         assert!(e.params.a_lon_m_s2.abs() <= 1e-12);
         assert_eq!(e.sigma.psi0_rad, PI);
+    }
+
+    /// Settings with the Kalman filter on (σ = `r`).
+    fn kf(r: f64) -> AccumulatorSettings {
+        AccumulatorSettings { meas_noise_m: r, ..Default::default() }
+    }
+
+    #[test]
+    fn filter_settings_checked() {
+        let bad = |s: AccumulatorSettings| s.validate().unwrap_err().field;
+        let d = AccumulatorSettings::default();
+        assert!(!d.filtered() && kf(0.3).filtered());
+        assert_eq!(bad(AccumulatorSettings { meas_noise_m: -0.1, ..d }), "meas_noise_m");
+        assert_eq!(bad(AccumulatorSettings { jerk_psd_m2_s5: 0.0, ..d }), "jerk_psd_m2_s5");
+        assert_eq!(
+            bad(AccumulatorSettings { sigma_v_init_m_s: f64::NAN, ..d }),
+            "sigma_v_init_m_s"
+        );
+        assert_eq!(bad(AccumulatorSettings { sigma_a_init_m_s2: 0.0, ..d }), "sigma_a_init_m_s2");
+    }
+
+    #[test]
+    fn filter_is_exact_on_noise_free_constant_acceleration_with_gaps() {
+        // A Cartesian constant-acceleration track is the filter's own model: its error
+        // decays geometrically to zero. 60 s at irregular times (0.1–0.4 s apart, as
+        // with dropouts) from a uniform stream; tolerance 1e-6 on everything. The track
+        // is straight (a ∥ v) so v₀, ψ₀, a_lon, a_lat are exact too; asked 0.3 s after
+        // the last sample (prediction to "now").
+        use rand::Rng;
+        let mut r = rng();
+        let (v0, a, psi) = (1.2, 0.05, 0.9_f64);
+        let dir = [psi.sin(), psi.cos()];
+        let at = |t: f64| {
+            let s = v0 * t + 0.5 * a * t * t;
+            [3.0 + s * dir[0], -2.0 + s * dir[1]]
+        };
+        let mut h = TargetHistory::new(kf(0.3));
+        let mut t = 0.0;
+        while t < 60.0 {
+            h.push(t, at(t));
+            t += r.random_range(0.1..0.4);
+        }
+        let t_last = h.last_time().unwrap();
+        let e = h.estimate(t_last + 0.3).unwrap();
+        let tn = t_last + 0.3;
+        let p = at(tn);
+        assert!((e.pos_m[0] - p[0]).abs() <= 1e-6 && (e.pos_m[1] - p[1]).abs() <= 1e-6, "{e:?}");
+        assert!((e.params.v0_m_s - (v0 + a * tn)).abs() <= 1e-6, "{e:?}");
+        assert!((e.params.psi0_rad - psi).abs() <= 1e-6, "{e:?}");
+        assert!((e.params.a_lon_m_s2 - a).abs() <= 1e-6, "{e:?}");
+        assert!(e.params.a_lat_m_s2.abs() <= 1e-6, "{e:?}");
+        // A curved Cartesian track (a not along v): p, v and a exact to 1e-6.
+        let acc = [0.2, -0.1];
+        let at2 = |t: f64| [0.5 * t + 0.5 * acc[0] * t * t, 1.0 * t + 0.5 * acc[1] * t * t];
+        let mut h = TargetHistory::new(kf(0.3));
+        for j in 0..=300 {
+            h.push(0.2 * f64::from(j), at2(0.2 * f64::from(j)));
+        }
+        let f = h.filter().unwrap();
+        let (ve, vn) = (0.5 + acc[0] * 60.0, 1.0 + acc[1] * 60.0);
+        assert!((f.east[1] - ve).abs() <= 1e-6 && (f.north[1] - vn).abs() <= 1e-6, "{f:?}");
+        assert!((f.east[2] - acc[0]).abs() <= 1e-6 && (f.north[2] - acc[1]).abs() <= 1e-6);
+        let e = h.estimate(60.0).unwrap();
+        let (t_hat, a_vec) = ([ve / ve.hypot(vn), vn / ve.hypot(vn)], acc);
+        let a_lat = a_vec[0] * t_hat[1] - a_vec[1] * t_hat[0];
+        assert!((e.params.a_lat_m_s2 - a_lat).abs() <= 1e-6, "{e:?} {a_lat}");
+        assert_eq!(f.updates, 301);
+    }
+
+    /// Speed estimates at t = 10 s of a 1.4 m/s walker measured at 5 Hz with σ = 0.3 m
+    /// and 5 % dropouts, one per seed: (filter, finite differences).
+    fn noisy_speeds(seeds: u64) -> (Vec<f64>, Vec<f64>) {
+        use rand::Rng;
+        let p = mp(1.4, 0.5, 0.0, 0.0);
+        let (mut kf_v, mut fd_v) = (Vec::new(), Vec::new());
+        for seed in 0..seeds {
+            let mut r = ChaCha8Rng::seed_from_u64(100 + seed);
+            let mut hk = TargetHistory::new(kf(0.3));
+            let mut hd = TargetHistory::new(AccumulatorSettings::default());
+            for j in 0..=50 {
+                let t = 0.2 * f64::from(j);
+                let d = displacement(&p, t);
+                let ne: f64 = StandardNormal.sample(&mut r);
+                let nn: f64 = StandardNormal.sample(&mut r);
+                if r.random::<f64>() < 0.05 {
+                    continue;
+                }
+                let z = [d[0] + 0.3 * ne, d[1] + 0.3 * nn];
+                hk.push(t, z);
+                hd.push(t, z);
+            }
+            kf_v.push(hk.estimate(10.0).unwrap().params.v0_m_s);
+            fd_v.push(hd.estimate(10.0).unwrap().params.v0_m_s);
+        }
+        (kf_v, fd_v)
+    }
+
+    fn mean_std(v: &[f64]) -> (f64, f64) {
+        let n = v.len() as f64;
+        let m = v.iter().sum::<f64>() / n;
+        (m, (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (n - 1.0)).sqrt())
+    }
+
+    #[test]
+    fn filter_reduces_the_speed_error_of_noisy_tracks() {
+        // 300 seeds. Finite differences: speed noise ~0.3·√2/0.2 ≈ 2 m/s per difference,
+        // biased up by |Δp|; the filter averages over its memory. Measured (seeds
+        // 100..400): see the eprintln; asserted: the filter's RMS error is below a
+        // quarter of the differences' and its bias within 0.15 m/s.
+        let (kf_v, fd_v) = noisy_speeds(300);
+        let rms =
+            |v: &[f64]| (v.iter().map(|x| (x - 1.4).powi(2)).sum::<f64>() / v.len() as f64).sqrt();
+        let (m_kf, s_kf) = mean_std(&kf_v);
+        let (m_fd, s_fd) = mean_std(&fd_v);
+        eprintln!(
+            "filter: mean {m_kf:.3} std {s_kf:.3} rms {:.3}; differences: mean {m_fd:.3} std {s_fd:.3} rms {:.3}",
+            rms(&kf_v),
+            rms(&fd_v)
+        );
+        assert!(rms(&kf_v) < 0.25 * rms(&fd_v));
+        assert!((m_kf - 1.4).abs() <= 0.15, "{m_kf}");
+    }
+
+    #[test]
+    fn filter_sigmas_match_its_errors() {
+        // The reported σ_v (floors off) against the spread of the speed over seeds:
+        // within a factor 1.5 either way (the speed is |v| of a 2-D Gaussian, nearly
+        // Gaussian at 1.4 m/s ≫ σ).
+        let s = AccumulatorSettings { sigma_v_floor_m_s: 0.0, ..kf(0.3) };
+        let p = mp(1.4, 0.5, 0.0, 0.0);
+        let mut v = Vec::new();
+        let mut sig = 0.0;
+        for seed in 0..300 {
+            let mut r = ChaCha8Rng::seed_from_u64(seed);
+            let mut h = TargetHistory::new(s);
+            for j in 0..=50 {
+                let t = 0.2 * f64::from(j);
+                let d = displacement(&p, t);
+                let ne: f64 = StandardNormal.sample(&mut r);
+                let nn: f64 = StandardNormal.sample(&mut r);
+                h.push(t, [d[0] + 0.3 * ne, d[1] + 0.3 * nn]);
+            }
+            let e = h.estimate(10.0).unwrap();
+            v.push(e.params.v0_m_s);
+            sig = e.sigma.v0_m_s; // the same every seed (P depends on the times only)
+        }
+        let (_, sd) = mean_std(&v);
+        eprintln!("σ_v reported {sig:.3}, measured {sd:.3}");
+        assert!(sig / sd < 1.5 && sd / sig < 1.5, "{sig} vs {sd}");
+    }
+
+    #[test]
+    fn filter_position_only_until_min_samples_and_clear_resets() {
+        let mut h = TargetHistory::new(kf(0.3));
+        for j in 0..3 {
+            h.push(f64::from(j), [f64::from(j), 0.0]);
+        }
+        let e = h.estimate(2.0).unwrap();
+        assert_eq!(e.params, MotionParams::default());
+        assert_eq!(e.sigma.psi0_rad, PI);
+        h.push(3.0, [3.0, 0.0]);
+        assert!(h.estimate(3.0).unwrap().params.v0_m_s > 0.0);
+        h.clear();
+        assert!(h.filter().is_none() && h.estimate(3.0).is_none());
+        // A standing target: heading unknown, no accelerations.
+        let mut h = TargetHistory::new(kf(0.3));
+        for j in 0..=50 {
+            h.push(0.2 * f64::from(j), [5.0, -2.0]);
+        }
+        let e = h.estimate(10.0).unwrap();
+        assert!((e.pos_m[0] - 5.0).abs() < 1e-9 && (e.pos_m[1] + 2.0).abs() < 1e-9);
+        assert_eq!(e.sigma.psi0_rad, PI);
+        assert_eq!((e.params.a_lon_m_s2, e.params.a_lat_m_s2), (0.0, 0.0));
     }
 
     #[test]

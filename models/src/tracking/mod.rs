@@ -11,6 +11,7 @@
 //! | [`linear`] | Eqs. 9–22 | §2 | the linear model about hover, ZOH, altitude bands |
 //! | [`target_motion`] | Eqs. 23–26 | §3 | constant-acceleration target motion, closed form |
 //! | [`accumulator`] | (omitted) | §3 | motion estimates from a target's measured positions |
+//! | [`ca_filter`] | (omitted) | §3 | the accumulator's constant-acceleration Kalman filter (noisy measurements) |
 //! | [`particles`] | Eqs. 27–31 | §3 | particle prediction over the horizon |
 //! | [`reference`] | Sec. II.D | §4 | the minimum-altitude reference |
 //! | [`mpc`] | Sec. II.E | §5 | the condensed MPC: prediction, constraints, cost, plan |
@@ -28,7 +29,8 @@
 //! linear       → plant, camera            (LinearParams from PlantParams; the mount
 //!                                          picks the outputs)
 //! target_motion, targets                  (no crate module)
-//! accumulator  → target_motion
+//! ca_filter                              (no crate module)
+//! accumulator  → target_motion, ca_filter
 //! particles    → accumulator, target_motion
 //! reference    → frames
 //! rejection    → reference
@@ -43,6 +45,7 @@
 //! reference and the scores.
 
 pub mod accumulator;
+pub mod ca_filter;
 pub mod camera;
 pub mod linear;
 pub mod mpc;
