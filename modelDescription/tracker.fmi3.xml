@@ -74,7 +74,8 @@
     <Float64 name="wind_observer_gain" valueReference="22" description="Gain of the wind observer per step (0 = off)" causality="parameter" variability="fixed" unit="1" min="0.0" max="1.0" start="0.3"/>
     <Float64 name="window_s" valueReference="23" description="Accumulator window of measured positions" causality="parameter" variability="fixed" unit="s" min="0.05" max="100.0" start="2.0"/>
     <Float64 name="meas_noise_m" valueReference="33" description="Measurement noise sigma per axis the estimator assumes (0: exact, finite differences; above 0: Kalman filter)" causality="parameter" variability="fixed" unit="m" min="0.0" max="10000.0" start="0.0"/>
-    <Float64 name="jerk_psd_m2_s5" valueReference="34" description="Kalman filter: power spectral density of the targets&apos; white jerk" causality="parameter" variability="fixed" unit="m2/s5" min="1e-9" max="1000000.0" start="0.1"/>
+    <Float64 name="jerk_psd_m2_s5" valueReference="34" description="Kalman filter: power spectral density of the targets&apos; white jerk" causality="parameter" variability="fixed" unit="m2/s5" min="1e-9" max="1000000.0" start="0.01"/>
+    <Float64 name="climb_rate_max_m_s" valueReference="35" description="Rejection&apos;s majority trigger: fastest growth of the required altitude the set may ask for" causality="parameter" variability="fixed" unit="m/s" min="0.001" max="1000.0" start="4.0"/>
     <Float64 name="model_g_m_s2" valueReference="24" description="Planning model: gravitational acceleration" causality="parameter" variability="fixed" unit="m/s2" min="0.1" max="100.0" start="9.81"/>
     <Float64 name="model_c_dx_s_m" valueReference="25" description="Planning model: drag coefficient along body x" causality="parameter" variability="fixed" unit="s/m" min="0.0" max="10.0" start="0.03"/>
     <Float64 name="model_c_dy_s_m" valueReference="26" description="Planning model: drag coefficient along body y" causality="parameter" variability="fixed" unit="s/m" min="0.0" max="10.0" start="0.03"/>
@@ -90,6 +91,7 @@
     <Int32 name="seed" valueReference="103" description="Seed of the particle generator" causality="parameter" variability="fixed" min="0" max="2147483647" start="1"/>
     <Boolean name="rejection" valueReference="120" description="Target rejection on" causality="parameter" variability="fixed" start="true"/>
     <Boolean name="attitude_feedforward" valueReference="121" description="Steady-attitude reference (false: the paper&apos;s zero attitude)" causality="parameter" variability="fixed" start="true"/>
+    <Boolean name="majority_trigger" valueReference="123" description="Rejection&apos;s second trigger: drop a target whose predicted motion needs a faster climb than climb_rate_max_m_s while the rest would fit" causality="parameter" variability="fixed" start="true"/>
     <String name="camera" valueReference="130" description="Camera mount: gimbaled (nadir-stabilized) or fixed (body-mounted)" causality="parameter" variability="fixed">
       <Start value="gimbaled"/>
     </String>

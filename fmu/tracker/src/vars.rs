@@ -242,6 +242,15 @@ pub(crate) const FIELDS: &[Field<TrackerFmu>] = &[
     ),
     field!(
         f64,
+        Variable::float64(35, "climb_rate_max_m_s")
+            .parameter()
+            .range(0.001, 1000.0)
+            .unit("m/s")
+            .description("Rejection's majority trigger: fastest growth of the required altitude the set may ask for"),
+        |m, _| m.settings.rejection.climb_rate_max_m_s
+    ),
+    field!(
+        f64,
         Variable::float64(24, "model_g_m_s2")
             .parameter()
             .range(0.1, 100.0)
@@ -364,6 +373,13 @@ pub(crate) const FIELDS: &[Field<TrackerFmu>] = &[
             .parameter()
             .description("Steady-attitude reference (false: the paper's zero attitude)"),
         |m, _| m.settings.attitude_feedforward
+    ),
+    field!(
+        bool,
+        Variable::boolean(123, "majority_trigger")
+            .parameter()
+            .description("Rejection's second trigger: drop a target whose predicted motion needs a faster climb than climb_rate_max_m_s while the rest would fit"),
+        |m, _| m.settings.rejection.majority_trigger
     ),
     #[cfg(feature = "test-hooks")]
     field!(

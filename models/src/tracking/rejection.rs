@@ -11,9 +11,22 @@
 //! score_j = w1 · r_j / r̄ + w2 · Δz_j / z_req(S) + w3 · σ_j / σ̄
 //! ```
 //!
-//! (r̄, σ̄ means over S), the rule is: while z_req(S) > ceiling and |S| > 1, remove
-//! the highest-scoring target. A rejected target is re-admitted once adding it back
-//! keeps z_req at or below ceiling · (1 − margin) continuously for the hold time.
+//! (r̄, σ̄ means over S), the rules are:
+//!
+//! 1. **Ceiling**: while z_req(S) > ceiling and |S| > 1, remove the highest-scoring
+//!    target.
+//! 2. **Majority** (`majority_trigger`): the set is *reachable* when its required
+//!    altitude never grows faster than the vehicle may climb,
+//!    z_req(S, k) ≤ max(z_vehicle, z_req(S, 1)) + ż_max (t_k − t_1) at every horizon
+//!    step k. If S (|S| ≥ 3) is not reachable — some target's predicted motion would
+//!    open the box faster than the camera can widen its view, so the vehicle falls
+//!    behind and the others leave the image with it — and removing one target j leaves
+//!    a set S \ {j} that is reachable and needs at most the ceiling (the rest, still a
+//!    majority, would fit), the highest-scoring such j is removed (one per step).
+//!
+//! A rejected target is re-admitted once adding it back keeps z_req at or below
+//! ceiling · (1 − margin), and (with the majority trigger on) the set reachable,
+//! continuously for the hold time.
 //!
 //! z_req(S) is the largest unclamped required altitude over the horizon steps
 //! ([`crate::tracking::reference::required_altitude`] of the expected locations at each
@@ -41,6 +54,13 @@ pub struct RejectionSettings {
     pub readmit_margin_frac: f64,
     /// How long re-admission must keep being possible before it happens, s (default 2.0).
     pub readmit_hold_s: f64,
+    /// Whether the second trigger runs: reject a target whose predicted motion would
+    /// make the set unreachable while the rest would fit (default true).
+    pub majority_trigger: bool,
+    /// ż_max of the majority trigger: the fastest climb the set may ask for, m/s
+    /// (default 4.0; the required altitude of a box grows by 1/(2 tan(fov/2)) ≈ 0.87 m
+    /// per metre it widens at 60°, so 4 m/s is a target leaving the group at ~4.6 m/s).
+    pub climb_rate_max_m_s: f64,
 }
 
 impl Default for RejectionSettings {
@@ -52,6 +72,8 @@ impl Default for RejectionSettings {
             w_spread: 0.5,
             readmit_margin_frac: 0.10,
             readmit_hold_s: 2.0,
+            majority_trigger: true,
+            climb_rate_max_m_s: 4.0,
         }
     }
 }
@@ -63,7 +85,8 @@ impl RejectionSettings {
         non_negative("w_altitude", self.w_altitude)?;
         non_negative("w_spread", self.w_spread)?;
         in_range("readmit_margin_frac", self.readmit_margin_frac, 0.0, 0.9)?;
-        non_negative("readmit_hold_s", self.readmit_hold_s)
+        non_negative("readmit_hold_s", self.readmit_hold_s)?;
+        in_range("climb_rate_max_m_s", self.climb_rate_max_m_s, 1e-3, 1000.0)
     }
 }
 
@@ -112,6 +135,10 @@ pub struct Geometry {
     pub fov_y_rad: f64,
     /// Ceiling, m.
     pub z_ceiling_m: f64,
+    /// Altitude of the vehicle now, m (majority trigger).
+    pub z_vehicle_m: f64,
+    /// Time between horizon steps, s (majority trigger).
+    pub step_s: f64,
 }
 
 /// The largest unclamped required altitude over the horizon for the candidates with
@@ -127,6 +154,33 @@ pub fn set_required_altitude(geom: &Geometry, cands: &[Candidate<'_>], member: &
         }
     }
     z
+}
+
+/// The unclamped required altitude of the members at horizon step `k`; 0 when empty.
+fn required_at(geom: &Geometry, cands: &[Candidate<'_>], member: &[bool], k: usize) -> f64 {
+    let pts = cands.iter().zip(member).filter(|(_, m)| **m).map(|(c, _)| c.mean_m[k]);
+    GroundBox::of(pts)
+        .map_or(0.0, |b| required_altitude(&b, geom.buffer_m, geom.fov_x_rad, geom.fov_y_rad))
+}
+
+/// Whether the members' required altitude never grows faster than `climb_m_s` over the
+/// horizon, from max(vehicle altitude, the first step's requirement) (rule 2 of the
+/// module doc). An empty set is reachable.
+#[must_use]
+pub fn set_reachable(
+    geom: &Geometry,
+    cands: &[Candidate<'_>],
+    member: &[bool],
+    climb_m_s: f64,
+) -> bool {
+    let steps = cands.first().map_or(0, |c| c.mean_m.len());
+    if steps == 0 {
+        return true;
+    }
+    let base = geom.z_vehicle_m.max(required_at(geom, cands, member, 0));
+    (1..steps).all(|k| {
+        required_at(geom, cands, member, k) <= base + climb_m_s * geom.step_s * k as f64 + 1e-9
+    })
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -192,7 +246,9 @@ impl Rejector {
                 continue;
             }
             tracked[i] = true;
-            let ok = set_required_altitude(geom, cands, tracked) <= readmit_below;
+            let ok = set_required_altitude(geom, cands, tracked) <= readmit_below
+                && (!settings.majority_trigger
+                    || set_reachable(geom, cands, tracked, settings.climb_rate_max_m_s));
             let entry = self.rejected.get_mut(&cands[i].id).expect("untracked means rejected");
             let since = if ok { *entry.ok_since_s.get_or_insert(t_s) } else { f64::INFINITY };
             if !ok {
@@ -214,7 +270,9 @@ impl Rejector {
             if n <= 1 || z_set <= geom.z_ceiling_m {
                 break;
             }
-            let (worst, score) = self.worst(settings, geom, cands, tracked, z_set);
+            let (worst, score) = Self::scores(settings, geom, cands, tracked, z_set)
+                .into_iter()
+                .fold((usize::MAX, f64::NEG_INFINITY), |b, x| if x.1 > b.1 { x } else { b });
             tracked[worst] = false;
             self.rejected.insert(cands[worst].id, Rejected { ok_since_s: None });
             events.push(RejectionEvent::Rejected {
@@ -224,17 +282,45 @@ impl Rejector {
                 z_required_m: z_set,
             });
         }
+
+        // Majority: one target whose removal makes an unreachable set reachable.
+        let climb = settings.climb_rate_max_m_s;
+        let n = tracked.iter().filter(|m| **m).count();
+        if settings.majority_trigger && n >= 3 && !set_reachable(geom, cands, tracked, climb) {
+            let z_set = set_required_altitude(geom, cands, tracked);
+            let mut without = tracked.clone();
+            let mut best = (usize::MAX, f64::NEG_INFINITY);
+            for (i, score) in Self::scores(settings, geom, cands, tracked, z_set) {
+                without[i] = false;
+                let fits = set_required_altitude(geom, cands, &without) <= geom.z_ceiling_m
+                    && set_reachable(geom, cands, &without, climb);
+                without[i] = true;
+                if fits && score > best.1 {
+                    best = (i, score);
+                }
+            }
+            if best.0 != usize::MAX {
+                tracked[best.0] = false;
+                self.rejected.insert(cands[best.0].id, Rejected { ok_since_s: None });
+                events.push(RejectionEvent::Rejected {
+                    id: cands[best.0].id,
+                    t_s,
+                    score: best.1,
+                    z_required_m: z_set,
+                });
+            }
+        }
     }
 
-    /// Index and score of the highest-scoring tracked candidate (ties: the first).
-    fn worst(
-        &self,
+    /// (index, score) of every tracked candidate, in candidate order (the highest
+    /// score wins; ties: the first).
+    fn scores(
         settings: &RejectionSettings,
         geom: &Geometry,
         cands: &[Candidate<'_>],
         tracked: &[bool],
         z_set: f64,
-    ) -> (usize, f64) {
+    ) -> Vec<(usize, f64)> {
         let members: Vec<usize> = (0..cands.len()).filter(|&i| tracked[i]).collect();
         let n = members.len() as f64;
         let end = |i: usize| *cands[i].mean_m.last().expect("horizon has at least one step");
@@ -254,16 +340,16 @@ impl Rejector {
         let ratio = |x: f64, m: f64| if m > 0.0 { x / m } else { 0.0 };
         let r_bar = mean(&r);
         let s_bar = mean(&members.iter().map(|&i| cands[i].spread_end_m).collect::<Vec<_>>());
-        let mut best = (members[0], f64::NEG_INFINITY);
-        for (k, &i) in members.iter().enumerate() {
-            let score = settings.w_distance * ratio(r[k], r_bar)
-                + settings.w_altitude * ratio(dz[k], z_set)
-                + settings.w_spread * ratio(cands[i].spread_end_m, s_bar);
-            if score > best.1 {
-                best = (i, score);
-            }
-        }
-        best
+        members
+            .iter()
+            .enumerate()
+            .map(|(k, &i)| {
+                let score = settings.w_distance * ratio(r[k], r_bar)
+                    + settings.w_altitude * ratio(dz[k], z_set)
+                    + settings.w_spread * ratio(cands[i].spread_end_m, s_bar);
+                (i, score)
+            })
+            .collect()
     }
 }
 
@@ -274,7 +360,14 @@ mod tests {
     const FOV: f64 = std::f64::consts::FRAC_PI_3;
 
     fn geom() -> Geometry {
-        Geometry { buffer_m: 0.0, fov_x_rad: FOV, fov_y_rad: FOV, z_ceiling_m: 100.0 }
+        Geometry {
+            buffer_m: 0.0,
+            fov_x_rad: FOV,
+            fov_y_rad: FOV,
+            z_ceiling_m: 100.0,
+            z_vehicle_m: 0.0,
+            step_s: 0.2,
+        }
     }
 
     /// Five targets clustered near the origin and one at `x_rogue` (all static).
@@ -371,6 +464,101 @@ mod tests {
         let off = RejectionSettings { enabled: false, ..RejectionSettings::default() };
         rej.update(&off, &g, 0.2, &cands(&sc), &mut tracked, &mut ev);
         assert_eq!(tracked, [true; 6]);
+    }
+
+    /// Five static targets near the origin plus `movers` (start, velocity m/s) over a
+    /// 25-step horizon of 0.2 s (mean_m[k] at t = 0.2 (k + 1)).
+    fn moving_scene(movers: &[([f64; 2], [f64; 2])]) -> Vec<Vec<[f64; 2]>> {
+        let mut v: Vec<Vec<[f64; 2]>> =
+            [[0.0, 0.0], [10.0, 5.0], [-8.0, 3.0], [4.0, -9.0], [2.0, 8.0]]
+                .iter()
+                .map(|p| vec![*p; 25])
+                .collect();
+        for (p0, vel) in movers {
+            v.push(
+                (0..25)
+                    .map(|k| {
+                        let t = 0.2 * (k + 1) as f64;
+                        [p0[0] + vel[0] * t, p0[1] + vel[1] * t]
+                    })
+                    .collect(),
+            );
+        }
+        v
+    }
+
+    #[test]
+    fn the_majority_trigger_rejects_a_target_leaving_too_fast() {
+        // A car leaving the group at 12 m/s: the box widens at ~12 m/s, the required
+        // altitude (< ceiling all horizon: ≤ (8 + 12·5 + 12)/2 · √3 ≈ 69 m) grows at
+        // ≈ 6√3 ≈ 10 m/s > ż_max = 4 m/s, and without it the static rest is reachable.
+        let s = RejectionSettings::default();
+        let g = Geometry { z_vehicle_m: 20.0, ..geom() };
+        let sc = moving_scene(&[([12.0, 0.0], [12.0, 0.0])]);
+        let c = cands(&sc);
+        let all = [true; 6];
+        assert!(set_required_altitude(&g, &c, &all) < g.z_ceiling_m);
+        assert!(!set_reachable(&g, &c, &all, s.climb_rate_max_m_s));
+        let mut rej = Rejector::new();
+        let (mut tracked, mut ev) = (Vec::new(), Vec::new());
+        rej.update(&s, &g, 0.0, &c, &mut tracked, &mut ev);
+        assert_eq!(tracked, [true, true, true, true, true, false]);
+        assert!(matches!(ev[..], [RejectionEvent::Rejected { id: 15, .. }]), "{ev:?}");
+        // Stays rejected while it keeps running away (re-admission needs reachability).
+        for k in 1..=20 {
+            rej.update(&s, &g, 0.2 * f64::from(k), &c, &mut tracked, &mut ev);
+            assert!(!tracked[5]);
+        }
+        // It stops near the group: re-admitted after the hold.
+        let stopped = moving_scene(&[([14.0, 0.0], [0.0, 0.0])]);
+        ev.clear();
+        for k in 0..=10 {
+            rej.update(&s, &g, 4.2 + 0.2 * f64::from(k), &cands(&stopped), &mut tracked, &mut ev);
+        }
+        assert!(tracked[5], "{ev:?}");
+        assert!(matches!(ev[..], [RejectionEvent::Readmitted { id: 15, .. }]));
+    }
+
+    #[test]
+    fn the_majority_trigger_holds_fire_when_it_must() {
+        let s = RejectionSettings::default();
+        let g = Geometry { z_vehicle_m: 20.0, ..geom() };
+        let run = |s: &RejectionSettings, sc: &[Vec<[f64; 2]>]| {
+            let mut rej = Rejector::new();
+            let (mut tracked, mut ev) = (Vec::new(), Vec::new());
+            rej.update(s, &g, 0.0, &cands(sc), &mut tracked, &mut ev);
+            (tracked, ev)
+        };
+        // A walker leaving at 2 m/s: the altitude grows at ≈ √3 m/s < 4 m/s.
+        let (t, ev) = run(&s, &moving_scene(&[([12.0, 0.0], [2.0, 0.0])]));
+        assert!(t.iter().all(|x| *x) && ev.is_empty(), "{ev:?}");
+        // Two cars leaving in opposite directions: removing one alone does not make the
+        // rest reachable, so the rule (one target, the rest fit) does not apply.
+        // (7 m/s each: the box needs ≤ 82 m < the ceiling, growing at ≈ 12 m/s with
+        // both and ≈ 6 m/s with either.)
+        let two = moving_scene(&[([12.0, 0.0], [7.0, 0.0]), ([-12.0, 0.0], [-7.0, 0.0])]);
+        assert!(set_required_altitude(&g, &cands(&two), &[true; 7]) < g.z_ceiling_m);
+        let (t, ev) = run(&s, &two);
+        assert!(t.iter().all(|x| *x) && ev.is_empty(), "{ev:?}");
+        // The vehicle already high enough for the whole horizon: reachable.
+        let fast = moving_scene(&[([12.0, 0.0], [12.0, 0.0])]);
+        let high = Geometry { z_vehicle_m: 90.0, ..g };
+        let mut rej = Rejector::new();
+        let (mut tracked, mut ev) = (Vec::new(), Vec::new());
+        rej.update(&s, &high, 0.0, &cands(&fast), &mut tracked, &mut ev);
+        assert!(tracked.iter().all(|x| *x) && ev.is_empty(), "{ev:?}");
+        // Only two targets: one of them is no majority.
+        let pair: Vec<Vec<[f64; 2]>> = vec![
+            vec![[0.0, 0.0]; 25],
+            (0..25).map(|k| [12.0 * 0.2 * (k + 1) as f64, 0.0]).collect(),
+        ];
+        let (t, ev) = run(&s, &pair);
+        assert_eq!(t, [true, true]);
+        assert!(ev.is_empty());
+        // The trigger off: the fast car stays.
+        let off = RejectionSettings { majority_trigger: false, ..s };
+        let (t, ev) = run(&off, &fast);
+        assert!(t.iter().all(|x| *x) && ev.is_empty());
     }
 
     #[test]

@@ -441,6 +441,8 @@ impl Tracker {
             fov_x_rad: s.camera.fov_x_rad,
             fov_y_rad: s.camera.fov_y_rad,
             z_ceiling_m: s.reference.z_ceiling_m,
+            z_vehicle_m: vehicle.pos_m[2],
+            step_s: s.control_period_s,
         };
         let predicted: Vec<(u32, &TargetPrediction)> = self
             .known
