@@ -74,6 +74,30 @@ pub fn extended_coordinates(m1: &Vector3<f64>, alpha1: f64, z1_star_hat_m: f64) 
     Vector3::new(m1.x, m1.y, (alpha1 * z1_star_hat_m).ln())
 }
 
+/// Ã = Â⁻¹ A: how the guess `a_hat` misreads a camera with intrinsics `a` (upper
+/// triangular, unit last row; the identity when the guess is exact).
+#[must_use]
+pub fn calibration_error(a_hat: &Intrinsics, a: &Intrinsics) -> Matrix3<f64> {
+    a_hat.inverse() * a.matrix()
+}
+
+/// B of the paper's Eqs. 60–61: ê_v = B e_v with e_v the translation error of the true
+/// normalized coordinates and depths, for live and teaching cameras that are the same
+/// (A = A_d) read with the same guess (Â = Â_d), Ã = Â⁻¹A:
+/// B = [[Ã₁₁, Ã₁₂, 0], [0, Ã₂₂, 0], [0, 0, 1]]. The offsets Ã₁₃, Ã₂₃ cancel in the
+/// difference m̂₁ − m̂_d1 (both third components are 1), and ln Ẑ₁ − ln Ẑ_d1 =
+/// ln α̂₁ − ln α̂_d1 = ln Z₁ − ln Z_d1 because Ĥ is similar to H (α̂ = α) and Ẑ*₁
+/// cancels (`docs/servo.md` §5.3).
+#[must_use]
+#[rustfmt::skip]
+pub fn b_matrix(a_tilde: &Matrix3<f64>) -> Matrix3<f64> {
+    Matrix3::new(
+        a_tilde[(0, 0)], a_tilde[(0, 1)], 0.0,
+        0.0, a_tilde[(1, 1)], 0.0,
+        0.0, 0.0, 1.0,
+    )
+}
+
 /// Settings of the servo controller.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ServoSettings {
@@ -517,6 +541,90 @@ mod tests {
         let sig = t.update(&live, &s).unwrap();
         assert!((sig.alpha1 - 2.0 / 1.5).abs() < 1e-9);
         assert!((sig.m_e.z.exp() - 2.0).abs() < 1e-9);
+    }
+
+    /// ê_v (from pixels only) and e_v (from the true poses) for a live and a desired
+    /// pose (rotation vector, position) relative to F*, camera `a` for teaching and
+    /// live alike, read with the guess `a_hat`, depth estimate Ẑ*₁ = `z1_hat`.
+    fn e_v_pair(
+        a: &Intrinsics,
+        a_hat: &Intrinsics,
+        z1_hat: f64,
+        live: (Vector3<f64>, Vector3<f64>),
+        desired: (Vector3<f64>, Vector3<f64>),
+    ) -> (Vector3<f64>, Vector3<f64>) {
+        let pts_ref = [
+            Vector3::new(-0.2, -0.15, 1.5),
+            Vector3::new(0.25, -0.2, 1.5),
+            Vector3::new(0.2, 0.22, 1.5),
+            Vector3::new(-0.22, 0.18, 1.5),
+        ];
+        // A point m̄* of F* seen from a pose (R, p) relative to F*: m̄ = Rᵀ (m̄* − p).
+        let view = |(phi, p): (Vector3<f64>, Vector3<f64>)| -> Vec<Vector3<f64>> {
+            let r = exp_so3(&phi);
+            pts_ref.iter().map(|q| r.transpose() * (q - p)).collect()
+        };
+        let px = |pts: &[Vector3<f64>]| -> Vec<[f64; 2]> {
+            pts.iter().map(|q| a.pixel(&(q / q.z))).collect()
+        };
+        let (live_pts, des_pts) = (view(live), view(desired));
+        let features: Vec<Feature> = px(&live_pts)
+            .into_iter()
+            .map(|p| Feature { pixel_px: Some(p), in_image: true })
+            .collect();
+        let s = ServoSettings {
+            a_hat: *a_hat,
+            a_d_hat: *a_hat,
+            z1_star_hat_m: z1_hat,
+            ..Default::default()
+        };
+        let mut c = ServoController::new(s, px(&pts_ref)).unwrap();
+        let out = c.step(0.0, &features, &px(&des_pts), &DesiredRates::default());
+        assert_eq!(out.status, ServoStatus::Ok);
+        let (l1, d1) = (live_pts[0], des_pts[0]);
+        let e = Vector3::new(
+            l1.x / l1.z - d1.x / d1.z,
+            l1.y / l1.z - d1.y / d1.z,
+            l1.z.ln() - d1.z.ln(),
+        );
+        (out.diagnostics.e_v, e)
+    }
+
+    /// The B relation of the paper's Eqs. 60–62 from images of known poses, with a
+    /// camera A ≠ Â (focal lengths +2.5 % and −2.5 %, skew 2 px, principal point off by
+    /// (10, −5) px) for teaching and live alike.
+    /// - Live and desired poses translated from F* (no rotation): ê_v = B e_v in all
+    ///   three rows to 1e-9, for every depth estimate Ẑ*₁ (0.5×, 1×, 2× the true 1.5 m),
+    ///   and e_v = B⁻¹ ê_v (Eq. 62 at t = 0).
+    /// - Poses rotated too (0.15 rad and 0.07 rad from F*): rows 1–2 exact to 1e-9; the
+    ///   third row is off by ln(c_live / c_desired), c the scale error of Ĥ's
+    ///   normalization (its middle singular value is 1 for H = R + x nᵀ but not for the
+    ///   similar Ĥ = Ã H Ã⁻¹ unless R = I); measured 7.8e-3, asserted below 0.02 and
+    ///   above 1e-4 (the departure is real), and 0 to 1e-9 with Â = A.
+    #[test]
+    fn b_relates_the_estimated_and_true_translation_errors() {
+        let a = Intrinsics { fx_px: 820.0, fy_px: 780.0, skew_px: 2.0, cx_px: 330.0, cy_px: 235.0 };
+        let a_hat = Intrinsics::default();
+        let b = b_matrix(&calibration_error(&a_hat, &a));
+        assert!((b - Matrix3::identity()).norm() > 0.02, "the test needs a calibration error");
+        let z = Vector3::zeros();
+        let live_t = (z, Vector3::new(0.12, -0.07, -0.3));
+        let des_t = (z, Vector3::new(-0.05, 0.06, 0.2));
+        for rho in [0.5, 1.0, 2.0] {
+            let (e_hat, e) = e_v_pair(&a, &a_hat, 1.5 * rho, live_t, des_t);
+            assert!((e_hat - b * e).norm() <= 1e-9, "ρ {rho}: ê_v {e_hat} vs B e_v {}", b * e);
+            assert!((b.try_inverse().unwrap() * e_hat - e).norm() <= 1e-9);
+            assert!((e_hat - e).norm() > 1e-4, "B = I would not do");
+        }
+        let live_r = (Vector3::new(0.05, -0.08, 0.12), live_t.1);
+        let des_r = (Vector3::new(-0.03, 0.04, -0.05), des_t.1);
+        let (e_hat, e) = e_v_pair(&a, &a_hat, 1.5, live_r, des_r);
+        let d = e_hat - b * e;
+        eprintln!("rotated poses: ê_v − B e_v = {d:?}");
+        assert!(d.x.abs() <= 1e-9 && d.y.abs() <= 1e-9, "{d}");
+        assert!(d.z.abs() < 0.02 && d.z.abs() > 1e-4, "{d}");
+        let (e_hat, e) = e_v_pair(&a, &a, 1.5, live_r, des_r);
+        assert!((e_hat - e).norm() <= 1e-9);
     }
 
     /// Degenerate inputs give a status and exactly zero commands, never NaN.
