@@ -42,7 +42,9 @@ fn rate(rho: f64, rot: [f64; 3], lo: f64, hi: f64) -> (f64, f64) {
 #[test]
 fn translation_rate_scales_with_the_depth_ratio() {
     // Translation-only offset: the rate is ρ k_v exactly (sampled); tolerance 0.5 %.
-    eprintln!("| Ẑ*₁ / Z*₁ | predicted ρ k_v (sampled) | fitted, translation offset | fitted, rotation + translation offset | predicted min(ρ k_v, k_ω) |");
+    eprintln!(
+        "| Ẑ*₁ / Z*₁ | predicted ρ k_v (sampled) | fitted, translation offset | fitted, rotation + translation offset | predicted min(ρ k_v, k_ω) |"
+    );
     eprintln!("|---|---|---|---|---|");
     let dt = 0.01;
     for rho in RHOS {

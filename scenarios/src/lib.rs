@@ -27,6 +27,8 @@
 //! | `targets.ids` | comma list of integers >= 0, or empty | - | "" (the count longest present) | CSV: which target ids are replayed (targets.target_ids) |
 //! | `targets.count` | integer 1..=16 | - | 5 | Number of synthetic targets; CSV: most targets replayed (targets.count) |
 //! | `targets.kind` | walk \| bike \| car \| mixed | - | walk | Kind of the synthetic targets (targets.kind) |
+//! | `targets.noise_m` | real in [0, 100] | m | 0 | Measurement noise σ per axis (targets.noise_sigma_m) and the σ the tracker's estimator assumes (tracker.meas_noise_m; above 0 its Kalman filter runs) |
+//! | `targets.dropout` | real in [0, 1] | - | 0 | Probability that a measurement is dropped (targets.dropout_prob) |
 //! | `tracker.fov_deg` | real in [1, 170] | deg | 60 | Full square field of view (tracker.fov_x_rad = tracker.fov_y_rad) |
 //! | `tracker.buffer_m` | real in [0, 1000] | m | 4 | Buffer added around the target box (tracker.buffer_m) |
 //! | `tracker.ceiling_m` | real in (0, 10000] | m | 120 (rogue: 70) | Highest reference altitude (tracker.z_ceiling_m) |

@@ -269,5 +269,22 @@ def test_tracker_cs(fmus, tmp_path, version, step):
     assert tracked.max() >= 3 and np.isfinite(ref[:, 1:]).all()
 
 
+@pytest.mark.parametrize("version", [3, 2])
+def test_tracker_cs_kalman_filter_and_majority_trigger(fmus, tmp_path, version):
+    """The accumulator's Kalman filter (meas_noise_m > 0) and the rejection parameters
+    reach the model: the FMU matches the reference with them, and differs visibly from
+    the reference without meas_noise_m (the finite differences)."""
+    stop, step = 12.0, 0.2
+    start = {**TR_START, "meas_noise_m": 0.3, "jerk_psd_m2_s5": 0.05, "climb_rate_max_m_s": 3.0,
+             "majority_trigger": True}
+    names_in, rows = tracker_rows(0.2, stop)
+    csv = tmp_path / "tracker_in.csv"
+    write_csv(csv, names_in, rows)
+    names, ref = reference("tracker", csv, start, step, stop, tmp_path / "ref.csv")
+    r = simulate(fmus("tracker", version), "CoSimulation", csv, start, step, stop, names[1:])
+    compare(r, names, ref, CS_TOL, f"tracker FMI {version}.0 CS, Kalman filter")
+    assert_sensitive("tracker", r, csv, start, "meas_noise_m", step, stop, tmp_path, 1e-3)
+
+
 if __name__ == "__main__":
     sys.exit(pytest.main([__file__, "-s"]))

@@ -81,6 +81,9 @@ fn set(
         "target_timeout_s" => s.target_timeout_s = f()?,
         "wind_observer_gain" => s.wind_observer_gain = f()?,
         "window_s" => s.accumulator.window_s = f()?,
+        "meas_noise_m" => s.accumulator.meas_noise_m = f()?,
+        "jerk_psd_m2_s5" => s.accumulator.jerk_psd_m2_s5 = f()?,
+        "climb_rate_max_m_s" => s.rejection.climb_rate_max_m_s = f()?,
         "model_g_m_s2" => p.g_m_s2 = f()?,
         "model_c_dx_s_m" => p.c_dx_s_m = f()?,
         "model_c_dy_s_m" => p.c_dy_s_m = f()?,
@@ -103,6 +106,7 @@ fn set(
             s.seed = u64::try_from(parse_i32(name, v)?).map_err(|_| "seed must be >= 0")?;
         }
         "rejection" => s.rejection.enabled = parse_bool(name, v)?,
+        "majority_trigger" => s.rejection.majority_trigger = parse_bool(name, v)?,
         "attitude_feedforward" => s.attitude_feedforward = parse_bool(name, v)?,
         "camera" => camera.0 = v.to_string(),
         _ => return Err(format!("--set {name}: the tracker FMU has no such parameter")),
