@@ -18,7 +18,7 @@ sweep() {
   rm -f "$OUT/$study"/plots/*.svg   # PNG is enough for the docs; SVG on request
 }
 
-studies=${*:-fov buffer camera-kind rejection mpc-weights}
+studies=${*:-fov buffer camera-kind rejection mpc-weights noise noise-differences rejection-trigger rejection-weights rejection-weights-ceiling30}
 for s in $studies; do
   case $s in
     fov) sweep fov tracking-gimbaled --set duration_s=90 \
@@ -31,6 +31,24 @@ for s in $studies; do
            --grid tracker.rejection=on,off --grid camera=gimbaled,fixed --grid "$SEEDS" ;;
     mpc-weights) sweep mpc-weights tracking-gimbaled --set duration_s=90 \
            --grid tracker.mpc_weight_scale=0.25,0.5,1,2,4 --grid camera=gimbaled,fixed --grid "$SEEDS" ;;
+    # Issue 13: measurement noise with the tracker's Kalman filter (targets.noise_m sets the
+    # targets' noise and the σ the filter assumes) and, for comparison, the same noise with
+    # the finite differences (the tracker not told: meas_noise_m stays 0).
+    noise) sweep noise tracking-fixed \
+           --grid camera=gimbaled,fixed --grid targets.noise_m=0,0.1,0.3,0.5 \
+           --set targets.dropout=0.05 --grid "$SEEDS" ;;
+    noise-differences) sweep noise-differences tracking-fixed \
+           --grid camera=gimbaled,fixed --grid targets.noise_sigma_m=0,0.1,0.3,0.5 \
+           --set targets.dropout_prob=0.05 --grid "$SEEDS" ;;
+    rejection-trigger) sweep rejection-trigger tracking-rogue \
+           --grid tracker.majority_trigger=true,false --grid camera=gimbaled,fixed --grid "$SEEDS" ;;
+    rejection-weights) sweep rejection-weights tracking-rogue \
+           --grid tracker.w_distance=0,1,2 --grid tracker.w_altitude=0,1,2 --grid tracker.w_spread=0,0.5 \
+           --grid camera=gimbaled,fixed --grid seed=1:3:1 ;;
+    rejection-weights-ceiling30) sweep rejection-weights-ceiling30 tracking-gimbaled \
+           --set duration_s=90 --set tracker.ceiling_m=30 \
+           --grid tracker.w_distance=0,1 --grid tracker.w_altitude=0,1 --grid tracker.w_spread=0,1 \
+           --grid camera=gimbaled,fixed --grid seed=1:3:1 ;;
     *) echo "unknown study $s" >&2; exit 2 ;;
   esac
 done
