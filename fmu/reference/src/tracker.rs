@@ -84,6 +84,7 @@ fn set(
         "meas_noise_m" => s.accumulator.meas_noise_m = f()?,
         "jerk_psd_m2_s5" => s.accumulator.jerk_psd_m2_s5 = f()?,
         "climb_rate_max_m_s" => s.rejection.climb_rate_max_m_s = f()?,
+        "majority_hold_s" => s.rejection.majority_hold_s = f()?,
         "model_g_m_s2" => p.g_m_s2 = f()?,
         "model_c_dx_s_m" => p.c_dx_s_m = f()?,
         "model_c_dy_s_m" => p.c_dy_s_m = f()?,

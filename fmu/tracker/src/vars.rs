@@ -251,6 +251,15 @@ pub(crate) const FIELDS: &[Field<TrackerFmu>] = &[
     ),
     field!(
         f64,
+        Variable::float64(36, "majority_hold_s")
+            .parameter()
+            .range(0.0, 1000.0)
+            .unit("s")
+            .description("Rejection's majority trigger: how long the set must stay unreachable before it acts"),
+        |m, _| m.settings.rejection.majority_hold_s
+    ),
+    field!(
+        f64,
         Variable::float64(24, "model_g_m_s2")
             .parameter()
             .range(0.1, 100.0)

@@ -22,7 +22,8 @@
 //!    open the box faster than the camera can widen its view, so the vehicle falls
 //!    behind and the others leave the image with it — and removing one target j leaves
 //!    a set S \ {j} that is reachable and needs at most the ceiling (the rest, still a
-//!    majority, would fit), the highest-scoring such j is removed (one per step).
+//!    majority, would fit), the highest-scoring such j is removed (one per step), once S
+//!    has been unreachable for `majority_hold_s` without a break.
 //!
 //! A rejected target is re-admitted once adding it back keeps z_req at or below
 //! ceiling · (1 − margin), and (with the majority trigger on) the set reachable,
@@ -61,6 +62,9 @@ pub struct RejectionSettings {
     /// (default 4.0; the required altitude of a box grows by 1/(2 tan(fov/2)) ≈ 0.87 m
     /// per metre it widens at 60°, so 4 m/s is a target leaving the group at ~4.6 m/s).
     pub climb_rate_max_m_s: f64,
+    /// How long the set must have been unreachable without a break before the majority
+    /// trigger acts, s (default 1.0; keeps a noisy prediction from firing it).
+    pub majority_hold_s: f64,
 }
 
 impl Default for RejectionSettings {
@@ -74,6 +78,7 @@ impl Default for RejectionSettings {
             readmit_hold_s: 2.0,
             majority_trigger: true,
             climb_rate_max_m_s: 4.0,
+            majority_hold_s: 1.0,
         }
     }
 }
@@ -86,7 +91,8 @@ impl RejectionSettings {
         non_negative("w_spread", self.w_spread)?;
         in_range("readmit_margin_frac", self.readmit_margin_frac, 0.0, 0.9)?;
         non_negative("readmit_hold_s", self.readmit_hold_s)?;
-        in_range("climb_rate_max_m_s", self.climb_rate_max_m_s, 1e-3, 1000.0)
+        in_range("climb_rate_max_m_s", self.climb_rate_max_m_s, 1e-3, 1000.0)?;
+        non_negative("majority_hold_s", self.majority_hold_s)
     }
 }
 
@@ -193,6 +199,9 @@ struct Rejected {
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Rejector {
     rejected: BTreeMap<u32, Rejected>,
+    /// Since when the tracked set has been unreachable without a break, s (majority
+    /// trigger).
+    unreachable_since_s: Option<f64>,
 }
 
 impl Rejector {
@@ -216,6 +225,7 @@ impl Rejector {
     /// Forgets everything.
     pub fn clear(&mut self) {
         self.rejected.clear();
+        self.unreachable_since_s = None;
     }
 
     /// Updates the tracked set at time `t_s` and writes one flag per candidate into
@@ -286,7 +296,13 @@ impl Rejector {
         // Majority: one target whose removal makes an unreachable set reachable.
         let climb = settings.climb_rate_max_m_s;
         let n = tracked.iter().filter(|m| **m).count();
-        if settings.majority_trigger && n >= 3 && !set_reachable(geom, cands, tracked, climb) {
+        let unreachable =
+            settings.majority_trigger && n >= 3 && !set_reachable(geom, cands, tracked, climb);
+        if !unreachable {
+            self.unreachable_since_s = None;
+        }
+        let since = *self.unreachable_since_s.get_or_insert(t_s);
+        if unreachable && t_s - since >= settings.majority_hold_s - 1e-9 {
             let z_set = set_required_altitude(geom, cands, tracked);
             let mut without = tracked.clone();
             let mut best = (usize::MAX, f64::NEG_INFINITY);
@@ -300,6 +316,7 @@ impl Rejector {
                 }
             }
             if best.0 != usize::MAX {
+                self.unreachable_since_s = None;
                 tracked[best.0] = false;
                 self.rejected.insert(cands[best.0].id, Rejected { ok_since_s: None });
                 events.push(RejectionEvent::Rejected {
@@ -501,11 +518,16 @@ mod tests {
         assert!(!set_reachable(&g, &c, &all, s.climb_rate_max_m_s));
         let mut rej = Rejector::new();
         let (mut tracked, mut ev) = (Vec::new(), Vec::new());
-        rej.update(&s, &g, 0.0, &c, &mut tracked, &mut ev);
+        // Not before the set has been unreachable for the hold (1 s = 5 steps).
+        for k in 0..5 {
+            rej.update(&s, &g, 0.2 * f64::from(k), &c, &mut tracked, &mut ev);
+            assert!(tracked.iter().all(|t| *t) && ev.is_empty(), "fired early at step {k}");
+        }
+        rej.update(&s, &g, 1.0, &c, &mut tracked, &mut ev);
         assert_eq!(tracked, [true, true, true, true, true, false]);
         assert!(matches!(ev[..], [RejectionEvent::Rejected { id: 15, .. }]), "{ev:?}");
         // Stays rejected while it keeps running away (re-admission needs reachability).
-        for k in 1..=20 {
+        for k in 6..=20 {
             rej.update(&s, &g, 0.2 * f64::from(k), &c, &mut tracked, &mut ev);
             assert!(!tracked[5]);
         }
@@ -523,10 +545,13 @@ mod tests {
     fn the_majority_trigger_holds_fire_when_it_must() {
         let s = RejectionSettings::default();
         let g = Geometry { z_vehicle_m: 20.0, ..geom() };
+        // Each case held for 3 s (past the 1 s hold).
         let run = |s: &RejectionSettings, sc: &[Vec<[f64; 2]>]| {
             let mut rej = Rejector::new();
             let (mut tracked, mut ev) = (Vec::new(), Vec::new());
-            rej.update(s, &g, 0.0, &cands(sc), &mut tracked, &mut ev);
+            for k in 0..=15 {
+                rej.update(s, &g, 0.2 * f64::from(k), &cands(sc), &mut tracked, &mut ev);
+            }
             (tracked, ev)
         };
         // A walker leaving at 2 m/s: the altitude grows at ≈ √3 m/s < 4 m/s.
@@ -545,8 +570,19 @@ mod tests {
         let high = Geometry { z_vehicle_m: 90.0, ..g };
         let mut rej = Rejector::new();
         let (mut tracked, mut ev) = (Vec::new(), Vec::new());
-        rej.update(&s, &high, 0.0, &cands(&fast), &mut tracked, &mut ev);
+        for k in 0..=15 {
+            rej.update(&s, &high, 0.2 * f64::from(k), &cands(&fast), &mut tracked, &mut ev);
+        }
         assert!(tracked.iter().all(|x| *x) && ev.is_empty(), "{ev:?}");
+        // An interrupted condition restarts the hold: fast, slow, fast … every 0.8 s.
+        let slow = moving_scene(&[([12.0, 0.0], [2.0, 0.0])]);
+        let mut rej = Rejector::new();
+        let (mut tracked, mut ev) = (Vec::new(), Vec::new());
+        for k in 0..=30 {
+            let sc = if k % 5 == 4 { &slow } else { &fast };
+            rej.update(&s, &g, 0.2 * f64::from(k), &cands(sc), &mut tracked, &mut ev);
+        }
+        assert!(ev.is_empty(), "{ev:?}");
         // Only two targets: one of them is no majority.
         let pair: Vec<Vec<[f64; 2]>> = vec![
             vec![[0.0, 0.0]; 25],
