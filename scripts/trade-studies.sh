@@ -43,7 +43,7 @@ for s in $studies; do
     rejection-trigger) sweep rejection-trigger tracking-rogue \
            --grid tracker.majority_trigger=true,false --grid camera=gimbaled,fixed --grid "$SEEDS" ;;
     rejection-weights) sweep rejection-weights tracking-rogue \
-           --grid tracker.w_distance=0,1,2 --grid tracker.w_altitude=0,1,2 --grid tracker.w_spread=0,0.5 \
+           --grid tracker.w_distance=0,1 --grid tracker.w_altitude=0,1 --grid tracker.w_spread=0,0.5 \
            --grid camera=gimbaled,fixed --grid seed=1:3:1 ;;
     rejection-weights-ceiling30) sweep rejection-weights-ceiling30 tracking-gimbaled \
            --set duration_s=90 --set tracker.ceiling_m=30 \
