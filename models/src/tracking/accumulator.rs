@@ -498,6 +498,65 @@ impl LineFit {
     }
 }
 
+/// The state of a history is its window of samples (time, east, north), bounded by
+/// `window_s` times the measurement rate, and the Kalman filter's state (present or not;
+/// time, east and north [p, v, a], covariance row by row, update count). The settings
+/// are not in it.
+impl crate::state::SaveState for TargetHistory {
+    fn save_state(&self, w: &mut crate::state::StateWriter) {
+        w.len(self.samples.len());
+        for s in &self.samples {
+            w.f64s(&[s.t_s, s.pos_m[0], s.pos_m[1]]);
+        }
+        w.bool(self.filter.is_some());
+        if let Some(f) = &self.filter {
+            w.f64(f.t_s);
+            w.f64s(&f.east);
+            w.f64s(&f.north);
+            for row in &f.p {
+                w.f64s(row);
+            }
+            w.u32(f.updates);
+        }
+    }
+
+    fn restore_state(
+        &mut self,
+        r: &mut crate::state::StateReader<'_>,
+    ) -> Result<(), crate::state::StateError> {
+        const WHAT: &str = "accumulator samples";
+        let n = r.len(WHAT, 24)?;
+        let mut samples = VecDeque::with_capacity(n);
+        for _ in 0..n {
+            let mut v = [0.0; 3];
+            r.finite_into(WHAT, &mut v)?;
+            if samples.back().is_some_and(|s: &Sample| v[0] <= s.t_s) {
+                return Err(crate::state::StateError::new(WHAT, "times not increasing"));
+            }
+            samples.push_back(Sample { t_s: v[0], pos_m: [v[1], v[2]] });
+        }
+        const FILTER: &str = "accumulator Kalman filter";
+        let filter = if r.bool(FILTER)? {
+            let mut v = [0.0; 16];
+            r.finite_into(FILTER, &mut v)?;
+            let p: crate::tracking::ca_filter::Mat3 =
+                std::array::from_fn(|i| std::array::from_fn(|j| v[7 + 3 * i + j]));
+            Some(CaFilter {
+                t_s: v[0],
+                east: [v[1], v[2], v[3]],
+                north: [v[4], v[5], v[6]],
+                p,
+                updates: r.u32(FILTER)?,
+            })
+        } else {
+            None
+        };
+        self.samples = samples;
+        self.filter = filter;
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
