@@ -224,6 +224,42 @@ pub(crate) const FIELDS: &[Field<TrackerFmu>] = &[
     ),
     field!(
         f64,
+        Variable::float64(33, "meas_noise_m")
+            .parameter()
+            .range(0.0, 10000.0)
+            .unit("m")
+            .description("Measurement noise sigma per axis the estimator assumes (0: exact, finite differences; above 0: Kalman filter)"),
+        |m, _| m.settings.accumulator.meas_noise_m
+    ),
+    field!(
+        f64,
+        Variable::float64(34, "jerk_psd_m2_s5")
+            .parameter()
+            .range(1e-9, 1e6)
+            .unit("m2/s5")
+            .description("Kalman filter: power spectral density of the targets' white jerk"),
+        |m, _| m.settings.accumulator.jerk_psd_m2_s5
+    ),
+    field!(
+        f64,
+        Variable::float64(35, "climb_rate_max_m_s")
+            .parameter()
+            .range(0.001, 1000.0)
+            .unit("m/s")
+            .description("Rejection's majority trigger: fastest growth of the required altitude the set may ask for"),
+        |m, _| m.settings.rejection.climb_rate_max_m_s
+    ),
+    field!(
+        f64,
+        Variable::float64(36, "majority_hold_s")
+            .parameter()
+            .range(0.0, 1000.0)
+            .unit("s")
+            .description("Rejection's majority trigger: how long the set must stay unreachable before it acts"),
+        |m, _| m.settings.rejection.majority_hold_s
+    ),
+    field!(
+        f64,
         Variable::float64(24, "model_g_m_s2")
             .parameter()
             .range(0.1, 100.0)
@@ -346,6 +382,13 @@ pub(crate) const FIELDS: &[Field<TrackerFmu>] = &[
             .parameter()
             .description("Steady-attitude reference (false: the paper's zero attitude)"),
         |m, _| m.settings.attitude_feedforward
+    ),
+    field!(
+        bool,
+        Variable::boolean(123, "majority_trigger")
+            .parameter()
+            .description("Rejection's second trigger: drop a target whose predicted motion needs a faster climb than climb_rate_max_m_s while the rest would fit"),
+        |m, _| m.settings.rejection.majority_trigger
     ),
     #[cfg(feature = "test-hooks")]
     field!(

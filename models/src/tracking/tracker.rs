@@ -441,6 +441,8 @@ impl Tracker {
             fov_x_rad: s.camera.fov_x_rad,
             fov_y_rad: s.camera.fov_y_rad,
             z_ceiling_m: s.reference.z_ceiling_m,
+            z_vehicle_m: vehicle.pos_m[2],
+            step_s: s.control_period_s,
         };
         let predicted: Vec<(u32, &TargetPrediction)> = self
             .known
@@ -592,7 +594,7 @@ impl Tracker {
 /// Format version of [`Tracker`]'s state bytes (the first byte). Raise it whenever a
 /// field is added to, removed from or reordered in the state of the tracker or of a
 /// part it owns (accumulator, rejector, MPC, …): bytes of another version are refused.
-pub const TRACKER_STATE_VERSION: u8 = 1;
+pub const TRACKER_STATE_VERSION: u8 = 2;
 
 /// The tracker's state: [`TRACKER_STATE_VERSION`], the particle generator's position,
 /// per known target (by id) its last-seen time and measurement window, the rejector,
