@@ -45,8 +45,11 @@ if [ ${#apt_packages[@]} -gt 0 ]; then
   echo "== installing ${apt_packages[*]} (apt-get)"
   SUDO=""
   [ "$(id -u)" -ne 0 ] && SUDO="sudo"
-  $SUDO apt-get update -qq
-  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${apt_packages[@]}" >/dev/null
+  $SUDO apt-get -o DPkg::Lock::Timeout=600 update -qq
+  # (Lock::Timeout: wait for another apt or dpkg run, e.g. a second checkout's setup, instead
+  # of failing at once.)
+  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get -o DPkg::Lock::Timeout=600 install -y -qq \
+    "${apt_packages[@]}" >/dev/null
   if [ -n "$bindgen_users" ] && ! libclang_missing=$(scripts/find-libclang.sh 2>&1 >/dev/null); then
     echo "error: still no usable libclang after installing libclang-dev: $libclang_missing" >&2
     exit 1
