@@ -865,7 +865,11 @@ mod tests {
         let mut clarabel = d.clone();
         clarabel.mpc.active_set_enable = false;
         clarabel.n_particles = 40;
-        vec![d, fixed, clarabel]
+        // The Kalman filter of the accumulator on (its state is in the FMU state too).
+        let mut filtered = d.clone();
+        filtered.accumulator.meas_noise_m = 0.3;
+        filtered.n_particles = 40;
+        vec![d, fixed, clarabel, filtered]
     }
 
     #[test]
