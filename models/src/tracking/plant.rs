@@ -248,6 +248,14 @@ pub fn rk4_step(
     PlantState::from_array(y)
 }
 
+/// The equal sub-steps of an integration over `dt_s` > 0 with steps of at most
+/// `max_step_s`: (⌈dt/max_step⌉, their length). A small relative slack keeps a 0.01 s step
+/// at one sub-step despite rounding. Shared by both plants.
+pub(crate) fn substeps(dt_s: f64, max_step_s: f64) -> (usize, f64) {
+    let n = ((dt_s / max_step_s) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
+    (n, dt_s / n as f64)
+}
+
 /// Advances the state by `dt_s` (any length ≥ 0) with the command saturated and held
 /// and the wind constant: ⌈dt/max_step⌉ equal RK4 sub-steps.
 #[must_use]
@@ -262,9 +270,7 @@ pub fn advance(
         return *s;
     }
     let c = p.saturate(*command);
-    // A small relative slack keeps 0.01 s steps at one sub-step despite rounding.
-    let n = ((dt_s / p.max_step_s) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
-    let h = dt_s / n as f64;
+    let (n, h) = substeps(dt_s, p.max_step_s);
     let mut x = *s;
     for _ in 0..n {
         x = rk4_step(p, &x, &c, wind_m_s, h);

@@ -46,7 +46,7 @@
 use crate::SettingsError;
 use crate::error::{in_range, non_negative, positive};
 use crate::frames::{Mat3, mat_mul, mat_t_vec, mat_vec, rot_x, rot_y};
-use crate::tracking::plant::{PlantCommand, PlantState};
+use crate::tracking::plant::{PlantCommand, PlantState, substeps};
 
 /// Parameters of the rigid-body plant and its inner loop. Defaults: a 1.5 kg
 /// quadrotor of the 450–550 mm class (see `docs/tracking.md` for where each typical
@@ -364,8 +364,7 @@ pub fn advance(
         return *s;
     }
     let c = p.saturate(*command);
-    let n = ((dt_s / p.max_step_s) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
-    let h = dt_s / n as f64;
+    let (n, h) = substeps(dt_s, p.max_step_s);
     let mut x = *s;
     for _ in 0..n {
         x = rk4_step(p, &x, &c, wind_m_s, h);
