@@ -1,5 +1,6 @@
 //! Particle prediction: 10 targets × N_p particles × 25 steps (`docs/tracking.md` §6 speed
-//! target: N_p = 200 in ≤ 0.2 ms on one core).
+//! target: N_p = 200 in ≤ 0.2 ms on one core), with the f64 kernel (the default) and the
+//! f32 kernel (`ParticlePrecision::F32`).
 
 // criterion_group! generates an undocumented `pub fn benches`.
 #![allow(missing_docs)]
@@ -9,7 +10,9 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use std::hint::black_box;
 use uavtrack_models::tracking::accumulator::{MotionEstimate, MotionSigma};
-use uavtrack_models::tracking::particles::{ParticlePredictor, ParticleSettings, TargetPrediction};
+use uavtrack_models::tracking::particles::{
+    ParticlePrecision, ParticlePredictor, ParticleSettings, TargetPrediction,
+};
 use uavtrack_models::tracking::target_motion::MotionParams;
 
 /// Ten walker-to-cyclist targets with the accumulator's default sigma floors.
@@ -37,10 +40,15 @@ fn targets() -> Vec<MotionEstimate> {
 }
 
 fn bench_predict(c: &mut Criterion) {
+    bench_group(c, "predict_10_targets_25_steps", ParticlePrecision::F64);
+    bench_group(c, "predict_10_targets_25_steps_f32", ParticlePrecision::F32);
+}
+
+fn bench_group(c: &mut Criterion, name: &str, precision: ParticlePrecision) {
     let ests = targets();
-    let mut group = c.benchmark_group("predict_10_targets_25_steps");
+    let mut group = c.benchmark_group(name);
     for &n in &[100usize, 200, 1000] {
-        let settings = ParticleSettings { n_particles: n, ..Default::default() };
+        let settings = ParticleSettings { n_particles: n, precision, ..Default::default() };
         let mut pred = ParticlePredictor::new(settings).unwrap();
         let mut outs: Vec<TargetPrediction> =
             (0..ests.len()).map(|_| TargetPrediction::with_capacity(25)).collect();

@@ -201,6 +201,7 @@ impl TrackerSettings {
             n_particles: self.n_particles,
             horizon_steps: self.horizon_steps,
             dt_s: self.control_period_s,
+            ..ParticleSettings::default()
         }
     }
 

@@ -55,11 +55,26 @@ pub struct ParticleSettings {
     pub horizon_steps: usize,
     /// Step length Δt, s (default 0.2; H = K Δt = 5 s).
     pub dt_s: f64,
+    /// Arithmetic of the propagation kernel (default [`ParticlePrecision::F64`]).
+    pub precision: ParticlePrecision,
+}
+
+/// Arithmetic of the particle propagation kernel. The draws and the start of every
+/// particle are f64 in both; the results differ by rounding only (bound in
+/// `docs/tracking.md` §6).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ParticlePrecision {
+    /// f64 throughout, polynomials to full f64 accuracy (the reference).
+    #[default]
+    F64,
+    /// f32 carried state, coefficients and per-lane sums, reduced in f64: about twice
+    /// the lanes per SIMD register and shorter polynomials.
+    F32,
 }
 
 impl Default for ParticleSettings {
     fn default() -> Self {
-        Self { n_particles: 200, horizon_steps: 25, dt_s: 0.2 }
+        Self { n_particles: 200, horizon_steps: 25, dt_s: 0.2, precision: ParticlePrecision::F64 }
     }
 }
 
@@ -134,6 +149,10 @@ pub struct ParticlePredictor {
     sums: Vec<Sums>,
     /// Per-step coefficients of the block being propagated.
     coefs: Vec<StepCoef>,
+    /// The same for the f32 kernel (empty for [`ParticlePrecision::F64`]).
+    refs32: Vec<[f32; 2]>,
+    sums32: Vec<single::Sums32>,
+    coefs32: Vec<single::StepCoef32>,
 }
 
 /// Per-lane sums of d = (particle displacement − nominal) at one step.
@@ -178,11 +197,15 @@ impl ParticlePredictor {
     pub fn new(settings: ParticleSettings) -> Result<Self, SettingsError> {
         settings.validate()?;
         let k = settings.horizon_steps;
+        let k32 = if settings.precision == ParticlePrecision::F32 { k } else { 0 };
         Ok(Self {
             settings,
             refs: vec![[0.0; 2]; k],
             sums: vec![Sums::ZERO; k],
             coefs: vec![StepCoef::ZERO; k],
+            refs32: vec![[0.0; 2]; k32],
+            sums32: vec![single::Sums32::ZERO; k32],
+            coefs32: vec![single::StepCoef32::ZERO; k32],
         })
     }
 
@@ -213,6 +236,13 @@ impl ParticlePredictor {
             *r = nominal.pos_m;
         }
         self.sums.fill(Sums::ZERO);
+        let f32_kernel = self.settings.precision == ParticlePrecision::F32;
+        if f32_kernel {
+            self.sums32.fill(single::Sums32::ZERO);
+            for (r32, r) in self.refs32.iter_mut().zip(&self.refs) {
+                *r32 = [r[0] as f32, r[1] as f32];
+            }
+        }
         let mut j0 = 0;
         while j0 < n {
             let lanes = LANES.min(n - j0);
@@ -230,6 +260,19 @@ impl ParticlePredictor {
                 } else {
                     copy_lane(&mut b, 0, l);
                 }
+            }
+            if f32_kernel {
+                let weight = single::G(std::array::from_fn(|l| if l < lanes { 1.0 } else { 0.0 }));
+                single::propagate(
+                    &mut b,
+                    &self.refs32,
+                    &mut self.sums32,
+                    &mut self.coefs32,
+                    weight,
+                    dt,
+                );
+                j0 += lanes;
+                continue;
             }
             let weight = F(std::array::from_fn(|l| if l < lanes { 1.0 } else { 0.0 }));
             block_coefs(&b, dt, &mut self.coefs);
@@ -250,12 +293,19 @@ impl ParticlePredictor {
         out.cov_m2.clear();
         let nf = n as f64;
         let inv_n1 = if n > 1 { 1.0 / (nf - 1.0) } else { 0.0 };
-        for (r, acc) in self.refs.iter().zip(&self.sums).take(k_steps) {
-            let mx = acc.x.sum() / nf;
-            let my = acc.y.sum() / nf;
-            let cxx = ((acc.xx.sum() - nf * mx * mx) * inv_n1).max(0.0);
-            let cxy = (acc.xy.sum() - nf * mx * my) * inv_n1;
-            let cyy = ((acc.yy.sum() - nf * my * my) * inv_n1).max(0.0);
+        for (k, r) in self.refs.iter().enumerate().take(k_steps) {
+            let [sx, sy, sxx, sxy, syy] = if f32_kernel {
+                let acc = &self.sums32[k];
+                [acc.x, acc.y, acc.xx, acc.xy, acc.yy].map(single::G::sum64)
+            } else {
+                let acc = &self.sums[k];
+                [acc.x, acc.y, acc.xx, acc.xy, acc.yy].map(F::sum)
+            };
+            let mx = sx / nf;
+            let my = sy / nf;
+            let cxx = ((sxx - nf * mx * mx) * inv_n1).max(0.0);
+            let cxy = (sxy - nf * mx * my) * inv_n1;
+            let cyy = ((syy - nf * my * my) * inv_n1).max(0.0);
             out.mean_m.push([est.pos_m[0] + r[0] + mx, est.pos_m[1] + r[1] + my]);
             out.cov_m2.push([cxx, cxy, cyy]);
         }
@@ -558,5 +608,6 @@ fn general_step(b: &mut Block, l: usize, dt: f64) {
     b.w_re[l] = st.dir[1];
 }
 
+mod single;
 #[cfg(test)]
 mod tests;

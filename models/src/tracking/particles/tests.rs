@@ -250,3 +250,81 @@ fn fraction_stopping_within_horizon() {
     eprintln!("fraction stopping within 5 s: {frac:.4} (expected {expect:.4})");
     assert!((frac - expect).abs() <= 4.0 * se, "{frac} vs {expect}");
 }
+
+/// Largest |mean difference| (m) and |covariance difference| relative to the f64
+/// trace + 1e-6 m², over the steps, of the f32 kernel against the f64 kernel (same
+/// seed, same draws).
+fn f32_deviation(e: &MotionEstimate, n: usize, seed: u64) -> (f64, f64) {
+    let s64 = ParticleSettings { n_particles: n, ..Default::default() };
+    let s32 = ParticleSettings { precision: ParticlePrecision::F32, ..s64 };
+    let (a, b) = (run(s64, e, seed), run(s32, e, seed));
+    let mut worst = (0.0f64, 0.0f64);
+    for k in 0..a.len() {
+        let dm = (a.mean_m[k][0] - b.mean_m[k][0]).hypot(a.mean_m[k][1] - b.mean_m[k][1]);
+        let scale = a.cov_m2[k][0] + a.cov_m2[k][2] + 1e-6;
+        let dc = (0..3).map(|i| (a.cov_m2[k][i] - b.cov_m2[k][i]).abs()).fold(0.0, f64::max);
+        worst = (worst.0.max(dm), worst.1.max(dc / scale));
+    }
+    worst
+}
+
+#[test]
+fn f32_kernel_agrees_with_f64() {
+    // The bound of docs/tracking.md §6: mean within 2e-5 m, covariance within 2e-5 of
+    // the trace (+1e-6 m²), on the cases above at 1× and 4× the floors, 203 particles
+    // (a padded block).
+    let mut worst = (0.0f64, 0.0f64);
+    for &(v0, psi0, a, l) in &CASES {
+        for f in [1.0, 4.0] {
+            let e = est(v0, psi0, a, l, scaled(floors(), f));
+            let d = f32_deviation(&e, 203, 7);
+            assert!(d.0 <= 2e-5 && d.1 <= 2e-5, "{:?} ×{f}: {d:?}", e.params);
+            worst = (worst.0.max(d.0), worst.1.max(d.1));
+        }
+    }
+    eprintln!("f32 kernel: worst mean deviation {:.2e} m, covariance {:.2e} of trace", worst.0, worst.1);
+}
+
+#[test]
+fn f32_kernel_deterministic_per_seed() {
+    let s = ParticleSettings { precision: ParticlePrecision::F32, ..Default::default() };
+    let e = est(1.4, 0.3, -0.3, 0.2, floors());
+    assert_eq!(run(s, &e, 9), run(s, &e, 9)); // bit-identical
+    assert_ne!(run(s, &e, 9), run(s, &e, 10));
+}
+
+#[test]
+fn f32_polynomials_match_libm() {
+    // Over the ranges where they are used: sin δ and cos δ − 1 (half-angle form,
+    // |δ| ≤ 1) within 4e-7 relative, atanh(s)/s (|s| ≤ 0.2) within 2e-7 relative —
+    // a few f32 rounding units (6e-8) each.
+    for i in -1000..=1000 {
+        let d = single::DELTA_MAX_F32 * f64::from(i) / 1000.0;
+        let (sn, cm) = single::sin_cosm1_wide32(d as f32);
+        let cm_ref = -2.0 * (0.5 * d).sin().powi(2);
+        assert!((f64::from(sn) - d.sin()).abs() <= 4e-7 * d.abs(), "sin {d}");
+        assert!((f64::from(cm) - cm_ref).abs() <= 4e-7 * cm_ref.abs(), "cosm1 {d}");
+        let s = S_MAX * f64::from(i) / 1000.0;
+        let reference = if s == 0.0 { 1.0 } else { s.atanh() / s };
+        let got = f64::from(single::atanh_over_s32((s * s) as f32));
+        assert!((got - reference).abs() <= 2e-7, "atanh {s}");
+    }
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
+    /// Random targets over the walker-to-car range and sigmas up to 4× the floors: the
+    /// f32 kernel stays within the stated bound of the f64 kernel.
+    #[test]
+    fn f32_kernel_within_bound(
+        v0 in 0.0f64..15.0,
+        psi0 in -3.2f64..3.2,
+        a in -2.0f64..2.0,
+        a_lat in -2.0f64..2.0,
+        f in 0.1f64..4.0,
+        seed in 0u64..1000,
+    ) {
+        let d = f32_deviation(&est(v0, psi0, a, a_lat, scaled(floors(), f)), 64, seed);
+        proptest::prop_assert!(d.0 <= 2e-5 && d.1 <= 2e-5, "{d:?}");
+    }
+}
