@@ -1,6 +1,7 @@
 //! Benchmark of one tracker step (accumulator, particles, rejection, reference, MPC)
 //! for 1/5/10/16 targets × N_p = 100/200/1000, on inputs recorded from a closed loop
-//! (synthetic walkers, gimbaled camera), replayed cyclically.
+//! (synthetic walkers, gimbaled camera), replayed cyclically; and 10 × 200 with the f32
+//! particle kernel (`tracker_step_f32`).
 
 // `criterion_group!` generates an undocumented public function.
 #![allow(missing_docs)]
@@ -8,6 +9,7 @@
 use std::time::{Duration, Instant};
 
 use criterion::{BenchmarkId, Criterion, black_box, criterion_group, criterion_main};
+use uavtrack_models::tracking::particles::ParticlePrecision;
 use uavtrack_models::tracking::plant::PlantState;
 use uavtrack_models::tracking::sim::{ClosedLoopSettings, run};
 use uavtrack_models::tracking::targets::{
@@ -38,12 +40,27 @@ fn record(n_targets: usize) -> Vec<(f64, PlantState, Vec<Measurement>)> {
 }
 
 fn bench_tracker(c: &mut Criterion) {
-    let mut group = c.benchmark_group("tracker_step");
+    bench_group(c, "tracker_step", ParticlePrecision::F64, &[1, 5, 10, 16], &[100, 200, 1000]);
+    bench_group(c, "tracker_step_f32", ParticlePrecision::F32, &[10], &[200]);
+}
+
+fn bench_group(
+    c: &mut Criterion,
+    name: &str,
+    particle_precision: ParticlePrecision,
+    targets: &[usize],
+    particles: &[usize],
+) {
+    let mut group = c.benchmark_group(name);
     group.measurement_time(Duration::from_secs(3)).warm_up_time(Duration::from_millis(500));
-    for n_targets in [1usize, 5, 10, 16] {
+    for &n_targets in targets {
         let inputs = record(n_targets);
-        for n_p in [100usize, 200, 1000] {
-            let settings = TrackerSettings { n_particles: n_p, ..TrackerSettings::default() };
+        for &n_p in particles {
+            let settings = TrackerSettings {
+                n_particles: n_p,
+                particle_precision,
+                ..TrackerSettings::default()
+            };
             let mut tracker = Tracker::new(settings).unwrap();
             // Skip the first 2 s (histories filling) so every step predicts every target.
             let start = 10;

@@ -34,7 +34,9 @@ use crate::tracking::linear::{
     AltitudeBands, Discrete, LinearParams, NX, ix, output_count, output_matrix, zoh,
 };
 use crate::tracking::mpc::{CondensedMpc, MpcLimits, MpcSettings, MpcStatus, MpcWeights};
-use crate::tracking::particles::{ParticlePredictor, ParticleSettings, TargetPrediction};
+use crate::tracking::particles::{
+    ParticlePrecision, ParticlePredictor, ParticleSettings, TargetPrediction,
+};
 use crate::tracking::plant::{PlantCommand, PlantParams, PlantState};
 use crate::tracking::reference::{
     ReferencePoint, ReferenceSettings, reference_point, write_output_reference,
@@ -98,6 +100,9 @@ pub struct TrackerSettings {
     pub horizon_steps: usize,
     /// Particles per target N_p (default 200).
     pub n_particles: usize,
+    /// Arithmetic of the particle kernel (default f64; f32 is faster and differs by
+    /// rounding within the bound of `docs/tracking.md` §6).
+    pub particle_precision: ParticlePrecision,
     /// The vehicle model the controller plans with (linearized) and its limits.
     pub plant: PlantParams,
     /// The camera: mount and field of view.
@@ -138,6 +143,7 @@ impl Default for TrackerSettings {
             control_period_s: 0.2,
             horizon_steps: 25,
             n_particles: 200,
+            particle_precision: ParticlePrecision::F64,
             plant: PlantParams::default(),
             camera: CameraModel::default(),
             reference: ReferenceSettings::default(),
@@ -201,7 +207,7 @@ impl TrackerSettings {
             n_particles: self.n_particles,
             horizon_steps: self.horizon_steps,
             dt_s: self.control_period_s,
-            ..ParticleSettings::default()
+            precision: self.particle_precision,
         }
     }
 

@@ -54,6 +54,9 @@ pub(super) struct Part {
     pub(super) z: Vec<f64>,
     pub(super) w: Vec<f64>,
     pub(super) coef: Vec<(usize, f64)>,
+    /// `finish`'s copies of λ and u before the refinement.
+    pub(super) lam_save: Vec<f64>,
+    pub(super) u_save: Vec<f64>,
 }
 
 impl Part {
@@ -96,6 +99,8 @@ impl Part {
             z: vec![0.0; nv.max(1)],
             w: Vec::with_capacity(nv),
             coef: Vec::with_capacity(cap + 1),
+            lam_save: Vec::with_capacity(cap),
+            u_save: vec![0.0; nv],
             vars,
             base,
         })
@@ -367,16 +372,21 @@ impl Part {
             }
             self.act.solve(&mut self.y[..q]);
             if self.y[..q].iter().all(|v| v.is_finite()) {
-                let old_lam = self.act.lam.clone();
-                let old_u = self.u.clone();
+                // Keep the unrefined λ and u (scratch, no allocation) in case the
+                // refined ones do not verify.
+                self.lam_save.clear();
+                self.lam_save.extend_from_slice(&self.act.lam);
+                self.u_save.copy_from_slice(&self.u);
                 for (l, d) in self.act.lam.iter_mut().zip(&self.y[..q]) {
                     *l += d;
                 }
                 self.primal_from_active();
-                if !self.verify(tol, multiplier_tol) {
-                    self.act.lam = old_lam;
-                    self.u = old_u;
+                if self.verify(tol, multiplier_tol) {
+                    return true;
                 }
+                self.act.lam.clear();
+                self.act.lam.extend_from_slice(&self.lam_save);
+                self.u.copy_from_slice(&self.u_save);
             }
         }
         self.verify(tol, multiplier_tol)

@@ -406,7 +406,7 @@ impl CondensedMpc {
         // 2. The dual active-set method.
         if self.settings.active_set_enable && prepared {
             if let Some(p) = previous_ok {
-                self.ws.u_warm.copy_from_slice(shift_plan(p).as_slice());
+                shift_plan_into(p.as_slice(), &mut self.ws.u_warm);
             }
             let warm = previous_ok.map(|_| WarmStart { x: &self.ws.u_warm });
             if let Ok(sol) = self.active_set.solve_prepared(warm.as_ref()) {
@@ -509,12 +509,18 @@ fn fill_bounds(k: usize, limits: &MpcLimits, sx: &[f64], b: &mut [f64]) {
 /// The plan shifted by one step, last step repeated.
 #[must_use]
 pub fn shift_plan(u: &DVector<f64>) -> DVector<f64> {
-    let n = u.len();
     let mut out = u.clone();
+    shift_plan_into(u.as_slice(), out.as_mut_slice());
+    out
+}
+
+/// [`shift_plan`] of `u` into `out` (same length), without allocating.
+fn shift_plan_into(u: &[f64], out: &mut [f64]) {
+    let n = u.len();
+    out.copy_from_slice(u);
     if n >= 2 * NU {
-        out.as_mut_slice().copy_within(NU.., 0);
-        let (head, tail) = out.as_mut_slice().split_at_mut(n - NU);
+        out.copy_within(NU.., 0);
+        let (head, tail) = out.split_at_mut(n - NU);
         tail.copy_from_slice(&head[n - 2 * NU..]);
     }
-    out
 }

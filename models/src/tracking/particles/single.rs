@@ -84,7 +84,8 @@ pub(super) struct Sums32 {
 }
 
 impl Sums32 {
-    pub(super) const ZERO: Self = Self { x: G::ZERO, y: G::ZERO, xx: G::ZERO, xy: G::ZERO, yy: G::ZERO };
+    pub(super) const ZERO: Self =
+        Self { x: G::ZERO, y: G::ZERO, xx: G::ZERO, xy: G::ZERO, yy: G::ZERO };
 }
 
 /// The f32 state of one block.

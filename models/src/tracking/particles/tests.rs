@@ -282,7 +282,10 @@ fn f32_kernel_agrees_with_f64() {
             worst = (worst.0.max(d.0), worst.1.max(d.1));
         }
     }
-    eprintln!("f32 kernel: worst mean deviation {:.2e} m, covariance {:.2e} of trace", worst.0, worst.1);
+    eprintln!(
+        "f32 kernel: worst mean deviation {:.2e} m, covariance {:.2e} of trace",
+        worst.0, worst.1
+    );
 }
 
 #[test]
