@@ -5,7 +5,9 @@
 //! parameter and input of the run comes from the master's [`RunInfo`], as data).
 //!
 //! The file: chunked, zstd-compressed (single-threaded, so the bytes do not depend on the
-//! machine), with message indexes, chunk indexes, statistics and a summary section. One
+//! machine), with message indexes, chunk indexes, statistics and a summary section, written
+//! by [`mcap_out::FlatWriter`], whose memory does not grow with the log (chunk indexes go to
+//! a temporary file until the summary is written). One
 //! channel per topic of the run kind, JSON-encoded with the `jsonschema` of its message type
 //! ([`uavtrack_flightlog::schema_json`]); log time = publish time = nanoseconds of simulation
 //! time since the start. Before the first message: the run's metadata record, one metadata
@@ -37,6 +39,7 @@
 //! ([`RUN_END_METADATA`]) written when the run finishes.
 
 pub mod geometry;
+pub mod mcap_out;
 pub mod servo;
 pub mod tracking;
 
@@ -65,9 +68,6 @@ pub enum RecordError {
     /// Writing or flushing failed.
     #[error("write error: {0}")]
     Io(#[from] std::io::Error),
-    /// The MCAP writer failed.
-    #[error("MCAP writer: {0}")]
-    Mcap(#[from] mcap::McapError),
     /// A scenario kind the recorder has no channel set for.
     #[error("scenario kind `{0}`: the recorder writes `tracking` and `servo` runs")]
     UnknownKind(String),
@@ -379,7 +379,7 @@ impl Layout {
 }
 
 struct Started<W: Write + Seek> {
-    writer: mcap::Writer<W>,
+    writer: mcap_out::FlatWriter<W>,
     layout: Layout,
     /// topic → (channel id, next sequence number).
     channels: BTreeMap<&'static str, (u16, u32)>,
@@ -438,16 +438,6 @@ impl<W: Write + Seek> McapRecorder<W> {
         self.started.as_ref().map_or(0, |s| s.samples)
     }
 
-    fn write_options(&self) -> mcap::WriteOptions {
-        mcap::WriteOptions::new()
-            .compression(Some(mcap::Compression::Zstd))
-            .compression_level(self.options.zstd_level)
-            .compression_threads(0)
-            .chunk_size(Some(self.options.chunk_size_bytes))
-            .use_chunks(true)
-            .profile("")
-    }
-
     fn start_impl(&mut self, info: &RunInfo) -> Result<(), RecordError> {
         let w = self.pending.take().ok_or(RecordError::Order("start called twice"))?;
         let layout = match info.scenario_kind.as_str() {
@@ -455,16 +445,14 @@ impl<W: Write + Seek> McapRecorder<W> {
             "servo" => Layout::Servo(servo::ServoLayout::new(info, &self.options)?),
             other => return Err(RecordError::UnknownKind(other.to_owned())),
         };
-        let mut writer = self.write_options().create(w)?;
-        writer.write_metadata(&mcap::records::Metadata {
-            name: format::records::RUN_METADATA.into(),
-            metadata: run_metadata(info),
-        })?;
+        let mut writer =
+            mcap_out::FlatWriter::new(w, self.options.chunk_size_bytes, self.options.zstd_level)?;
+        writer.write_metadata(format::records::RUN_METADATA, &run_metadata(info))?;
         for fmu in &info.fmus {
-            writer.write_metadata(&mcap::records::Metadata {
-                name: format!("{}{}", format::records::FMU_METADATA_PREFIX, fmu.instance),
-                metadata: fmu_metadata(fmu),
-            })?;
+            writer.write_metadata(
+                &format!("{}{}", format::records::FMU_METADATA_PREFIX, fmu.instance),
+                &fmu_metadata(fmu),
+            )?;
         }
         let (name, media_type, data) = match &self.source {
             Some(f) => (f.name.as_str(), f.media_type.as_str(), f.data.as_slice()),
@@ -474,13 +462,7 @@ impl<W: Write + Seek> McapRecorder<W> {
                 info.scenario_toml.as_bytes(),
             ),
         };
-        writer.attach(&mcap::Attachment {
-            log_time: 0,
-            create_time: 0,
-            name: name.into(),
-            media_type: media_type.into(),
-            data: std::borrow::Cow::Borrowed(data),
-        })?;
+        writer.attach(0, 0, name, media_type, data)?;
         let mut channels = BTreeMap::new();
         for spec in layout.channels() {
             let schema =
@@ -514,14 +496,8 @@ impl<W: Write + Seek> McapRecorder<W> {
         }
         for (topic, data) in &batch.items {
             let (id, seq) = s.channels.get_mut(topic).expect("every topic has a channel");
-            let header = mcap::records::MessageHeader {
-                channel_id: *id,
-                sequence: *seq,
-                log_time: t_ns,
-                publish_time: t_ns,
-            };
+            s.writer.write_message(*id, *seq, t_ns, t_ns, data)?;
             *seq = seq.wrapping_add(1);
-            s.writer.write_to_known_channel(&header, data)?;
             s.messages += 1;
         }
         s.nonfinite += out.nonfinite();
@@ -539,11 +515,8 @@ impl<W: Write + Seek> McapRecorder<W> {
             ("nonfinite_values".to_string(), s.nonfinite.to_string()),
             ("end_time_s".to_string(), Value::Real(end_s).to_text()),
         ]);
-        s.writer
-            .write_metadata(&mcap::records::Metadata { name: RUN_END_METADATA.into(), metadata })?;
-        s.writer.finish()?;
-        let mut w = s.writer.into_inner();
-        w.flush()?;
+        s.writer.write_metadata(RUN_END_METADATA, &metadata)?;
+        let w = s.writer.finish()?;
         self.finished = Some(w);
         Ok(())
     }

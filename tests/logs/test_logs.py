@@ -74,7 +74,7 @@ def test_mcap_reader_decodes_every_record(name):
         reader = make_reader(f)
         summary = reader.get_summary()
         header = reader.get_header()
-        assert header.library.startswith("mcap-rust")
+        assert header.library.startswith("uavtrack-recorder ")
         stats = summary.statistics
         messages = list(reader.iter_messages(log_time_order=False))
         assert len(messages) == stats.message_count > 0
