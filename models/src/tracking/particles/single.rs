@@ -96,6 +96,8 @@ struct Block32 {
     inv_c_re: G,
     inv_c_im: G,
     general: [bool; LANES],
+    /// The lane has stopped for good (v = 0, a_lon ≤ 0).
+    stopped: [bool; LANES],
     v: G,
     psi: G,
     w_re: G,
@@ -177,6 +179,7 @@ pub(super) fn propagate(
                 || !(b.inv_c_re[l] as f32).is_finite()
                 || !(b.inv_c_im[l] as f32).is_finite()
         }),
+        stopped: [false; LANES],
         v: G(b.v.map(|v| v as f32)),
         psi: G(b.psi.map(|v| v as f32)),
         w_re: G(b.w_re.map(|v| v as f32)),
@@ -265,19 +268,33 @@ fn advance(
         b.w_im = nwi;
         return;
     }
+    // Mixed block: the polynomial lanes by a branch-free select (vectorizes), stopped
+    // lanes unchanged, the others by the general closed form.
     let mut fast = [false; LANES];
+    let mut rest = false;
     for l in 0..LANES {
         fast[l] = c.ok[l] & on_seq[l];
+        rest |= !fast[l] & !b.stopped[l];
     }
     for l in 0..LANES {
-        if fast[l] {
-            b.x.0[l] = nx.0[l];
-            b.y.0[l] = ny.0[l];
-            b.v.0[l] = c.v1.0[l];
-            b.psi.0[l] = npsi.0[l];
-            b.w_re.0[l] = nwr.0[l];
-            b.w_im.0[l] = nwi.0[l];
-        } else if b.v.0[l] == 0.0 && b64.a[l] <= 0.0 {
+        let f = fast[l];
+        b.x.0[l] = if f { nx.0[l] } else { b.x.0[l] };
+        b.y.0[l] = if f { ny.0[l] } else { b.y.0[l] };
+        b.v.0[l] = if f { c.v1.0[l] } else { b.v.0[l] };
+        b.psi.0[l] = if f { npsi.0[l] } else { b.psi.0[l] };
+        b.w_re.0[l] = if f { nwr.0[l] } else { b.w_re.0[l] };
+        b.w_im.0[l] = if f { nwi.0[l] } else { b.w_im.0[l] };
+    }
+    if !rest {
+        return;
+    }
+    for l in 0..LANES {
+        if fast[l] || b.stopped[l] {
+            continue;
+        }
+        if b.v.0[l] == 0.0 && b64.a[l] <= 0.0 {
+            // Stopped: stays put for good.
+            b.stopped[l] = true;
             on_seq[l] = false;
         } else {
             general_lane(b, b64, l, dt);
