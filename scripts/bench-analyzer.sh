@@ -12,8 +12,10 @@ DIR=${DIR:-${TMPDIR:-/tmp}}
 LOG="$DIR/uavtrack-bench-$$.mcap"
 trap 'rm -f "$LOG"' EXIT
 
-cargo build -q --profile "$PROFILE" -p uavtrack -p uavtrack-analyzer --bin uavtrack --bench gen_bench_log
-OUT=target/$([ "$PROFILE" = dev ] && echo debug || echo "$PROFILE")
+# No `-p`: the features are unified over the workspace as in every other build, so this
+# reuses (and never replaces with other features) the binaries the tests and the demo build.
+cargo build -q --locked --profile "$PROFILE" --bin uavtrack --bench gen_bench_log
+OUT=${CARGO_TARGET_DIR:-target}/$([ "$PROFILE" = dev ] && echo debug || echo "$PROFILE")
 GEN=$(ls -t "$OUT"/deps/gen_bench_log-* | grep -v '\.d$' | head -1)
 
 echo "generating $SIZE_MB MB into $LOG ..."

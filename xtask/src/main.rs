@@ -6,7 +6,8 @@
 //!   `modelDescription/<name>.fmi3.xml` and `<name>.fmi2.xml`. `--test-hooks`: the same
 //!   FMUs with their test-only variables (cargo feature `test-hooks` of each FMU crate,
 //!   e.g. `test_panic_in_do_step`), as the test suites need; the committed
-//!   modelDescriptions are not rewritten then.
+//!   modelDescriptions are not rewritten then. `--out DIR`: the archives into
+//!   `DIR/fmi3/` and `DIR/fmi2/` instead (`scripts/bench.sh`).
 //! - `cargo xtask fmu --platforms [linux,windows,linux-arm|available] [--out DIR]`: every
 //!   FMU for several platforms, one archive per FMU and FMI version with all binaries, in
 //!   `target/fmu-dist/` (module [`platforms`], `docs/platforms.md`).
@@ -57,12 +58,18 @@ fn description_path(id: &str, version: &str) -> PathBuf {
 
 /// `timings`: cargo's `--timings` report (`target/cargo-timings/`), for `docs/build.md`.
 fn build_fmus(release: bool, timings: bool) -> Result<()> {
-    build_fmus_with(release, timings, false)
+    build_fmus_with(release, timings, false, None)
 }
 
 /// `test_hooks`: the FMUs with their test-only variables (feature `test-hooks` of every
 /// FMU crate), for the test suites; the committed modelDescriptions are then left alone.
-fn build_fmus_with(release: bool, timings: bool, test_hooks: bool) -> Result<()> {
+/// `out`: where the `fmi3/` and `fmi2/` folders go (default `target/fmu`).
+fn build_fmus_with(
+    release: bool,
+    timings: bool,
+    test_hooks: bool,
+    out: Option<PathBuf>,
+) -> Result<()> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut cmd = Command::new(&cargo);
     cmd.current_dir(root()).args(["build", "--locked", "--lib", "--bins"]);
@@ -86,6 +93,7 @@ fn build_fmus_with(release: bool, timings: bool, test_hooks: bool) -> Result<()>
         bail!("cargo build of the FMU crates failed");
     }
     let profile = if release { "release" } else { "debug" };
+    let out_dir = out.unwrap_or_else(|| target_dir().join("fmu"));
     for f in &fmus {
         let describe = target_dir().join(profile).join(format!("describe-{}", f.identifier));
         let xml = |version: &str| describe_xml(&describe, version);
@@ -97,7 +105,7 @@ fn build_fmus_with(release: bool, timings: bool, test_hooks: bool) -> Result<()>
         );
         for (layout, dir) in [(Layout::Fmi3, "fmi3"), (Layout::Fmi2, "fmi2")] {
             let xml = xml(dir)?;
-            let out = target_dir().join("fmu").join(dir).join(format!("{}.fmu", f.identifier));
+            let out = out_dir.join(dir).join(format!("{}.fmu", f.identifier));
             bundle_fmu(
                 layout,
                 &f.identifier,
@@ -147,7 +155,12 @@ fn main() -> Result<()> {
                 flag("--test-hooks"),
             )
         }
-        Some("fmu") => build_fmus_with(flag("--release"), flag("--timings"), flag("--test-hooks")),
+        Some("fmu") => build_fmus_with(
+            flag("--release"),
+            flag("--timings"),
+            flag("--test-hooks"),
+            value_of(&args, "--out").map(PathBuf::from),
+        ),
         Some("docs") => docs::run(&root(), flag("--check")),
         Some("demo") => {
             let out = args.iter().position(|a| a == "--out").and_then(|i| args.get(i + 1));
@@ -155,7 +168,7 @@ fn main() -> Result<()> {
         }
         _ => {
             eprintln!(
-                "usage: cargo xtask fmu [--release] [--timings] [--test-hooks] | cargo xtask fmu --platforms [linux,windows,linux-arm|available] [--test-hooks] [--out DIR] | cargo xtask docs [--check] | cargo xtask demo [--out DIR] [--timings]"
+                "usage: cargo xtask fmu [--release] [--timings] [--test-hooks] [--out DIR] | cargo xtask fmu --platforms [linux,windows,linux-arm|available] [--test-hooks] [--out DIR] | cargo xtask docs [--check] | cargo xtask demo [--out DIR] [--timings]"
             );
             std::process::exit(2)
         }

@@ -299,6 +299,104 @@ pub fn find<M>(fields: &[Field<M>], vr: ValueRef) -> Option<(&Field<M>, usize)> 
     fields.iter().find_map(|f| f.index_of(vr).map(|i| (f, i)))
 }
 
+/// Where `vr` is bound: (index of its entry in `fields`, element index). The instance
+/// computes this once per variable at instantiation and then reads and writes through
+/// [`get_f64_at`] and its siblings, without searching the table at every call.
+#[must_use]
+pub fn position<M>(fields: &[Field<M>], vr: ValueRef) -> Option<(usize, usize)> {
+    fields.iter().enumerate().find_map(|(k, f)| f.index_of(vr).map(|i| (k, i)))
+}
+
+/// Reads element `i` of entry `k` as Float64 (`None`: not a Float64 entry).
+#[must_use]
+pub fn get_f64_at<M>(fields: &[Field<M>], k: usize, m: &M, i: usize) -> Option<f64> {
+    match &fields.get(k)?.access {
+        Access::F64 { get, .. } => Some(get(m, i)),
+        _ => None,
+    }
+}
+
+/// Reads element `i` of entry `k` as Int32 (`None`: not an Int32 entry).
+#[must_use]
+pub fn get_i32_at<M>(fields: &[Field<M>], k: usize, m: &M, i: usize) -> Option<i32> {
+    match &fields.get(k)?.access {
+        Access::I32 { get, .. } => Some(get(m, i)),
+        _ => None,
+    }
+}
+
+/// Reads element `i` of entry `k` as Boolean (`None`: not a Boolean entry).
+#[must_use]
+pub fn get_bool_at<M>(fields: &[Field<M>], k: usize, m: &M, i: usize) -> Option<bool> {
+    match &fields.get(k)?.access {
+        Access::Bool { get, .. } => Some(get(m, i)),
+        _ => None,
+    }
+}
+
+/// Writes element `i` of entry `k` (value reference `vr`, for the message) as Float64.
+///
+/// # Errors
+/// The entry is not a settable Float64 one.
+pub fn set_f64_at<M>(
+    fields: &[Field<M>],
+    k: usize,
+    m: &mut M,
+    i: usize,
+    vr: ValueRef,
+    v: f64,
+) -> Result<(), ModelError> {
+    match fields.get(k).map(|f| &f.access) {
+        Some(Access::F64 { set: Some(set), .. }) => {
+            set(m, i, v);
+            Ok(())
+        }
+        _ => Err(no_setter("Float64", vr).into()),
+    }
+}
+
+/// Writes element `i` of entry `k` as Int32 (see [`set_f64_at`]).
+///
+/// # Errors
+/// The entry is not a settable Int32 one.
+pub fn set_i32_at<M>(
+    fields: &[Field<M>],
+    k: usize,
+    m: &mut M,
+    i: usize,
+    vr: ValueRef,
+    v: i32,
+) -> Result<(), ModelError> {
+    match fields.get(k).map(|f| &f.access) {
+        Some(Access::I32 { set: Some(set), .. }) => {
+            set(m, i, v);
+            Ok(())
+        }
+        _ => Err(no_setter("Int32", vr).into()),
+    }
+}
+
+/// Writes element `i` of entry `k` as Boolean (see [`set_f64_at`]).
+///
+/// # Errors
+/// The entry is not a settable Boolean one.
+pub fn set_bool_at<M>(
+    fields: &[Field<M>],
+    k: usize,
+    m: &mut M,
+    i: usize,
+    vr: ValueRef,
+    v: bool,
+) -> Result<(), ModelError> {
+    match fields.get(k).map(|f| &f.access) {
+        Some(Access::Bool { set: Some(set), .. }) => {
+            set(m, i, v);
+            Ok(())
+        }
+        _ => Err(no_setter("Boolean", vr).into()),
+    }
+}
+
 fn no_setter(ty: &str, vr: ValueRef) -> String {
     format!("no settable {ty} variable with value reference {vr}")
 }

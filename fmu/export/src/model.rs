@@ -554,7 +554,11 @@ pub trait FmuModel: Clone + Send + 'static {
     /// The field-bound variable table (see [`crate::fields`]): every variable with its
     /// explicit value reference, metadata and accessors. The default implementations
     /// of [`Self::variables`] and of the getters and setters are driven by it; a model
-    /// that overrides all of them may leave it empty.
+    /// that overrides all of them may leave it empty. The layer reads and writes a
+    /// variable bound here (same value reference and type) through its entry's accessors
+    /// directly, located once per instance, not through [`Self::get_f64`] and its
+    /// siblings, which serve only the variables that are not in the table (Float64,
+    /// Int32, Boolean; strings always go through [`Self::get_str`] / [`Self::set_str`]).
     const FIELDS: &'static [Field<Self>] = &[];
 
     /// The model whose field values are the start values of the [`Self::FIELDS`]

@@ -21,8 +21,7 @@ impl<M: FmuModel> Instance<M> {
             *o = if v.causality == Causality::Independent {
                 self.layer.time_s
             } else {
-                self.model
-                    .get_f64(*vr)
+                self.read_f64(*vr)
                     .ok_or_else(|| format!("model has no value for \"{}\" (vr {vr})", v.name))?
             };
         }
@@ -43,10 +42,7 @@ impl<M: FmuModel> Instance<M> {
         Self::check_lengths(vrs.len(), out.len())?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             let v = self.typed_var(*vr, VarType::Int32)?;
-            *o = self
-                .model
-                .get_i32(*vr)
-                .ok_or_else(|| format!("model has no value for \"{}\" (vr {vr})", v.name))?;
+            *o = self.read_i32(*vr).ok_or_else(|| format!("model has no value for \"{}\" (vr {vr})", v.name))?;
         }
         Ok(self.done())
     }
@@ -65,10 +61,7 @@ impl<M: FmuModel> Instance<M> {
         Self::check_lengths(vrs.len(), out.len())?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             let v = self.typed_var(*vr, VarType::Boolean)?;
-            *o = self
-                .model
-                .get_bool(*vr)
-                .ok_or_else(|| format!("model has no value for \"{}\" (vr {vr})", v.name))?;
+            *o = self.read_bool(*vr).ok_or_else(|| format!("model has no value for \"{}\" (vr {vr})", v.name))?;
         }
         Ok(self.done())
     }
@@ -127,7 +120,7 @@ impl<M: FmuModel> Instance<M> {
             Self::check_range(v, *x)?;
         }
         for (vr, x) in vrs.iter().zip(vals) {
-            self.model.set_f64(*vr, *x).map_err(|e| self.refused("variable", *vr, &e))?;
+            self.write_f64(*vr, *x).map_err(|e| self.refused("variable", *vr, &e))?;
         }
         Ok(self.done())
     }
@@ -150,7 +143,7 @@ impl<M: FmuModel> Instance<M> {
             Self::check_range(v, f64::from(*x))?;
         }
         for (vr, x) in vrs.iter().zip(vals) {
-            self.model.set_i32(*vr, *x).map_err(|e| self.refused("variable", *vr, &e))?;
+            self.write_i32(*vr, *x).map_err(|e| self.refused("variable", *vr, &e))?;
         }
         Ok(self.done())
     }
@@ -172,7 +165,7 @@ impl<M: FmuModel> Instance<M> {
             self.check_settable(v)?;
         }
         for (vr, x) in vrs.iter().zip(vals) {
-            self.model.set_bool(*vr, *x).map_err(|e| self.refused("variable", *vr, &e))?;
+            self.write_bool(*vr, *x).map_err(|e| self.refused("variable", *vr, &e))?;
         }
         Ok(self.done())
     }

@@ -6,7 +6,7 @@ use std::ffi::{CString, c_char, c_void};
 
 use crate::log::{Logger, Status};
 use crate::model::{
-    Causality, FmiVersion, FmuModel, Initial, InstantiateContext, InterfaceType, Start,
+    Causality, FmiVersion, FmuModel, Initial, InstantiateContext, InterfaceType, ModelError, Start,
     StepOutcome, ValueRef, VarType, Variability, Variable,
 };
 use crate::table::validate_variables;
@@ -149,6 +149,10 @@ pub struct Snapshot<M> {
 /// Relative tolerance of the communication point check in `do_step`.
 pub const TIME_TOLERANCE: f64 = 1e-9;
 
+/// Largest value reference for which an instance keeps a direct vr → variable table
+/// (4 bytes per possible vr up to it); beyond, the sorted index is searched.
+const DIRECT_VR_MAX: ValueRef = 1 << 16;
+
 /// One FMU instance: the model plus the layer's state machine, logger and caches.
 /// Everything the instance allocates is owned here and freed with it: the variable
 /// table, the strings and the FMU states handed to the master.
@@ -162,6 +166,13 @@ pub struct Instance<M: FmuModel> {
     vars: Cow<'static, [Variable]>,
     /// `(vr, index into the table)`, sorted by vr.
     index: Vec<(ValueRef, usize)>,
+    /// vr → index into the table (`u32::MAX`: none), when the largest vr is at most
+    /// [`DIRECT_VR_MAX`]; empty otherwise (then `index` is searched).
+    by_vr: Vec<u32>,
+    /// Per variable (table order): its entry and element in [`FmuModel::FIELDS`], when it
+    /// is bound there. The getters and setters of the layer use the entry's accessors
+    /// directly; the model's `get_*` / `set_*` methods serve the variables not in FIELDS.
+    bound: Vec<Option<(u32, u32)>>,
     states: Vec<ValueRef>,
     derivatives: Vec<ValueRef>,
     /// Strings handed out by the last string getter (valid until the next one).
@@ -228,6 +239,24 @@ impl<M: FmuModel> Instance<M> {
         let mut index: Vec<(ValueRef, usize)> =
             vars.iter().enumerate().map(|(i, v)| (v.vr, i)).collect();
         index.sort_unstable();
+        let by_vr = match index.last() {
+            Some(&(max, _)) if max <= DIRECT_VR_MAX => {
+                let mut t = vec![u32::MAX; max as usize + 1];
+                for &(vr, i) in &index {
+                    t[vr as usize] = i as u32;
+                }
+                t
+            }
+            _ => Vec::new(),
+        };
+        let bound = vars
+            .iter()
+            .map(|v| {
+                crate::fields::position(M::FIELDS, v.vr)
+                    .filter(|&(k, _)| M::FIELDS[k].var.ty == v.ty)
+                    .map(|(k, i)| (k as u32, i as u32))
+            })
+            .collect();
         let derivatives: Vec<ValueRef> =
             vars.iter().filter(|v| v.derivative_of.is_some()).map(|v| v.vr).collect();
         let states: Vec<ValueRef> = vars.iter().filter_map(|v| v.derivative_of).collect();
@@ -240,6 +269,8 @@ impl<M: FmuModel> Instance<M> {
             layer: LayerState::fresh(),
             vars,
             index,
+            by_vr,
+            bound,
             states,
             derivatives,
             strings: Vec::new(),
@@ -336,10 +367,77 @@ impl<M: FmuModel> Instance<M> {
     }
 
     fn var(&self, vr: ValueRef) -> Result<&Variable, String> {
-        self.index
-            .binary_search_by_key(&vr, |&(v, _)| v)
-            .map(|i| &self.vars[self.index[i].1])
-            .map_err(|_| format!("unknown value reference {vr}"))
+        self.var_pos(vr).map(|i| &self.vars[i])
+    }
+
+    /// The index of `vr` in the variable table.
+    fn var_pos(&self, vr: ValueRef) -> Result<usize, String> {
+        let unknown = || format!("unknown value reference {vr}");
+        if self.by_vr.is_empty() {
+            self.index
+                .binary_search_by_key(&vr, |&(v, _)| v)
+                .map(|i| self.index[i].1)
+                .map_err(|_| unknown())
+        } else {
+            match self.by_vr.get(vr as usize) {
+                Some(&i) if i != u32::MAX => Ok(i as usize),
+                _ => Err(unknown()),
+            }
+        }
+    }
+
+    /// Reads a Float64 variable: through its FIELDS entry when bound, else the model.
+    fn read_f64(&self, vr: ValueRef) -> Option<f64> {
+        match self.bound_at(vr) {
+            Some((k, i)) => crate::fields::get_f64_at(M::FIELDS, k, &self.model, i),
+            None => self.model.get_f64(vr),
+        }
+    }
+
+    /// Reads an Int32 variable (see [`Self::read_f64`]).
+    fn read_i32(&self, vr: ValueRef) -> Option<i32> {
+        match self.bound_at(vr) {
+            Some((k, i)) => crate::fields::get_i32_at(M::FIELDS, k, &self.model, i),
+            None => self.model.get_i32(vr),
+        }
+    }
+
+    /// Reads a Boolean variable (see [`Self::read_f64`]).
+    fn read_bool(&self, vr: ValueRef) -> Option<bool> {
+        match self.bound_at(vr) {
+            Some((k, i)) => crate::fields::get_bool_at(M::FIELDS, k, &self.model, i),
+            None => self.model.get_bool(vr),
+        }
+    }
+
+    /// Writes a Float64 variable: through its FIELDS entry when bound, else the model.
+    fn write_f64(&mut self, vr: ValueRef, x: f64) -> Result<(), ModelError> {
+        match self.bound_at(vr) {
+            Some((k, i)) => crate::fields::set_f64_at(M::FIELDS, k, &mut self.model, i, vr, x),
+            None => self.model.set_f64(vr, x),
+        }
+    }
+
+    /// Writes an Int32 variable (see [`Self::write_f64`]).
+    fn write_i32(&mut self, vr: ValueRef, x: i32) -> Result<(), ModelError> {
+        match self.bound_at(vr) {
+            Some((k, i)) => crate::fields::set_i32_at(M::FIELDS, k, &mut self.model, i, vr, x),
+            None => self.model.set_i32(vr, x),
+        }
+    }
+
+    /// Writes a Boolean variable (see [`Self::write_f64`]).
+    fn write_bool(&mut self, vr: ValueRef, x: bool) -> Result<(), ModelError> {
+        match self.bound_at(vr) {
+            Some((k, i)) => crate::fields::set_bool_at(M::FIELDS, k, &mut self.model, i, vr, x),
+            None => self.model.set_bool(vr, x),
+        }
+    }
+
+    /// Where `vr` is bound in [`FmuModel::FIELDS`] (entry, element), if it is.
+    fn bound_at(&self, vr: ValueRef) -> Option<(usize, usize)> {
+        let (k, i) = (*self.bound.get(self.var_pos(vr).ok()?)?)?;
+        Some((k as usize, i as usize))
     }
 
     /// The message of a value the model refused (`what` names the kind of value).
@@ -429,18 +527,20 @@ impl<M: FmuModel> Instance<M> {
     }
 
     fn apply_start_values(&mut self) -> Result<(), String> {
-        for v in self.vars.iter() {
+        for idx in 0..self.vars.len() {
+            let v = &self.vars[idx];
             if v.effective_initial() == Some(Initial::Calculated) {
                 continue;
             }
-            let r = match v.start {
+            let (vr, start) = (v.vr, v.start);
+            let r = match start {
                 None => Ok(()),
-                Some(Start::Float64(x)) => self.model.set_f64(v.vr, x),
-                Some(Start::Int32(x)) => self.model.set_i32(v.vr, x),
-                Some(Start::Boolean(x)) => self.model.set_bool(v.vr, x),
-                Some(Start::String(x)) => self.model.set_str(v.vr, x),
+                Some(Start::Float64(x)) => self.write_f64(vr, x),
+                Some(Start::Int32(x)) => self.write_i32(vr, x),
+                Some(Start::Boolean(x)) => self.write_bool(vr, x),
+                Some(Start::String(x)) => self.model.set_str(vr, x),
             };
-            r.map_err(|e| format!("start value of \"{}\" refused: {e}", v.name))?;
+            r.map_err(|e| format!("start value of \"{}\" refused: {e}", self.vars[idx].name))?;
         }
         Ok(())
     }

@@ -44,16 +44,16 @@ impl<M: FmuModel> Instance<M> {
                 return Err(format!("state \"{}\": value {} is not finite", v.name, fmt_f64(*xi)));
             }
         }
-        for (&vr, xi) in self.states.iter().zip(x) {
-            self.model.set_f64(vr, *xi).map_err(|e| self.refused("state", vr, &e))?;
+        for k in 0..self.states.len().min(x.len()) {
+            let vr = self.states[k];
+            self.write_f64(vr, x[k]).map_err(|e| self.refused("state", vr, &e))?;
         }
         Ok(self.done())
     }
 
     fn read_vrs(&self, vrs: &[ValueRef], out: &mut [f64]) -> Result<(), String> {
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            *o =
-                self.model.get_f64(*vr).ok_or_else(|| format!("model has no value for vr {vr}"))?;
+            *o = self.read_f64(*vr).ok_or_else(|| format!("model has no value for vr {vr}"))?;
         }
         Ok(())
     }
