@@ -73,6 +73,43 @@ pub struct TrackingLayout {
     state_clock: Every,
     targets_clock: Every,
     scene_clock: Every,
+    /// The output names of each target slot seen so far (built once, not per sample).
+    slot_names: Vec<SlotNames>,
+}
+
+/// The output names `target[<slot>].<field>` of one slot that the recorder reads.
+#[derive(Debug)]
+struct SlotNames {
+    names: Vec<(&'static str, String)>,
+}
+
+impl SlotNames {
+    /// The fields read per slot (targets FMU, then the tracker's flags).
+    const FIELDS: [&'static str; 14] = [
+        "id",
+        "kind",
+        "valid",
+        "x_m",
+        "y_m",
+        "vx_m_s",
+        "vy_m_s",
+        "measured",
+        "x_meas_m",
+        "y_meas_m",
+        "t_meas_s",
+        "tracked",
+        "rejected",
+        "predicted_in_view",
+    ];
+
+    fn new(slot: u32) -> Self {
+        Self { names: Self::FIELDS.iter().map(|f| (*f, format!("target[{slot}].{f}"))).collect() }
+    }
+
+    /// `target[<slot>].<field>` (`field` one of [`Self::FIELDS`]).
+    fn get(&self, field: &str) -> &str {
+        self.names.iter().find(|(f, _)| *f == field).map_or("", |(_, n)| n.as_str())
+    }
 }
 
 impl TrackingLayout {
@@ -137,6 +174,7 @@ impl TrackingLayout {
             state_clock: Every::new(options.state_period_s),
             targets_clock: Every::new(options.targets_period_s),
             scene_clock: Every::new(options.scene_period_s),
+            slot_names: Vec::new(),
         })
     }
 
@@ -260,33 +298,37 @@ impl TrackingLayout {
         let mut rejected = Vec::new();
         let mut predicted = Vec::new();
         for slot in 0u32.. {
-            let n = |x: &str| format!("target[{slot}].{x}");
-            if !o.has(tg, &n("id")) {
+            if self.slot_names.len() <= slot as usize {
+                self.slot_names.push(SlotNames::new(slot));
+            }
+            let names = &self.slot_names[slot as usize];
+            let n = |x: &str| names.get(x);
+            if !o.has(tg, n("id")) {
                 break;
             }
-            let id = o.int(tg, &n("id"))?;
+            let id = o.int(tg, n("id"))?;
             truth.push(TargetTruth {
                 slot,
                 id,
-                kind: kind_text(o.int(tg, &n("kind"))?).into(),
-                valid: o.boolean(tg, &n("valid"))?,
-                x_m: o.real(tg, &n("x_m"))?,
-                y_m: o.real(tg, &n("y_m"))?,
+                kind: kind_text(o.int(tg, n("kind"))?).into(),
+                valid: o.boolean(tg, n("valid"))?,
+                x_m: o.real(tg, n("x_m"))?,
+                y_m: o.real(tg, n("y_m"))?,
                 z_m: 0.0,
-                vx_m_s: o.real(tg, &n("vx_m_s"))?,
-                vy_m_s: o.real(tg, &n("vy_m_s"))?,
+                vx_m_s: o.real(tg, n("vx_m_s"))?,
+                vy_m_s: o.real(tg, n("vy_m_s"))?,
             });
             measured.push(TargetMeasurement {
                 slot,
                 id,
-                measured: o.boolean(tg, &n("measured"))?,
-                x_m: o.real(tg, &n("x_meas_m"))?,
-                y_m: o.real(tg, &n("y_meas_m"))?,
-                t_meas_s: o.real(tg, &n("t_meas_s"))?,
+                measured: o.boolean(tg, n("measured"))?,
+                x_m: o.real(tg, n("x_meas_m"))?,
+                y_m: o.real(tg, n("y_meas_m"))?,
+                t_meas_s: o.real(tg, n("t_meas_s"))?,
             });
             let flag = |x: &str| -> Result<bool, RecordError> {
                 // The tracker may have fewer slots than the targets FMU.
-                if o.has(tr, &n(x)) { o.boolean(tr, &n(x)) } else { Ok(false) }
+                if o.has(tr, n(x)) { o.boolean(tr, n(x)) } else { Ok(false) }
             };
             let (is_tracked, is_rejected, is_predicted) =
                 (flag("tracked")?, flag("rejected")?, flag("predicted_in_view")?);

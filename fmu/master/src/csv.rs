@@ -13,12 +13,14 @@ use crate::sink::{RunInfo, Sink, SinkError, Snapshot, Value};
 pub struct CsvSink<W: Write> {
     out: W,
     columns: Option<usize>,
+    /// The row being written (kept between rows: no allocation per row).
+    line: String,
 }
 
 impl<W: Write> CsvSink<W> {
     /// Writes to `out` (wrap files in a `BufWriter`).
     pub fn new(out: W) -> Self {
-        Self { out, columns: None }
+        Self { out, columns: None, line: String::new() }
     }
 
     /// The writer back.
@@ -27,13 +29,20 @@ impl<W: Write> CsvSink<W> {
     }
 }
 
-fn field(v: &Value) -> String {
-    match v {
+/// Appends one cell: the value's [`Value::to_text`] form (written in place, no
+/// allocation per value), a string quoted when it needs it.
+fn push_field(line: &mut String, v: &Value) {
+    use std::fmt::Write as _;
+    // Writing into a String cannot fail.
+    let _ = match v {
+        Value::Real(x) => write!(line, "{x:?}"),
+        Value::Int(x) => write!(line, "{x}"),
+        Value::Bool(b) => write!(line, "{b}"),
         Value::Str(s) if s.contains([',', '"', '\n', '\r']) => {
-            format!("\"{}\"", s.replace('"', "\"\""))
+            write!(line, "\"{}\"", s.replace('"', "\"\""))
         }
-        v => v.to_text(),
-    }
+        Value::Str(s) => write!(line, "{s}"),
+    };
 }
 
 fn io(e: std::io::Error) -> SinkError {
@@ -69,14 +78,19 @@ impl<W: Write> Sink for CsvSink<W> {
             }
             Some(_) => {}
         }
-        let mut line = format!("{:?}", s.time_s);
+        let mut line = std::mem::take(&mut self.line);
+        line.clear();
+        push_field(&mut line, &Value::Real(s.time_s));
         for m in s.outputs.values() {
             for v in m.values() {
                 line.push(',');
-                line.push_str(&field(v));
+                push_field(&mut line, v);
             }
         }
-        writeln!(self.out, "{line}").map_err(io)
+        line.push('\n');
+        let r = self.out.write_all(line.as_bytes()).map_err(io);
+        self.line = line;
+        r
     }
 
     fn finish(&mut self) -> Result<(), SinkError> {
