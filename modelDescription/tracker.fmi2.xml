@@ -162,685 +162,688 @@
       <Real unit="s" min="0.0" max="1000.0" start="1.0"/>
     </ScalarVariable>
     <!-- index="29" -->
+    <ScalarVariable name="fixed_noise_buffer_gain" valueReference="37" description="Fixed camera only: buffer added per metre of meas_noise_m (the footprint margin that noisy estimates cost a fixed camera)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.0" max="1000.0" start="6.0"/>
+    </ScalarVariable>
+    <!-- index="30" -->
     <ScalarVariable name="model_g_m_s2" valueReference="24" description="Planning model: gravitational acceleration" causality="parameter" variability="fixed">
       <Real unit="m/s2" min="0.1" max="100.0" start="9.81"/>
     </ScalarVariable>
-    <!-- index="30" -->
+    <!-- index="31" -->
     <ScalarVariable name="model_c_dx_s_m" valueReference="25" description="Planning model: drag coefficient along body x" causality="parameter" variability="fixed">
       <Real unit="s/m" min="0.0" max="10.0" start="0.0298"/>
     </ScalarVariable>
-    <!-- index="31" -->
+    <!-- index="32" -->
     <ScalarVariable name="model_c_dy_s_m" valueReference="26" description="Planning model: drag coefficient along body y" causality="parameter" variability="fixed">
       <Real unit="s/m" min="0.0" max="10.0" start="0.0298"/>
     </ScalarVariable>
-    <!-- index="32" -->
+    <!-- index="33" -->
     <ScalarVariable name="model_tau_roll_s" valueReference="27" description="Planning model: roll lag time constant" causality="parameter" variability="fixed">
       <Real unit="s" min="0.0001" max="100.0" start="0.154"/>
     </ScalarVariable>
-    <!-- index="33" -->
+    <!-- index="34" -->
     <ScalarVariable name="model_tau_pitch_s" valueReference="28" description="Planning model: pitch lag time constant" causality="parameter" variability="fixed">
       <Real unit="s" min="0.0001" max="100.0" start="0.154"/>
     </ScalarVariable>
-    <!-- index="34" -->
+    <!-- index="35" -->
     <ScalarVariable name="model_tau_thrust_s" valueReference="29" description="Planning model: thrust lag time constant" causality="parameter" variability="fixed">
       <Real unit="s" min="0.0001" max="100.0" start="0.04"/>
     </ScalarVariable>
-    <!-- index="35" -->
+    <!-- index="36" -->
     <ScalarVariable name="tilt_max_rad" valueReference="30" description="Limit of the commanded roll and pitch" causality="parameter" variability="fixed">
       <Real unit="rad" min="0.001" max="1.5" start="0.5235987755982988"/>
     </ScalarVariable>
-    <!-- index="36" -->
+    <!-- index="37" -->
     <ScalarVariable name="thrust_min" valueReference="31" description="Lower limit of the normalized thrust command" causality="parameter" variability="fixed">
       <Real unit="1" min="0.0" max="1.0" start="0.3"/>
     </ScalarVariable>
-    <!-- index="37" -->
+    <!-- index="38" -->
     <ScalarVariable name="thrust_max" valueReference="32" description="Upper limit of the normalized thrust command" causality="parameter" variability="fixed">
       <Real unit="1" min="1.0" max="10.0" start="2.0"/>
     </ScalarVariable>
-    <!-- index="38" -->
+    <!-- index="39" -->
     <ScalarVariable name="horizon_steps" valueReference="100" description="MPC and prediction horizon in steps" causality="parameter" variability="fixed">
       <Integer min="1" max="200" start="25"/>
     </ScalarVariable>
-    <!-- index="39" -->
+    <!-- index="40" -->
     <ScalarVariable name="n_particles" valueReference="101" description="Particles per target" causality="parameter" variability="fixed">
       <Integer min="1" max="100000" start="200"/>
     </ScalarVariable>
-    <!-- index="40" -->
+    <!-- index="41" -->
     <ScalarVariable name="altitude_bands" valueReference="102" description="Log-spaced altitude bands of precomputed MPC matrices" causality="parameter" variability="fixed">
       <Integer min="1" max="100" start="10"/>
     </ScalarVariable>
-    <!-- index="41" -->
+    <!-- index="42" -->
     <ScalarVariable name="seed" valueReference="103" description="Seed of the particle generator" causality="parameter" variability="fixed">
       <Integer min="0" max="2147483647" start="1"/>
     </ScalarVariable>
-    <!-- index="42" -->
+    <!-- index="43" -->
     <ScalarVariable name="rejection" valueReference="120" description="Target rejection on" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- index="43" -->
+    <!-- index="44" -->
     <ScalarVariable name="attitude_feedforward" valueReference="121" description="Steady-attitude reference (false: the paper&apos;s zero attitude)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- index="44" -->
+    <!-- index="45" -->
     <ScalarVariable name="majority_trigger" valueReference="123" description="Rejection&apos;s second trigger: drop a target whose predicted motion needs a faster climb than climb_rate_max_m_s while the rest would fit" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- index="45" -->
+    <!-- index="46" -->
     <ScalarVariable name="camera" valueReference="130" description="Camera mount: gimbaled (nadir-stabilized) or fixed (body-mounted)" causality="parameter" variability="fixed">
       <String start="gimbaled"/>
     </ScalarVariable>
-    <!-- index="46" -->
+    <!-- index="47" -->
     <ScalarVariable name="x_m" valueReference="200" description="Vehicle position east" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="47" -->
+    <!-- index="48" -->
     <ScalarVariable name="y_m" valueReference="201" description="Vehicle position north" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="48" -->
+    <!-- index="49" -->
     <ScalarVariable name="z_m" valueReference="202" description="Vehicle altitude (z up)" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="20.0"/>
     </ScalarVariable>
-    <!-- index="49" -->
+    <!-- index="50" -->
     <ScalarVariable name="vx_m_s" valueReference="203" description="Vehicle velocity east" causality="input" variability="continuous">
       <Real unit="m/s" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="50" -->
+    <!-- index="51" -->
     <ScalarVariable name="vy_m_s" valueReference="204" description="Vehicle velocity north" causality="input" variability="continuous">
       <Real unit="m/s" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="51" -->
+    <!-- index="52" -->
     <ScalarVariable name="vz_m_s" valueReference="205" description="Vehicle velocity up" causality="input" variability="continuous">
       <Real unit="m/s" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="52" -->
+    <!-- index="53" -->
     <ScalarVariable name="roll_rad" valueReference="206" description="Vehicle roll" causality="input" variability="continuous">
       <Real unit="rad" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="53" -->
+    <!-- index="54" -->
     <ScalarVariable name="pitch_rad" valueReference="207" description="Vehicle pitch" causality="input" variability="continuous">
       <Real unit="rad" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="54" -->
+    <!-- index="55" -->
     <ScalarVariable name="thrust" valueReference="208" description="Vehicle normalized thrust T/(m g)" causality="input" variability="continuous">
       <Real unit="1" min="-10000000.0" max="10000000.0" start="1.0"/>
     </ScalarVariable>
-    <!-- index="55" -->
+    <!-- index="56" -->
     <ScalarVariable name="target[0].id" valueReference="300" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
       <Integer min="-1" max="2147483647" start="-1"/>
     </ScalarVariable>
-    <!-- index="56" -->
+    <!-- index="57" -->
     <ScalarVariable name="target[0].measured" valueReference="301" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index="57" -->
+    <!-- index="58" -->
     <ScalarVariable name="target[0].x_meas_m" valueReference="302" description="Measured position east" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="58" -->
+    <!-- index="59" -->
     <ScalarVariable name="target[0].y_meas_m" valueReference="303" description="Measured position north" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="59" -->
+    <!-- index="60" -->
     <ScalarVariable name="target[0].t_meas_s" valueReference="304" description="Time of the measurement" causality="input" variability="continuous">
       <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="60" -->
+    <!-- index="61" -->
     <ScalarVariable name="target[1].id" valueReference="305" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
       <Integer min="-1" max="2147483647" start="-1"/>
     </ScalarVariable>
-    <!-- index="61" -->
+    <!-- index="62" -->
     <ScalarVariable name="target[1].measured" valueReference="306" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index="62" -->
+    <!-- index="63" -->
     <ScalarVariable name="target[1].x_meas_m" valueReference="307" description="Measured position east" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="63" -->
+    <!-- index="64" -->
     <ScalarVariable name="target[1].y_meas_m" valueReference="308" description="Measured position north" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="64" -->
+    <!-- index="65" -->
     <ScalarVariable name="target[1].t_meas_s" valueReference="309" description="Time of the measurement" causality="input" variability="continuous">
       <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="65" -->
+    <!-- index="66" -->
     <ScalarVariable name="target[2].id" valueReference="310" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
       <Integer min="-1" max="2147483647" start="-1"/>
     </ScalarVariable>
-    <!-- index="66" -->
+    <!-- index="67" -->
     <ScalarVariable name="target[2].measured" valueReference="311" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index="67" -->
+    <!-- index="68" -->
     <ScalarVariable name="target[2].x_meas_m" valueReference="312" description="Measured position east" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="68" -->
+    <!-- index="69" -->
     <ScalarVariable name="target[2].y_meas_m" valueReference="313" description="Measured position north" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="69" -->
+    <!-- index="70" -->
     <ScalarVariable name="target[2].t_meas_s" valueReference="314" description="Time of the measurement" causality="input" variability="continuous">
       <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="70" -->
+    <!-- index="71" -->
     <ScalarVariable name="target[3].id" valueReference="315" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
       <Integer min="-1" max="2147483647" start="-1"/>
     </ScalarVariable>
-    <!-- index="71" -->
+    <!-- index="72" -->
     <ScalarVariable name="target[3].measured" valueReference="316" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index="72" -->
+    <!-- index="73" -->
     <ScalarVariable name="target[3].x_meas_m" valueReference="317" description="Measured position east" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="73" -->
+    <!-- index="74" -->
     <ScalarVariable name="target[3].y_meas_m" valueReference="318" description="Measured position north" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="74" -->
+    <!-- index="75" -->
     <ScalarVariable name="target[3].t_meas_s" valueReference="319" description="Time of the measurement" causality="input" variability="continuous">
       <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="75" -->
+    <!-- index="76" -->
     <ScalarVariable name="target[4].id" valueReference="320" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
       <Integer min="-1" max="2147483647" start="-1"/>
     </ScalarVariable>
-    <!-- index="76" -->
+    <!-- index="77" -->
     <ScalarVariable name="target[4].measured" valueReference="321" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index="77" -->
+    <!-- index="78" -->
     <ScalarVariable name="target[4].x_meas_m" valueReference="322" description="Measured position east" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="78" -->
+    <!-- index="79" -->
     <ScalarVariable name="target[4].y_meas_m" valueReference="323" description="Measured position north" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="79" -->
+    <!-- index="80" -->
     <ScalarVariable name="target[4].t_meas_s" valueReference="324" description="Time of the measurement" causality="input" variability="continuous">
       <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="80" -->
+    <!-- index="81" -->
     <ScalarVariable name="target[5].id" valueReference="325" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
       <Integer min="-1" max="2147483647" start="-1"/>
     </ScalarVariable>
-    <!-- index="81" -->
+    <!-- index="82" -->
     <ScalarVariable name="target[5].measured" valueReference="326" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index="82" -->
+    <!-- index="83" -->
     <ScalarVariable name="target[5].x_meas_m" valueReference="327" description="Measured position east" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="83" -->
+    <!-- index="84" -->
     <ScalarVariable name="target[5].y_meas_m" valueReference="328" description="Measured position north" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="84" -->
+    <!-- index="85" -->
     <ScalarVariable name="target[5].t_meas_s" valueReference="329" description="Time of the measurement" causality="input" variability="continuous">
       <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="85" -->
+    <!-- index="86" -->
     <ScalarVariable name="target[6].id" valueReference="330" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
       <Integer min="-1" max="2147483647" start="-1"/>
     </ScalarVariable>
-    <!-- index="86" -->
+    <!-- index="87" -->
     <ScalarVariable name="target[6].measured" valueReference="331" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index="87" -->
+    <!-- index="88" -->
     <ScalarVariable name="target[6].x_meas_m" valueReference="332" description="Measured position east" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="88" -->
+    <!-- index="89" -->
     <ScalarVariable name="target[6].y_meas_m" valueReference="333" description="Measured position north" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="89" -->
+    <!-- index="90" -->
     <ScalarVariable name="target[6].t_meas_s" valueReference="334" description="Time of the measurement" causality="input" variability="continuous">
       <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="90" -->
+    <!-- index="91" -->
     <ScalarVariable name="target[7].id" valueReference="335" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
       <Integer min="-1" max="2147483647" start="-1"/>
     </ScalarVariable>
-    <!-- index="91" -->
+    <!-- index="92" -->
     <ScalarVariable name="target[7].measured" valueReference="336" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index="92" -->
+    <!-- index="93" -->
     <ScalarVariable name="target[7].x_meas_m" valueReference="337" description="Measured position east" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="93" -->
+    <!-- index="94" -->
     <ScalarVariable name="target[7].y_meas_m" valueReference="338" description="Measured position north" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="94" -->
+    <!-- index="95" -->
     <ScalarVariable name="target[7].t_meas_s" valueReference="339" description="Time of the measurement" causality="input" variability="continuous">
       <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="95" -->
+    <!-- index="96" -->
     <ScalarVariable name="target[8].id" valueReference="340" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
       <Integer min="-1" max="2147483647" start="-1"/>
     </ScalarVariable>
-    <!-- index="96" -->
+    <!-- index="97" -->
     <ScalarVariable name="target[8].measured" valueReference="341" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index="97" -->
+    <!-- index="98" -->
     <ScalarVariable name="target[8].x_meas_m" valueReference="342" description="Measured position east" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="98" -->
+    <!-- index="99" -->
     <ScalarVariable name="target[8].y_meas_m" valueReference="343" description="Measured position north" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="99" -->
+    <!-- index="100" -->
     <ScalarVariable name="target[8].t_meas_s" valueReference="344" description="Time of the measurement" causality="input" variability="continuous">
       <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="100" -->
+    <!-- index="101" -->
     <ScalarVariable name="target[9].id" valueReference="345" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
       <Integer min="-1" max="2147483647" start="-1"/>
     </ScalarVariable>
-    <!-- index="101" -->
+    <!-- index="102" -->
     <ScalarVariable name="target[9].measured" valueReference="346" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index="102" -->
+    <!-- index="103" -->
     <ScalarVariable name="target[9].x_meas_m" valueReference="347" description="Measured position east" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="103" -->
+    <!-- index="104" -->
     <ScalarVariable name="target[9].y_meas_m" valueReference="348" description="Measured position north" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="104" -->
+    <!-- index="105" -->
     <ScalarVariable name="target[9].t_meas_s" valueReference="349" description="Time of the measurement" causality="input" variability="continuous">
       <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="105" -->
+    <!-- index="106" -->
     <ScalarVariable name="target[10].id" valueReference="350" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
       <Integer min="-1" max="2147483647" start="-1"/>
     </ScalarVariable>
-    <!-- index="106" -->
+    <!-- index="107" -->
     <ScalarVariable name="target[10].measured" valueReference="351" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index="107" -->
+    <!-- index="108" -->
     <ScalarVariable name="target[10].x_meas_m" valueReference="352" description="Measured position east" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="108" -->
+    <!-- index="109" -->
     <ScalarVariable name="target[10].y_meas_m" valueReference="353" description="Measured position north" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="109" -->
+    <!-- index="110" -->
     <ScalarVariable name="target[10].t_meas_s" valueReference="354" description="Time of the measurement" causality="input" variability="continuous">
       <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="110" -->
+    <!-- index="111" -->
     <ScalarVariable name="target[11].id" valueReference="355" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
       <Integer min="-1" max="2147483647" start="-1"/>
     </ScalarVariable>
-    <!-- index="111" -->
+    <!-- index="112" -->
     <ScalarVariable name="target[11].measured" valueReference="356" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index="112" -->
+    <!-- index="113" -->
     <ScalarVariable name="target[11].x_meas_m" valueReference="357" description="Measured position east" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="113" -->
+    <!-- index="114" -->
     <ScalarVariable name="target[11].y_meas_m" valueReference="358" description="Measured position north" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="114" -->
+    <!-- index="115" -->
     <ScalarVariable name="target[11].t_meas_s" valueReference="359" description="Time of the measurement" causality="input" variability="continuous">
       <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="115" -->
+    <!-- index="116" -->
     <ScalarVariable name="target[12].id" valueReference="360" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
       <Integer min="-1" max="2147483647" start="-1"/>
     </ScalarVariable>
-    <!-- index="116" -->
+    <!-- index="117" -->
     <ScalarVariable name="target[12].measured" valueReference="361" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index="117" -->
+    <!-- index="118" -->
     <ScalarVariable name="target[12].x_meas_m" valueReference="362" description="Measured position east" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="118" -->
+    <!-- index="119" -->
     <ScalarVariable name="target[12].y_meas_m" valueReference="363" description="Measured position north" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="119" -->
+    <!-- index="120" -->
     <ScalarVariable name="target[12].t_meas_s" valueReference="364" description="Time of the measurement" causality="input" variability="continuous">
       <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="120" -->
+    <!-- index="121" -->
     <ScalarVariable name="target[13].id" valueReference="365" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
       <Integer min="-1" max="2147483647" start="-1"/>
     </ScalarVariable>
-    <!-- index="121" -->
+    <!-- index="122" -->
     <ScalarVariable name="target[13].measured" valueReference="366" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index="122" -->
+    <!-- index="123" -->
     <ScalarVariable name="target[13].x_meas_m" valueReference="367" description="Measured position east" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="123" -->
+    <!-- index="124" -->
     <ScalarVariable name="target[13].y_meas_m" valueReference="368" description="Measured position north" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="124" -->
+    <!-- index="125" -->
     <ScalarVariable name="target[13].t_meas_s" valueReference="369" description="Time of the measurement" causality="input" variability="continuous">
       <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="125" -->
+    <!-- index="126" -->
     <ScalarVariable name="target[14].id" valueReference="370" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
       <Integer min="-1" max="2147483647" start="-1"/>
     </ScalarVariable>
-    <!-- index="126" -->
+    <!-- index="127" -->
     <ScalarVariable name="target[14].measured" valueReference="371" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index="127" -->
+    <!-- index="128" -->
     <ScalarVariable name="target[14].x_meas_m" valueReference="372" description="Measured position east" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="128" -->
+    <!-- index="129" -->
     <ScalarVariable name="target[14].y_meas_m" valueReference="373" description="Measured position north" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="129" -->
+    <!-- index="130" -->
     <ScalarVariable name="target[14].t_meas_s" valueReference="374" description="Time of the measurement" causality="input" variability="continuous">
       <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="130" -->
+    <!-- index="131" -->
     <ScalarVariable name="target[15].id" valueReference="375" description="Id of the target in this slot (-1: empty)" causality="input" variability="discrete">
       <Integer min="-1" max="2147483647" start="-1"/>
     </ScalarVariable>
-    <!-- index="131" -->
+    <!-- index="132" -->
     <ScalarVariable name="target[15].measured" valueReference="376" description="A measurement of this slot&apos;s target is available" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index="132" -->
+    <!-- index="133" -->
     <ScalarVariable name="target[15].x_meas_m" valueReference="377" description="Measured position east" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="133" -->
+    <!-- index="134" -->
     <ScalarVariable name="target[15].y_meas_m" valueReference="378" description="Measured position north" causality="input" variability="continuous">
       <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="134" -->
+    <!-- index="135" -->
     <ScalarVariable name="target[15].t_meas_s" valueReference="379" description="Time of the measurement" causality="input" variability="continuous">
       <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index="135" -->
+    <!-- index="136" -->
     <ScalarVariable name="roll_cmd_rad" valueReference="600" description="Commanded roll" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index="136" -->
+    <!-- index="137" -->
     <ScalarVariable name="pitch_cmd_rad" valueReference="601" description="Commanded pitch" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index="137" -->
+    <!-- index="138" -->
     <ScalarVariable name="thrust_cmd" valueReference="602" description="Commanded normalized thrust" causality="output" variability="discrete" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index="138" -->
+    <!-- index="139" -->
     <ScalarVariable name="ref_x_m" valueReference="603" description="Reference position east (first horizon step)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="139" -->
+    <!-- index="140" -->
     <ScalarVariable name="ref_y_m" valueReference="604" description="Reference position north (first horizon step)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="140" -->
+    <!-- index="141" -->
     <ScalarVariable name="ref_z_m" valueReference="605" description="Reference altitude (first horizon step)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="141" -->
+    <!-- index="142" -->
     <ScalarVariable name="z_required_m" valueReference="606" description="Largest unclamped required altitude of the tracked set over the horizon" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index="142" -->
+    <!-- index="143" -->
     <ScalarVariable name="wind_est_x_m_s" valueReference="607" description="Estimated wind east" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="143" -->
+    <!-- index="144" -->
     <ScalarVariable name="wind_est_y_m_s" valueReference="608" description="Estimated wind north" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index="144" -->
+    <!-- index="145" -->
     <ScalarVariable name="mpc_status" valueReference="620" description="0 unconstrained optimum, 1 constrained QP, 2 fallback" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="145" -->
+    <!-- index="146" -->
     <ScalarVariable name="fallback_count" valueReference="621" description="Number of MPC fallbacks so far" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="146" -->
+    <!-- index="147" -->
     <ScalarVariable name="active_constraints" valueReference="622" description="Active inequality constraints at the solution" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="147" -->
+    <!-- index="148" -->
     <ScalarVariable name="band" valueReference="623" description="Altitude band of the MPC matrices" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="148" -->
+    <!-- index="149" -->
     <ScalarVariable name="tracked_count" valueReference="624" description="Targets in the tracked set" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="149" -->
+    <!-- index="150" -->
     <ScalarVariable name="rejection_events" valueReference="625" description="Rejections and re-admissions so far" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index="150" -->
+    <!-- index="151" -->
     <ScalarVariable name="target[0].tracked" valueReference="700" description="The slot&apos;s target is in the tracked set" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="151" -->
+    <!-- index="152" -->
     <ScalarVariable name="target[0].rejected" valueReference="701" description="The slot&apos;s target is rejected" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="152" -->
+    <!-- index="153" -->
     <ScalarVariable name="target[0].predicted_in_view" valueReference="702" description="The estimated position is in the field of view now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="153" -->
+    <!-- index="154" -->
     <ScalarVariable name="target[1].tracked" valueReference="703" description="The slot&apos;s target is in the tracked set" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="154" -->
+    <!-- index="155" -->
     <ScalarVariable name="target[1].rejected" valueReference="704" description="The slot&apos;s target is rejected" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="155" -->
+    <!-- index="156" -->
     <ScalarVariable name="target[1].predicted_in_view" valueReference="705" description="The estimated position is in the field of view now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="156" -->
+    <!-- index="157" -->
     <ScalarVariable name="target[2].tracked" valueReference="706" description="The slot&apos;s target is in the tracked set" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="157" -->
+    <!-- index="158" -->
     <ScalarVariable name="target[2].rejected" valueReference="707" description="The slot&apos;s target is rejected" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="158" -->
+    <!-- index="159" -->
     <ScalarVariable name="target[2].predicted_in_view" valueReference="708" description="The estimated position is in the field of view now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="159" -->
+    <!-- index="160" -->
     <ScalarVariable name="target[3].tracked" valueReference="709" description="The slot&apos;s target is in the tracked set" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="160" -->
+    <!-- index="161" -->
     <ScalarVariable name="target[3].rejected" valueReference="710" description="The slot&apos;s target is rejected" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="161" -->
+    <!-- index="162" -->
     <ScalarVariable name="target[3].predicted_in_view" valueReference="711" description="The estimated position is in the field of view now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="162" -->
+    <!-- index="163" -->
     <ScalarVariable name="target[4].tracked" valueReference="712" description="The slot&apos;s target is in the tracked set" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="163" -->
+    <!-- index="164" -->
     <ScalarVariable name="target[4].rejected" valueReference="713" description="The slot&apos;s target is rejected" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="164" -->
+    <!-- index="165" -->
     <ScalarVariable name="target[4].predicted_in_view" valueReference="714" description="The estimated position is in the field of view now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="165" -->
+    <!-- index="166" -->
     <ScalarVariable name="target[5].tracked" valueReference="715" description="The slot&apos;s target is in the tracked set" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="166" -->
+    <!-- index="167" -->
     <ScalarVariable name="target[5].rejected" valueReference="716" description="The slot&apos;s target is rejected" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="167" -->
+    <!-- index="168" -->
     <ScalarVariable name="target[5].predicted_in_view" valueReference="717" description="The estimated position is in the field of view now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="168" -->
+    <!-- index="169" -->
     <ScalarVariable name="target[6].tracked" valueReference="718" description="The slot&apos;s target is in the tracked set" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="169" -->
+    <!-- index="170" -->
     <ScalarVariable name="target[6].rejected" valueReference="719" description="The slot&apos;s target is rejected" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="170" -->
+    <!-- index="171" -->
     <ScalarVariable name="target[6].predicted_in_view" valueReference="720" description="The estimated position is in the field of view now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="171" -->
+    <!-- index="172" -->
     <ScalarVariable name="target[7].tracked" valueReference="721" description="The slot&apos;s target is in the tracked set" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="172" -->
+    <!-- index="173" -->
     <ScalarVariable name="target[7].rejected" valueReference="722" description="The slot&apos;s target is rejected" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="173" -->
+    <!-- index="174" -->
     <ScalarVariable name="target[7].predicted_in_view" valueReference="723" description="The estimated position is in the field of view now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="174" -->
+    <!-- index="175" -->
     <ScalarVariable name="target[8].tracked" valueReference="724" description="The slot&apos;s target is in the tracked set" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="175" -->
+    <!-- index="176" -->
     <ScalarVariable name="target[8].rejected" valueReference="725" description="The slot&apos;s target is rejected" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="176" -->
+    <!-- index="177" -->
     <ScalarVariable name="target[8].predicted_in_view" valueReference="726" description="The estimated position is in the field of view now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="177" -->
+    <!-- index="178" -->
     <ScalarVariable name="target[9].tracked" valueReference="727" description="The slot&apos;s target is in the tracked set" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="178" -->
+    <!-- index="179" -->
     <ScalarVariable name="target[9].rejected" valueReference="728" description="The slot&apos;s target is rejected" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="179" -->
+    <!-- index="180" -->
     <ScalarVariable name="target[9].predicted_in_view" valueReference="729" description="The estimated position is in the field of view now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="180" -->
+    <!-- index="181" -->
     <ScalarVariable name="target[10].tracked" valueReference="730" description="The slot&apos;s target is in the tracked set" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="181" -->
+    <!-- index="182" -->
     <ScalarVariable name="target[10].rejected" valueReference="731" description="The slot&apos;s target is rejected" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="182" -->
+    <!-- index="183" -->
     <ScalarVariable name="target[10].predicted_in_view" valueReference="732" description="The estimated position is in the field of view now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="183" -->
+    <!-- index="184" -->
     <ScalarVariable name="target[11].tracked" valueReference="733" description="The slot&apos;s target is in the tracked set" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="184" -->
+    <!-- index="185" -->
     <ScalarVariable name="target[11].rejected" valueReference="734" description="The slot&apos;s target is rejected" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="185" -->
+    <!-- index="186" -->
     <ScalarVariable name="target[11].predicted_in_view" valueReference="735" description="The estimated position is in the field of view now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="186" -->
+    <!-- index="187" -->
     <ScalarVariable name="target[12].tracked" valueReference="736" description="The slot&apos;s target is in the tracked set" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="187" -->
+    <!-- index="188" -->
     <ScalarVariable name="target[12].rejected" valueReference="737" description="The slot&apos;s target is rejected" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="188" -->
+    <!-- index="189" -->
     <ScalarVariable name="target[12].predicted_in_view" valueReference="738" description="The estimated position is in the field of view now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="189" -->
+    <!-- index="190" -->
     <ScalarVariable name="target[13].tracked" valueReference="739" description="The slot&apos;s target is in the tracked set" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="190" -->
+    <!-- index="191" -->
     <ScalarVariable name="target[13].rejected" valueReference="740" description="The slot&apos;s target is rejected" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="191" -->
+    <!-- index="192" -->
     <ScalarVariable name="target[13].predicted_in_view" valueReference="741" description="The estimated position is in the field of view now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="192" -->
+    <!-- index="193" -->
     <ScalarVariable name="target[14].tracked" valueReference="742" description="The slot&apos;s target is in the tracked set" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="193" -->
+    <!-- index="194" -->
     <ScalarVariable name="target[14].rejected" valueReference="743" description="The slot&apos;s target is rejected" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="194" -->
+    <!-- index="195" -->
     <ScalarVariable name="target[14].predicted_in_view" valueReference="744" description="The estimated position is in the field of view now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="195" -->
+    <!-- index="196" -->
     <ScalarVariable name="target[15].tracked" valueReference="745" description="The slot&apos;s target is in the tracked set" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="196" -->
+    <!-- index="197" -->
     <ScalarVariable name="target[15].rejected" valueReference="746" description="The slot&apos;s target is rejected" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index="197" -->
+    <!-- index="198" -->
     <ScalarVariable name="target[15].predicted_in_view" valueReference="747" description="The estimated position is in the field of view now" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="135"/>
       <Unknown index="136"/>
       <Unknown index="137"/>
       <Unknown index="138"/>
@@ -903,9 +906,9 @@
       <Unknown index="195"/>
       <Unknown index="196"/>
       <Unknown index="197"/>
+      <Unknown index="198"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="135"/>
       <Unknown index="136"/>
       <Unknown index="137"/>
       <Unknown index="138"/>
@@ -968,6 +971,7 @@
       <Unknown index="195"/>
       <Unknown index="196"/>
       <Unknown index="197"/>
+      <Unknown index="198"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,19 +1,16 @@
 //! Noise-robust target estimation, through the FMUs and the analyzer (needs the FMUs:
 //! `cargo xtask fmu`): walkers measured with 0.3 m noise and 5 % dropouts, fixed camera
-//! (`tracking-fixed`, 120 s), scored from 10 s with 2 s grace.
+//! (`tracking-fixed`, 120 s, the built-ins' world: rigid-body plant, light turbulence),
+//! scored from 10 s with 2 s grace — issue 13's acceptance.
 //!
-//! The world of these runs is the lag plant in calm air (`plant=lag`,
-//! `wind.turbulence=none`), where the filter was tuned and the issue measured ~0.71; with
-//! the rigid-body plant and light turbulence, the built-ins' default since, the same runs
-//! scored 0.915 / 0.935 / 0.869 (seeds 1–3) — the retuning for that world is open work of
-//! issue 13.
-//!
-//! - With the tracker told the noise (`targets.noise_m=0.3`: its Kalman filter runs) every
-//!   seed of 1–3 keeps all walkers in view at least 90 % of the time (measured 0.931–0.985
-//!   over seeds 1–5).
+//! - With the tracker told the noise (`targets.noise_m=0.3`: its Kalman filter runs and the
+//!   fixed camera's noise margin `fixed_noise_buffer_gain · meas_noise_m` = 1.8 m is added to
+//!   the 4 m buffer) every seed of 1–3 keeps all walkers in view at least 90 % of the time
+//!   (measured 0.994 / 0.990 / 0.942; 0.942–0.994 over seeds 1–5).
 //! - The same measurements with the finite differences (`targets.noise_sigma_m=0.3`, the
-//!   tracker's `meas_noise_m` left at 0) score at least 0.1 lower on the mean (measured
-//!   0.69 over seeds 1–5): the filter is what carries the result.
+//!   tracker's `meas_noise_m` left at 0) and the same 5.8 m buffer set by hand score at
+//!   least 0.05 lower on the mean (measured 0.825 / 0.901 / 0.865): the filter, not only the
+//!   margin, carries the result.
 
 use std::path::Path;
 use std::process::Command;
@@ -37,7 +34,7 @@ fn all_in_view(sets: &[&str]) -> Vec<f64> {
         "-j",
         "2",
     ];
-    for s in ["plant=lag", "wind.turbulence=none"].iter().chain(sets) {
+    for s in sets {
         args.extend(["--set", s]);
     }
     let out = Command::new(env!("CARGO_BIN_EXE_uavtrack"))
@@ -67,10 +64,14 @@ fn all_in_view(sets: &[&str]) -> Vec<f64> {
 #[test]
 fn the_filter_keeps_noisy_walkers_in_view_of_the_fixed_camera() {
     let filtered = all_in_view(&["targets.noise_m=0.3", "targets.dropout=0.05"]);
-    let differences = all_in_view(&["targets.noise_sigma_m=0.3", "targets.dropout_prob=0.05"]);
+    let differences = all_in_view(&[
+        "targets.noise_sigma_m=0.3",
+        "targets.dropout_prob=0.05",
+        "tracker.buffer_m=5.8",
+    ]);
     let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
     eprintln!("all in view: filter {filtered:?}, finite differences {differences:?}");
     assert_eq!(filtered.len(), 3);
     assert!(filtered.iter().all(|f| *f >= 0.90), "{filtered:?}");
-    assert!(mean(&filtered) >= mean(&differences) + 0.1, "{filtered:?} vs {differences:?}");
+    assert!(mean(&filtered) >= mean(&differences) + 0.05, "{filtered:?} vs {differences:?}");
 }

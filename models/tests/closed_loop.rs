@@ -79,6 +79,24 @@ fn fixed_camera_five_walkers_all_in_view() {
 }
 
 #[test]
+fn the_rigid_body_truth_plant_keeps_walkers_in_view() {
+    use uavtrack_models::tracking::rigid_body::RigidBodyParams;
+    for (mount, bound) in [(CameraMount::Gimbaled, 0.98), (CameraMount::FIXED_NADIR, 0.90)] {
+        let lag = settings(mount, 60.0);
+        let s = ClosedLoopSettings { rigid_body: Some(RigidBodyParams::default()), ..lag.clone() };
+        let r = run(&s, &mut synthetic(SyntheticKind::Walk, 5, 42)).unwrap();
+        let sc = scores(&r, &s, 10.0, 0.0, vec![]);
+        report(&format!("rigid body, {mount:?}"), &r, &sc);
+        assert!(sc.all_in_view_frac >= bound, "all in view {}", sc.all_in_view_frac);
+        // The option reaches the loop: the rigid body flies differently from the lag plant.
+        let l = run(&lag, &mut synthetic(SyntheticKind::Walk, 5, 42)).unwrap();
+        let last = |r: &ClosedLoopResult| r.samples.last().unwrap().vehicle.pos_m;
+        let d = (0..3).map(|i| (last(&r)[i] - last(&l)[i]).abs()).fold(0.0, f64::max);
+        assert!(d > 1e-3, "{d}");
+    }
+}
+
+#[test]
 fn bikers_and_cars_are_reported() {
     // Faster targets, as groups (a bunch of cyclists, a convoy) 30 m across that
     // maneuver together: reported, with sanity bounds asserted. The paper's finding is

@@ -186,6 +186,13 @@ const KEYS: &[KeyDoc] = &[
         description: "Dryden turbulence severity, MIL-F-8785C low altitude: W20 = 0, 15, 30, 45 kt (wind.turbulence)",
     },
     KeyDoc {
+        key: "mode",
+        values: "project | paper",
+        unit: "-",
+        default: "project",
+        description: "paper: the tracking paper's configuration, no wind observer (tracker.wind_observer_gain = 0), no attitude feedforward (tracker.attitude_feedforward = false), calm air (wind.mean_speed_m_s = 0, wind.turbulence = none); project: the scenario as it is",
+    },
+    KeyDoc {
         key: "<instance>.<variable>",
         values: "TOML literal of the variable's type (or a bare string)",
         unit: "the variable's",
@@ -257,6 +264,7 @@ const SHORTCUTS: &[&str] = &[
     "wind.mean_m_s",
     "wind.direction_deg",
     "wind.turbulence",
+    "mode",
 ];
 
 /// Applies one shortcut key to `s` (see [`keys`]).
@@ -353,6 +361,15 @@ fn apply_shortcut(s: &mut Scenario, key: &str, raw: &str) -> Result<(), Scenario
         "wind.turbulence" => {
             let c = parse_choice(key, raw, &["none", "light", "moderate", "severe"])?;
             s.set_parameter(key, "wind", "turbulence", Value::Str(c.to_owned()))?;
+        }
+        "mode" => {
+            if parse_choice(key, raw, &["project", "paper"])? == "paper" {
+                s.instance_index(key, "wind")?;
+                s.set_parameter(key, "tracker", "wind_observer_gain", Value::Real(0.0))?;
+                s.set_parameter(key, "tracker", "attitude_feedforward", Value::Bool(false))?;
+                s.set_parameter(key, "wind", "mean_speed_m_s", Value::Real(0.0))?;
+                s.set_parameter(key, "wind", "turbulence", Value::Str("none".to_owned()))?;
+            }
         }
         _ => unreachable!("not a shortcut key: {key}"),
     }

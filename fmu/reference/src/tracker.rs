@@ -85,6 +85,7 @@ fn set(
         "jerk_psd_m2_s5" => s.accumulator.jerk_psd_m2_s5 = f()?,
         "climb_rate_max_m_s" => s.rejection.climb_rate_max_m_s = f()?,
         "majority_hold_s" => s.rejection.majority_hold_s = f()?,
+        "fixed_noise_buffer_gain" => s.fixed_noise_buffer_gain = f()?,
         "model_g_m_s2" => p.g_m_s2 = f()?,
         "model_c_dx_s_m" => p.c_dx_s_m = f()?,
         "model_c_dy_s_m" => p.c_dy_s_m = f()?,

@@ -260,6 +260,15 @@ pub(crate) const FIELDS: &[Field<TrackerFmu>] = &[
     ),
     field!(
         f64,
+        Variable::float64(37, "fixed_noise_buffer_gain")
+            .parameter()
+            .range(0.0, 1000.0)
+            .unit("1")
+            .description("Fixed camera only: buffer added per metre of meas_noise_m (the footprint margin that noisy estimates cost a fixed camera)"),
+        |m, _| m.settings.fixed_noise_buffer_gain
+    ),
+    field!(
+        f64,
         Variable::float64(24, "model_g_m_s2")
             .parameter()
             .range(0.1, 100.0)

@@ -19,6 +19,7 @@ use crate::error::{in_range, non_negative, positive};
 use crate::tracking::camera::{CameraModel, CameraPose};
 use crate::tracking::plant::{PlantCommand, PlantParams, PlantState, advance};
 use crate::tracking::reference::{GroundBox, required_altitude};
+use crate::tracking::rigid_body::{self, RigidBodyParams, RigidBodyState};
 use crate::tracking::targets::{
     Measurement, MeasurementModel, MeasurementSettings, TargetSource, TargetTruth,
 };
@@ -64,8 +65,14 @@ pub struct ClosedLoopSettings {
     /// Plant integration and recording step, s (default 0.01). The tracker period
     /// must be a whole multiple of it.
     pub plant_step_s: f64,
-    /// The true plant (may differ from the tracker's model).
+    /// The true plant (may differ from the tracker's model) when `rigid_body` is None.
     pub plant: PlantParams,
+    /// `Some`: the truth is the 6-DOF rigid body with its attitude inner loop
+    /// ([`crate::tracking::rigid_body`], the multirotor FMU's `plant = rigid-body`) with
+    /// these parameters, and `plant` is unused; `None` (default): the lag plant `plant`.
+    /// The tracker and the scores see its position, velocity, roll, pitch and thrust
+    /// (yaw is held at 0 by its own loop).
+    pub rigid_body: Option<RigidBodyParams>,
     /// Initial vehicle position; `None` = hovering over the centroid of the targets
     /// valid at t = 0 at the altitude the reference asks for (default None).
     pub initial_pos_m: Option<[f64; 3]>,
@@ -87,6 +94,7 @@ impl Default for ClosedLoopSettings {
             duration_s: 120.0,
             plant_step_s: 0.01,
             plant: PlantParams::default(),
+            rigid_body: None,
             initial_pos_m: None,
             wind: WindSettings::default(),
             tracker: TrackerSettings::default(),
@@ -104,6 +112,9 @@ impl ClosedLoopSettings {
         in_range("duration_s", self.duration_s, 0.0, 1e6)?;
         in_range("plant_step_s", self.plant_step_s, 1e-5, 1.0)?;
         self.plant.validate()?;
+        if let Some(rb) = &self.rigid_body {
+            rb.validate()?;
+        }
         if let Some(p) = self.initial_pos_m
             && !p.iter().all(|v| v.is_finite())
         {
@@ -188,9 +199,10 @@ pub fn run(
 
     let mut truth = Vec::new();
     targets.truth_at(0.0, &mut truth);
-    let mut vehicle = PlantState::hover_at(
-        settings.initial_pos_m.unwrap_or_else(|| initial_position(&settings.tracker, &truth)),
-    );
+    let start =
+        settings.initial_pos_m.unwrap_or_else(|| initial_position(&settings.tracker, &truth));
+    let mut vehicle = PlantState::hover_at(start);
+    let mut body = settings.rigid_body.map(|_| RigidBodyState::hover_at(start));
     let mut command = PlantCommand::HOVER;
     let mut pending: Vec<Measurement> = Vec::new();
     let mut samples = Vec::with_capacity((n_steps / settings.record_every as u64 + 1) as usize);
@@ -224,7 +236,13 @@ pub fn run(
         if n == n_steps {
             break;
         }
-        vehicle = advance(&settings.plant, &vehicle, &command, wind, h);
+        match (&settings.rigid_body, &mut body) {
+            (Some(p), Some(b)) => {
+                *b = rigid_body::advance(p, b, &command, wind, h);
+                vehicle = b.pose();
+            }
+            _ => vehicle = advance(&settings.plant, &vehicle, &command, wind, h),
+        }
         if !vehicle.is_finite() {
             return Err(SimError::Diverged { t_s: t + h });
         }

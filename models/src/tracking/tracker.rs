@@ -130,6 +130,13 @@ pub struct TrackerSettings {
     /// the tilted boresight lands on the box center (default true). False: the
     /// paper's zero attitude reference.
     pub attitude_feedforward: bool,
+    /// Fixed camera only: buffer added per metre of the measurement noise σ the
+    /// accumulator assumes (`accumulator.meas_noise_m`), m/m (default 6; nothing is added
+    /// with exact measurements or a gimbaled camera). The fixed camera moves its footprint
+    /// by tilting, so the noise left in the filtered estimates becomes attitude jitter
+    /// that swings the footprint; this margin pays for it in altitude (docs/tracking.md
+    /// §5.2, docs/trade-studies.md "Measurement noise").
+    pub fixed_noise_buffer_gain: f64,
 }
 
 impl Default for TrackerSettings {
@@ -152,6 +159,7 @@ impl Default for TrackerSettings {
             wind_observer_gain: 0.3,
             wind_max_m_s: 25.0,
             attitude_feedforward: true,
+            fixed_noise_buffer_gain: 6.0,
         }
     }
 }
@@ -192,8 +200,20 @@ impl TrackerSettings {
         positive("target_timeout_s", self.target_timeout_s)?;
         in_range("wind_observer_gain", self.wind_observer_gain, 0.0, 1.0)?;
         positive("wind_max_m_s", self.wind_max_m_s)?;
+        in_range("fixed_noise_buffer_gain", self.fixed_noise_buffer_gain, 0.0, 1000.0)?;
         self.particle_settings().validate()?;
         self.mpc_limits().validate()
+    }
+
+    /// The reference generator's settings with the buffer the controller uses: `buffer_m`
+    /// plus, for a fixed camera, `fixed_noise_buffer_gain · accumulator.meas_noise_m`.
+    #[must_use]
+    pub fn effective_reference(&self) -> ReferenceSettings {
+        let mut r = self.reference;
+        if !self.camera.mount.is_gimbaled() {
+            r.buffer_m += self.fixed_noise_buffer_gain * self.accumulator.meas_noise_m;
+        }
+        r
     }
 
     fn particle_settings(&self) -> ParticleSettings {
@@ -436,8 +456,9 @@ impl Tracker {
         }
 
         // 3. Rejection over the targets with a prediction.
+        let reference = s.effective_reference();
         let geom = Geometry {
-            buffer_m: s.reference.buffer_m,
+            buffer_m: reference.buffer_m,
             fov_x_rad: s.camera.fov_x_rad,
             fov_y_rad: s.camera.fov_y_rad,
             z_ceiling_m: s.reference.z_ceiling_m,
@@ -472,7 +493,7 @@ impl Tracker {
         for k in 0..kh {
             let point = if any_tracked {
                 let pts = cands.iter().zip(&tracked).filter(|(_, t)| **t).map(|(c, _)| c.mean_m[k]);
-                reference_point(&s.reference, s.camera.fov_x_rad, s.camera.fov_y_rad, pts)
+                reference_point(&reference, s.camera.fov_x_rad, s.camera.fov_y_rad, pts)
             } else {
                 None
             };
@@ -728,6 +749,38 @@ mod tests {
 
     fn meas(id: u32, t_s: f64, x: f64, y: f64) -> Measurement {
         Measurement { id, t_s, pos_m: [x, y] }
+    }
+
+    #[test]
+    fn the_fixed_camera_alone_buys_a_noise_margin() {
+        let mut s = TrackerSettings::default();
+        let b = s.reference.buffer_m;
+        // Gimbaled, or exact measurements: the buffer as set.
+        s.accumulator.meas_noise_m = 0.3;
+        assert_eq!(s.effective_reference(), s.reference);
+        s.camera.mount = CameraMount::Fixed { tilt_pitch_rad: 0.0, tilt_roll_rad: 0.0 };
+        s.accumulator.meas_noise_m = 0.0;
+        assert_eq!(s.effective_reference(), s.reference);
+        // Fixed and noisy: buffer + gain · σ, nothing else changed.
+        s.accumulator.meas_noise_m = 0.3;
+        let r = s.effective_reference();
+        assert!((r.buffer_m - (b + 6.0 * 0.3)).abs() < 1e-12, "{}", r.buffer_m);
+        assert_eq!(ReferenceSettings { buffer_m: b, ..r }, s.reference);
+        // The controller asks for the altitude of the larger buffer.
+        let mut hi = Tracker::new(s.clone()).unwrap();
+        s.fixed_noise_buffer_gain = 0.0;
+        let mut lo = Tracker::new(s.clone()).unwrap();
+        let v = PlantState::hover_at([0.0, 0.0, 20.0]);
+        let (mut zh, mut zl) = (0.0, 0.0);
+        for k in 0..10 {
+            let t = f64::from(k) * 0.2;
+            let m = [meas(1, t, -10.0, 0.0), meas(2, t, 10.0, 0.0)];
+            zh = hi.step(t, &v, &m).z_required_m;
+            zl = lo.step(t, &v, &m).z_required_m;
+        }
+        assert!(zh > zl + 1.0, "{zh} vs {zl}");
+        s.fixed_noise_buffer_gain = -1.0;
+        assert!(Tracker::new(s).err().unwrap().to_string().contains("fixed_noise_buffer_gain"));
     }
 
     #[test]
