@@ -4,7 +4,7 @@ groups"). Standard library only; deterministic (no randomness: the same inputs g
 bytes).
 
 Usage: scripts/make-recorded-group.py IN.csv OUT.csv --count N --duration S --radius R \
-           --min-speed V [--max-gap G] [--step T] [--min-shift M]
+           --min-speed V [--max-gap G] [--step T] [--min-shift M] [--speed-tolerance F]
 
 IN is a `t_s,target_id,x_m,y_m,kind` CSV holding one track (the recorded GPS walk, bike and
 car tracks of ../shared/data/targets and fixtures/targets). OUT holds N members, ids 0..N-1:
@@ -15,7 +15,10 @@ car tracks of ../shared/data/targets and fixtures/targets). OUT holds N members,
    in a gap longer than 2.5 median sample intervals), its mean speed (path length / S) is at
    least V (--min-speed: no standstill stretches), and it starts at least M (--min-shift,
    default S: no overlap, every member a different stretch of the recording) after the
-   previously accepted one. The first N accepted are the members; fewer than N is an error.
+   previously accepted one, and, with --speed-tolerance F, its net speed (|end - start| / S)
+   is within a fraction F of the first accepted segment's (riders or drivers keeping
+   together travel at about one speed; without it the fast and slow stretches of one
+   recording scatter over hundreds of metres in a minute). The first N accepted are the members; fewer than N is an error.
    With M < S members share part of the recording, time-shifted by at least M: at any
    instant they are at different points of it.
 2. Time shift: member i's samples inside its segment (plus the segment's end points,
@@ -92,6 +95,7 @@ def main():
     p.add_argument("--max-gap", type=float, default=2.0)
     p.add_argument("--step", type=float, default=1.0)
     p.add_argument("--min-shift", type=float, default=None)
+    p.add_argument("--speed-tolerance", type=float, default=None)
     a = p.parse_args()
     if not (1 <= a.count <= 16 and a.duration > 0 and a.radius >= 0 and a.step > 0):
         sys.exit("need 1 <= --count <= 16, --duration > 0, --radius >= 0, --step > 0")
@@ -114,7 +118,13 @@ def main():
         if starts and t0 < starts[-1] + shift:
             continue
         pts = segment(rows, t0, a.duration)
+        net = math.hypot(pts[-1][1] - pts[0][1], pts[-1][2] - pts[0][2]) / a.duration
+        if a.speed_tolerance is not None and members:
+            if abs(net - net_first) > a.speed_tolerance * net_first:
+                continue
         if acceptable(pts, a.duration, a.max_gap, a.min_speed):
+            if not members:
+                net_first = net
             members.append(pts)
             starts.append(t0)
     out = []
