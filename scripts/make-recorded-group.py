@@ -11,7 +11,7 @@ car tracks of ../shared/data/targets and fixtures/targets). OUT holds N members,
 
 1. Segments: candidate start times t0 = first sample + k * T (T = --step, default 1 s), taken
    in order; a segment [t0, t0 + S] is accepted when it lies inside the recording, no gap
-   between its samples exceeds G (--max-gap, default 2 s: the replay marks a target absent
+   between its samples (its ends included) exceeds G (--max-gap, default 2 s: the replay marks a target absent
    in a gap longer than 2.5 median sample intervals), its mean speed (path length / S) is at
    least V (--min-speed: no standstill stretches), and it starts at least M (--min-shift,
    default S: no overlap, every member a different stretch of the recording) after the
@@ -77,8 +77,18 @@ def segment(rows, t0, s):
     return pts
 
 
-def acceptable(pts, s, max_gap, min_speed):
+def bracket_gap(rows, t):
+    """Length of the interval between recorded fixes that holds t."""
+    before = max((r[0] for r in rows if r[0] <= t), default=t)
+    after = min((r[0] for r in rows if r[0] >= t), default=t)
+    return after - before
+
+
+def acceptable(rows, pts, t0, s, max_gap, min_speed):
+    # No gap inside, and neither end interpolated across a gap of the recording.
     if any(b[0] - a[0] > max_gap for a, b in zip(pts, pts[1:])):
+        return False
+    if bracket_gap(rows, t0) > max_gap or bracket_gap(rows, t0 + s) > max_gap:
         return False
     path = sum(math.hypot(b[1] - a[1], b[2] - a[2]) for a, b in zip(pts, pts[1:]))
     return path / s >= min_speed and (pts[-1][1], pts[-1][2]) != (pts[0][1], pts[0][2])
@@ -122,7 +132,7 @@ def main():
         if a.speed_tolerance is not None and members:
             if abs(net - net_first) > a.speed_tolerance * net_first:
                 continue
-        if acceptable(pts, a.duration, a.max_gap, a.min_speed):
+        if acceptable(rows, pts, t0, a.duration, a.max_gap, a.min_speed):
             if not members:
                 net_first = net
             members.append(pts)
