@@ -13,7 +13,8 @@
 #   1. criterion benchmarks of uavtrack-models (cargo bench), read back from
 #      target/criterion/<id>/new/estimates.json: predict_10_targets_25_steps/200,
 #      tracker_step/10_targets/200, mpc_constrained_warm_next_step,
-#      mpc_constrained_cold_json_case, mpc_unconstrained;
+#      mpc_constrained_cold_json_case, mpc_unconstrained, and the opt-in f32 particle kernel's
+#      predict_10_targets_25_steps_f32/200 and tracker_step_f32/10_targets/200;
 #   2. numpy closed-form particle prediction, f64 and f32, same 10 × 200 × 25 problem
 #      (scripts/bench/bench_numpy_pf.py);
 #   3. DAQP called directly on the identical condensed QPs, exported by
@@ -81,9 +82,9 @@ cargo build -q --locked "${profile_flag[@]}" --bin uavtrack --bin fmu-master
 cargo build -q --locked "${profile_flag[@]}" --example export_qp
 
 echo "== criterion benchmarks (uavtrack-models)"
-FILTER='^(predict_10_targets_25_steps/200|tracker_step/10_targets/200|mpc_constrained_warm_next_step|mpc_constrained_cold_json_case|mpc_unconstrained)$'
-for id in predict_10_targets_25_steps/200 tracker_step/10_targets/200 mpc_constrained_warm_next_step \
-  mpc_constrained_cold_json_case mpc_unconstrained; do
+FILTER='^(predict_10_targets_25_steps(_f32)?/200|tracker_step(_f32)?/10_targets/200|mpc_constrained_warm_next_step|mpc_constrained_cold_json_case|mpc_unconstrained)$'
+for id in predict_10_targets_25_steps/200 predict_10_targets_25_steps_f32/200 tracker_step/10_targets/200 \
+  tracker_step_f32/10_targets/200 mpc_constrained_warm_next_step mpc_constrained_cold_json_case mpc_unconstrained; do
   rm -rf "$TARGET/criterion/$id/new"
 done
 cargo bench -q --locked "${profile_flag[@]}" --bench particles --bench tracker --bench mpc -- "$FILTER" "${CRIT_ARGS[@]}" \

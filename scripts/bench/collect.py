@@ -22,6 +22,9 @@ CRITERION = {
     "mpc_warm_us": "mpc_constrained_warm_next_step",
     "mpc_cold_us": "mpc_constrained_cold_json_case",
     "mpc_unconstrained_us": "mpc_unconstrained",
+    # The opt-in f32 particle kernel (TrackerSettings::particle_precision = f32).
+    "pf_10x200_f32_us": "predict_10_targets_25_steps_f32/200",
+    "tracker_step_f32_10x200_us": "tracker_step_f32/10_targets/200",
 }
 
 KEYS = [
@@ -88,6 +91,7 @@ def main():
         "cosim_vs_fmpy": r["fmpy_60s_10targets_s"] / r["cosim_60s_10targets_s"],
         "pf_vs_numpy_f64": r["numpy_pf_f64_us"] / r["pf_10x200_us"],
         "pf_vs_numpy_f32": r["numpy_pf_f32_us"] / r["pf_10x200_us"],
+        "pf_f32_vs_numpy_f32": r["numpy_pf_f32_us"] / r["pf_10x200_f32_us"],
         "mpc_warm_vs_daqp_warm": r["daqp_warm_us"] / r["mpc_warm_us"],
         "mpc_cold_vs_daqp_cold": r["daqp_cold_us"] / r["mpc_cold_us"],
     }
