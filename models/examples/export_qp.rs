@@ -39,7 +39,9 @@ fn matrix(v: &Value) -> DMatrix<f64> {
     DMatrix::from_row_iterator(
         rows.len(),
         nc,
-        rows.iter().flat_map(|r| r.as_array().expect("a row").iter().map(|x| x.as_f64().expect("a number"))),
+        rows.iter().flat_map(|r| {
+            r.as_array().expect("a row").iter().map(|x| x.as_f64().expect("a number"))
+        }),
     )
 }
 

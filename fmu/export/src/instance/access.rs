@@ -42,7 +42,9 @@ impl<M: FmuModel> Instance<M> {
         Self::check_lengths(vrs.len(), out.len())?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             let v = self.typed_var(*vr, VarType::Int32)?;
-            *o = self.read_i32(*vr).ok_or_else(|| format!("model has no value for \"{}\" (vr {vr})", v.name))?;
+            *o = self
+                .read_i32(*vr)
+                .ok_or_else(|| format!("model has no value for \"{}\" (vr {vr})", v.name))?;
         }
         Ok(self.done())
     }
@@ -61,7 +63,9 @@ impl<M: FmuModel> Instance<M> {
         Self::check_lengths(vrs.len(), out.len())?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             let v = self.typed_var(*vr, VarType::Boolean)?;
-            *o = self.read_bool(*vr).ok_or_else(|| format!("model has no value for \"{}\" (vr {vr})", v.name))?;
+            *o = self
+                .read_bool(*vr)
+                .ok_or_else(|| format!("model has no value for \"{}\" (vr {vr})", v.name))?;
         }
         Ok(self.done())
     }

@@ -275,18 +275,7 @@ impl ParticlePredictor {
                 continue;
             }
             let weight = F(std::array::from_fn(|l| if l < lanes { 1.0 } else { 0.0 }));
-            block_coefs(&b, dt, &mut self.coefs);
-            let mut on_seq = [true; LANES];
-            for ((r, acc), c) in self.refs.iter().zip(self.sums.iter_mut()).zip(&self.coefs) {
-                let _general_lanes = advance_block(&mut b, c, &mut on_seq, dt);
-                let dx = (F(b.x) - r[0]) * weight;
-                let dy = (F(b.y) - r[1]) * weight;
-                acc.x = acc.x + dx;
-                acc.y = acc.y + dy;
-                acc.xx = acc.xx + dx * dx;
-                acc.xy = acc.xy + dx * dy;
-                acc.yy = acc.yy + dy * dy;
-            }
+            propagate64(&mut b, &self.refs, &mut self.sums, &mut self.coefs, weight, dt);
             j0 += lanes;
         }
         out.mean_m.clear();
@@ -309,6 +298,86 @@ impl ParticlePredictor {
             out.mean_m.push([est.pos_m[0] + r[0] + mx, est.pos_m[1] + r[1] + my]);
             out.cov_m2.push([cxx, cxy, cyy]);
         }
+    }
+}
+
+/// Whether the block kernels run in their AVX2 build (x86-64 CPUs that have it; the
+/// answer is cached by `std`). The two builds give the same bits: AVX2 only widens the
+/// registers the element-wise IEEE operations run in (4 f64 or 8 f32 lanes instead of 2
+/// or 4); no fused multiply-add is enabled and nothing is reassociated.
+#[inline]
+pub(super) fn avx2() -> bool {
+    #[cfg(test)]
+    if tests::BASELINE_ONLY.with(|b| b.get()) {
+        return false;
+    }
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// Propagates the block `b` over the K steps of `refs` (the nominal displacements) and
+/// adds the shifted sums into `sums`; `weight` is 1 for real lanes, 0 for padding. In the
+/// AVX2 build when the CPU has it ([`avx2`]), else in the baseline build.
+fn propagate64(
+    b: &mut Block,
+    refs: &[[f64; 2]],
+    sums: &mut [Sums],
+    coefs: &mut [StepCoef],
+    weight: F,
+    dt: f64,
+) {
+    #[cfg(target_arch = "x86_64")]
+    if avx2() {
+        // SAFETY: the CPU has AVX2, checked by `avx2()` just above.
+        #[allow(unsafe_code)]
+        unsafe {
+            propagate64_avx2(b, refs, sums, coefs, weight, dt)
+        };
+        return;
+    }
+    propagate64_body(b, refs, sums, coefs, weight, dt);
+}
+
+/// [`propagate64_body`] compiled with AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn propagate64_avx2(
+    b: &mut Block,
+    refs: &[[f64; 2]],
+    sums: &mut [Sums],
+    coefs: &mut [StepCoef],
+    weight: F,
+    dt: f64,
+) {
+    propagate64_body(b, refs, sums, coefs, weight, dt);
+}
+
+#[inline(always)]
+fn propagate64_body(
+    b: &mut Block,
+    refs: &[[f64; 2]],
+    sums: &mut [Sums],
+    coefs: &mut [StepCoef],
+    weight: F,
+    dt: f64,
+) {
+    block_coefs(b, dt, coefs);
+    let mut on_seq = [true; LANES];
+    for ((r, acc), c) in refs.iter().zip(sums.iter_mut()).zip(coefs.iter()) {
+        let _general_lanes = advance_block(b, c, &mut on_seq, dt);
+        let dx = (F(b.x) - r[0]) * weight;
+        let dy = (F(b.y) - r[1]) * weight;
+        acc.x = acc.x + dx;
+        acc.y = acc.y + dy;
+        acc.xx = acc.xx + dx * dx;
+        acc.xy = acc.xy + dx * dy;
+        acc.yy = acc.yy + dy * dy;
     }
 }
 
@@ -501,6 +570,7 @@ impl StepCoef {
 }
 
 /// Fills `coefs` (one per step) for the block's current speeds.
+#[inline(always)]
 fn block_coefs(b: &Block, dt: f64, coefs: &mut [StepCoef]) {
     let adt = F(b.adt);
     let a_lat = F(b.a_lat);

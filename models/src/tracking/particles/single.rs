@@ -160,7 +160,44 @@ pub(super) fn atanh_over_s32(s2: f32) -> f32 {
 /// Propagates the f64-initialized block `b` over the K steps of `refs` (the nominal
 /// displacements, rounded to f32) and adds the shifted sums into `sums`. `weight` is 1
 /// for real lanes, 0 for padding.
+/// In the AVX2 build when the CPU has it (`super::avx2`, same bits), else in the baseline
+/// build.
 pub(super) fn propagate(
+    b: &mut Block,
+    refs: &[[f32; 2]],
+    sums: &mut [Sums32],
+    coefs: &mut [StepCoef32],
+    weight: G,
+    dt: f64,
+) {
+    #[cfg(target_arch = "x86_64")]
+    if super::avx2() {
+        // SAFETY: the CPU has AVX2, checked by `avx2()` just above.
+        #[allow(unsafe_code)]
+        unsafe {
+            propagate_avx2(b, refs, sums, coefs, weight, dt)
+        };
+        return;
+    }
+    propagate_body(b, refs, sums, coefs, weight, dt);
+}
+
+/// [`propagate_body`] compiled with AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn propagate_avx2(
+    b: &mut Block,
+    refs: &[[f32; 2]],
+    sums: &mut [Sums32],
+    coefs: &mut [StepCoef32],
+    weight: G,
+    dt: f64,
+) {
+    propagate_body(b, refs, sums, coefs, weight, dt);
+}
+
+#[inline(always)]
+fn propagate_body(
     b: &mut Block,
     refs: &[[f32; 2]],
     sums: &mut [Sums32],
@@ -204,6 +241,7 @@ pub(super) fn propagate(
 /// The per-step coefficients of the block for its current speeds. Written as one
 /// loop over the lanes of straight-line scalar code, which the loop vectorizer turns
 /// into packed f32 instructions.
+#[inline(always)]
 fn coefs_of(b: &Block32, dt: f32, coefs: &mut [StepCoef32]) {
     let mut v = b.v.0;
     for c in coefs {

@@ -5,6 +5,12 @@ use crate::tracking::accumulator::MotionSigma;
 use crate::tracking::target_motion::displacement;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
+use std::cell::Cell;
+
+std::thread_local! {
+    /// Set by a test to run the block kernels in their baseline build on this thread.
+    pub(super) static BASELINE_ONLY: Cell<bool> = const { Cell::new(false) };
+}
 
 fn est(v0: f64, psi0: f64, a: f64, a_lat: f64, sigma: MotionSigma) -> MotionEstimate {
     MotionEstimate {
@@ -329,5 +335,34 @@ proptest::proptest! {
     ) {
         let d = f32_deviation(&est(v0, psi0, a, a_lat, scaled(floors(), f)), 64, seed);
         proptest::prop_assert!(d.0 <= 2e-5 && d.1 <= 2e-5, "{d:?}");
+    }
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(48))]
+    /// The AVX2 build of the block kernels (taken when the CPU has it) gives the same bits
+    /// as the baseline build, f64 and f32, 1 to 203 particles (padded blocks included).
+    #[test]
+    fn avx2_build_is_bit_identical(
+        v0 in 0.0f64..15.0,
+        psi0 in -3.2f64..3.2,
+        a in -2.0f64..2.0,
+        a_lat in -2.0f64..2.0,
+        f in 0.0f64..4.0,
+        n in 1usize..204,
+        f32_kernel in proptest::bool::ANY,
+        seed in 0u64..1000,
+    ) {
+        let precision = if f32_kernel { ParticlePrecision::F32 } else { ParticlePrecision::F64 };
+        let s = ParticleSettings { n_particles: n, precision, ..Default::default() };
+        let e = est(v0, psi0, a, a_lat, scaled(floors(), f));
+        let dispatched = run(s, &e, seed);
+        BASELINE_ONLY.with(|b| b.set(true));
+        let baseline = run(s, &e, seed);
+        BASELINE_ONLY.with(|b| b.set(false));
+        let bits = |p: &TargetPrediction| -> Vec<u64> {
+            p.mean_m.iter().flatten().chain(p.cov_m2.iter().flatten()).map(|x| x.to_bits()).collect()
+        };
+        proptest::prop_assert_eq!(bits(&dispatched), bits(&baseline));
     }
 }
