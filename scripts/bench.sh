@@ -7,7 +7,8 @@
 #                                harness runs and bench.json gets every key (tests/bench)
 #   scripts/bench.sh --sweep     the full run plus the cost sweep of docs/performance.md
 #                                (simulate over targets, particles, horizon) into
-#                                target/bench/sweep.csv
+#                                target/bench/sweep.csv; each point is the median wall
+#                                time of SWEEP_REPS runs (default 3)
 #
 # What it runs:
 #   1. criterion benchmarks of uavtrack-models (cargo bench), read back from
@@ -134,12 +135,17 @@ if [ "$MODE" = sweep ]; then
   for point in 1,200,25 5,200,25 10,200,25 16,200,25 10,100,25 10,500,25 10,1000,25 \
                10,200,10 10,200,15 10,200,40; do
     IFS=, read -r nt np k <<< "$point"
-    t0=$(date +%s.%N)
-    "$BIN/uavtrack" simulate tracking-gimbaled --set duration_s=60 --set "targets.count=$nt" \
-      --set "tracker.n_particles=$np" --set "tracker.horizon_steps=$k" \
-      --fmu-dir "$FMU_DIR" --out "$OUT/sweep.mcap" >/dev/null 2>&1
-    t1=$(date +%s.%N)
-    w=$(echo "$t1 - $t0" | bc -l)
+    walls=()
+    for _ in $(seq "${SWEEP_REPS:-3}"); do
+      t0=$(date +%s.%N)
+      "$BIN/uavtrack" simulate tracking-gimbaled --set duration_s=60 --set "targets.count=$nt" \
+        --set "tracker.n_particles=$np" --set "tracker.horizon_steps=$k" \
+        --fmu-dir "$FMU_DIR" --out "$OUT/sweep.mcap" >/dev/null 2>&1
+      t1=$(date +%s.%N)
+      walls+=("$(echo "$t1 - $t0" | bc -l)")
+    done
+    # The median of the repetitions (a shared machine: single runs are noisy).
+    w=$(printf '%s\n' "${walls[@]}" | sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}')
     printf '%s,%s,%s,%.3f,%.1f\n' "$nt" "$np" "$k" "$w" "$(echo "60 / $w" | bc -l)" | tee -a "$OUT/sweep.csv"
   done
   rm -f "$OUT/sweep.mcap"
