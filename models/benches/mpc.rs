@@ -7,46 +7,15 @@
 #![allow(missing_docs)]
 
 use criterion::{Criterion, black_box, criterion_group, criterion_main};
-use nalgebra::{DMatrix, DVector};
-use serde_json::Value;
+use nalgebra::DVector;
 use uavtrack_models::qp::{
     ActiveSetSettings, ClarabelQp, ClarabelSettings, DualActiveSet, Qp, QpMatrices, QpSolver,
 };
-use uavtrack_models::tracking::linear::Discrete;
-use uavtrack_models::tracking::mpc::{CondensedMpc, MpcLimits, MpcSettings, MpcStatus, MpcWeights};
+use uavtrack_models::tracking::mpc::{MpcSettings, MpcStatus};
 
-const CASE: &str = "mpc/qp_case_gimbaled.json"; // in fixtures/
-
-fn vector(v: &Value) -> DVector<f64> {
-    let a = v.as_array().unwrap();
-    DVector::from_iterator(a.len(), a.iter().map(|x| x.as_f64().unwrap()))
-}
-
-fn matrix(v: &Value) -> DMatrix<f64> {
-    let rows = v.as_array().unwrap();
-    let nc = rows[0].as_array().unwrap().len();
-    DMatrix::from_row_iterator(
-        rows.len(),
-        nc,
-        rows.iter().flat_map(|r| r.as_array().unwrap().iter().map(|x| x.as_f64().unwrap())),
-    )
-}
-
-fn setup(settings: &MpcSettings) -> (CondensedMpc, Discrete, DVector<f64>, DVector<f64>) {
-    let json: Value = serde_json::from_str(&uavtrack_fixtures::read(CASE)).unwrap();
-    let discrete = Discrete { a: matrix(&json["Ad"]), b: matrix(&json["Bd"]), dt_s: 0.2 };
-    let r = vector(&json["R"]);
-    let weights = MpcWeights { q: vector(&json["Q"]).as_slice().to_vec(), r: [r[0], r[1], r[2]] };
-    let limits = MpcLimits {
-        tilt_max_rad: 30f64.to_radians(),
-        thrust_min: 0.3,
-        thrust_max: 2.0,
-        rate_max_rad_s: 1.0,
-    };
-    let mpc =
-        CondensedMpc::new(&discrete, &matrix(&json["C"]), &weights, &limits, settings).unwrap();
-    (mpc, discrete, vector(&json["x0"]), vector(&json["Yr"]))
-}
+#[path = "common/inputs.rs"]
+mod inputs;
+use inputs::mpc_case as setup;
 
 fn bench_mpc(c: &mut Criterion) {
     let (mut mpc, discrete, x0, yr) = setup(&MpcSettings::default());

@@ -9,35 +9,13 @@ use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use std::hint::black_box;
-use uavtrack_models::tracking::accumulator::{MotionEstimate, MotionSigma};
 use uavtrack_models::tracking::particles::{
     ParticlePrecision, ParticlePredictor, ParticleSettings, TargetPrediction,
 };
-use uavtrack_models::tracking::target_motion::MotionParams;
 
-/// Ten walker-to-cyclist targets with the accumulator's default sigma floors.
-fn targets() -> Vec<MotionEstimate> {
-    (0..10)
-        .map(|i| {
-            let f = i as f64;
-            MotionEstimate {
-                pos_m: [3.0 * f, -2.0 * f],
-                params: MotionParams {
-                    v0_m_s: 1.0 + 0.4 * f,
-                    psi0_rad: 0.6 * f - 3.0,
-                    a_lon_m_s2: 0.05 * (f - 4.5),
-                    a_lat_m_s2: 0.04 * (4.5 - f),
-                },
-                sigma: MotionSigma {
-                    v0_m_s: 0.1,
-                    psi0_rad: 0.05,
-                    a_lon_m_s2: 0.3,
-                    a_lat_m_s2: 0.3,
-                },
-            }
-        })
-        .collect()
-}
+#[path = "common/inputs.rs"]
+mod inputs;
+use inputs::targets;
 
 fn bench_predict(c: &mut Criterion) {
     bench_group(c, "predict_10_targets_25_steps", ParticlePrecision::F64);

@@ -19,31 +19,12 @@
 
 use std::io::Write as _;
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DMatrix;
 use serde_json::{Value, json};
-use uavtrack_models::tracking::linear::Discrete;
-use uavtrack_models::tracking::mpc::{
-    CondensedMpc, MpcLimits, MpcSettings, MpcSolution, MpcWeights, QpData,
-};
+use uavtrack_models::tracking::mpc::{MpcSettings, MpcSolution, QpData};
 
-const CASE: &str = "mpc/qp_case_gimbaled.json"; // in fixtures/
-
-fn vector(v: &Value) -> DVector<f64> {
-    let a = v.as_array().expect("an array");
-    DVector::from_iterator(a.len(), a.iter().map(|x| x.as_f64().expect("a number")))
-}
-
-fn matrix(v: &Value) -> DMatrix<f64> {
-    let rows = v.as_array().expect("an array of rows");
-    let nc = rows[0].as_array().expect("a row").len();
-    DMatrix::from_row_iterator(
-        rows.len(),
-        nc,
-        rows.iter().flat_map(|r| {
-            r.as_array().expect("a row").iter().map(|x| x.as_f64().expect("a number"))
-        }),
-    )
-}
+#[path = "../benches/common/inputs.rs"]
+mod inputs;
 
 fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
     (0..m.nrows()).map(|i| m.row(i).iter().copied().collect()).collect()
@@ -68,32 +49,13 @@ fn main() {
         eprintln!("usage: export_qp OUT.json");
         std::process::exit(2);
     };
-    let case: Value =
-        serde_json::from_str(&uavtrack_fixtures::read(CASE)).expect("the fixture is JSON");
-    let discrete = Discrete { a: matrix(&case["Ad"]), b: matrix(&case["Bd"]), dt_s: 0.2 };
-    let r = vector(&case["R"]);
-    let weights = MpcWeights { q: vector(&case["Q"]).as_slice().to_vec(), r: [r[0], r[1], r[2]] };
-    // The limits of benches/mpc.rs.
-    let limits = MpcLimits {
-        tilt_max_rad: 30f64.to_radians(),
-        thrust_min: 0.3,
-        thrust_max: 2.0,
-        rate_max_rad_s: 1.0,
-    };
-    let mut mpc = CondensedMpc::new(
-        &discrete,
-        &matrix(&case["C"]),
-        &weights,
-        &limits,
-        &MpcSettings::default(),
-    )
-    .expect("the fixture's MPC builds");
-    let (x0, yr) = (vector(&case["x0"]), vector(&case["Yr"]));
+    // The case and the setup of benches/mpc.rs.
+    let (mut mpc, discrete, x0, yr) = inputs::mpc_case(&MpcSettings::default());
     let cold = mpc.solve(&x0, &yr, None);
     let x1 = &discrete.a * &x0 + &discrete.b * cold.u.rows(0, 3);
     let warm = mpc.solve(&x1, &yr, Some(&cold.u));
     let doc = json!({
-        "case": CASE,
+        "case": inputs::MPC_CASE,
         "objective": "minimize 0.5 U'HU + f'U subject to A U <= b",
         "cold": export(&mpc.qp(&x0, &yr), &cold),
         "warm": export(&mpc.qp(&x1, &yr), &warm),

@@ -5,46 +5,21 @@
 //! `benches/mpc.rs`, `benches/tracker.rs`); `loop64`/`loop32` print a hash of a 60 s closed
 //! loop, to check that a change kept it bit-identical.
 
-use nalgebra::{DMatrix, DVector};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use std::hint::black_box;
-use uavtrack_models::tracking::accumulator::{MotionEstimate, MotionSigma};
-use uavtrack_models::tracking::linear::Discrete;
-use uavtrack_models::tracking::mpc::{CondensedMpc, MpcLimits, MpcSettings, MpcWeights};
+use uavtrack_models::tracking::mpc::MpcSettings;
 use uavtrack_models::tracking::particles::{
     ParticlePrecision, ParticlePredictor, ParticleSettings, TargetPrediction,
 };
 use uavtrack_models::tracking::sim::{ClosedLoopSettings, run};
-use uavtrack_models::tracking::target_motion::MotionParams;
 use uavtrack_models::tracking::targets::{SyntheticKind, SyntheticSettings, SyntheticTargets};
 
-/// The ten targets of `benches/particles.rs`.
-fn targets() -> Vec<MotionEstimate> {
-    (0..10)
-        .map(|i| {
-            let f = f64::from(i);
-            MotionEstimate {
-                pos_m: [3.0 * f, -2.0 * f],
-                params: MotionParams {
-                    v0_m_s: 1.0 + 0.4 * f,
-                    psi0_rad: 0.6 * f - 3.0,
-                    a_lon_m_s2: 0.05 * (f - 4.5),
-                    a_lat_m_s2: 0.04 * (4.5 - f),
-                },
-                sigma: MotionSigma {
-                    v0_m_s: 0.1,
-                    psi0_rad: 0.05,
-                    a_lon_m_s2: 0.3,
-                    a_lat_m_s2: 0.3,
-                },
-            }
-        })
-        .collect()
-}
+#[path = "../benches/common/inputs.rs"]
+mod inputs;
 
 fn particles(precision: ParticlePrecision, iterations: usize) {
-    let ests = targets();
+    let ests = inputs::targets();
     let settings = ParticleSettings { precision, ..ParticleSettings::default() };
     let mut pred = ParticlePredictor::new(settings).unwrap();
     let mut outs: Vec<TargetPrediction> =
@@ -61,38 +36,9 @@ fn particles(precision: ParticlePrecision, iterations: usize) {
     println!("{precision:?}: {:.1} µs per 10 targets (wall clock)", per * 1e6);
 }
 
-fn vector(v: &serde_json::Value) -> DVector<f64> {
-    let a = v.as_array().unwrap();
-    DVector::from_iterator(a.len(), a.iter().map(|x| x.as_f64().unwrap()))
-}
-
-fn matrix(v: &serde_json::Value) -> DMatrix<f64> {
-    let rows = v.as_array().unwrap();
-    let nc = rows[0].as_array().unwrap().len();
-    DMatrix::from_row_iterator(
-        rows.len(),
-        nc,
-        rows.iter().flat_map(|r| r.as_array().unwrap().iter().map(|x| x.as_f64().unwrap())),
-    )
-}
-
 /// The warm step of `benches/mpc.rs` (`mpc_constrained_warm_next_step`).
 fn mpc_warm(iterations: usize) {
-    let json: serde_json::Value =
-        serde_json::from_str(&uavtrack_fixtures::read("mpc/qp_case_gimbaled.json")).unwrap();
-    let discrete = Discrete { a: matrix(&json["Ad"]), b: matrix(&json["Bd"]), dt_s: 0.2 };
-    let r = vector(&json["R"]);
-    let weights = MpcWeights { q: vector(&json["Q"]).as_slice().to_vec(), r: [r[0], r[1], r[2]] };
-    let limits = MpcLimits {
-        tilt_max_rad: 30f64.to_radians(),
-        thrust_min: 0.3,
-        thrust_max: 2.0,
-        rate_max_rad_s: 1.0,
-    };
-    let settings = MpcSettings::default();
-    let mut mpc =
-        CondensedMpc::new(&discrete, &matrix(&json["C"]), &weights, &limits, &settings).unwrap();
-    let (x0, yr) = (vector(&json["x0"]), vector(&json["Yr"]));
+    let (mut mpc, discrete, x0, yr) = inputs::mpc_case(&MpcSettings::default());
     let plan = mpc.solve(&x0, &yr, None).u;
     let x1 = &discrete.a * &x0 + &discrete.b * plan.rows(0, 3);
     let t0 = std::time::Instant::now();
