@@ -321,41 +321,44 @@ pub(super) fn avx2() -> bool {
     }
 }
 
-/// Propagates the block `b` over the K steps of `refs` (the nominal displacements) and
-/// adds the shifted sums into `sums`; `weight` is 1 for real lanes, 0 for padding. In the
-/// AVX2 build when the CPU has it ([`avx2`]), else in the baseline build.
-fn propagate64(
-    b: &mut Block,
-    refs: &[[f64; 2]],
-    sums: &mut [Sums],
-    coefs: &mut [StepCoef],
-    weight: F,
-    dt: f64,
-) {
-    #[cfg(target_arch = "x86_64")]
-    if avx2() {
-        // SAFETY: the CPU has AVX2, checked by `avx2()` just above.
-        #[allow(unsafe_code)]
-        unsafe {
-            propagate64_avx2(b, refs, sums, coefs, weight, dt)
-        };
-        return;
-    }
-    propagate64_body(b, refs, sums, coefs, weight, dt);
+/// Defines the function `$name` that runs `$body` (an `#[inline(always)]` function with
+/// the same parameters) compiled for AVX2 when the CPU has it ([`avx2`]), else in the
+/// baseline build. No FMA is enabled, so both builds give the same bits (the property
+/// test `avx2_build_is_bit_identical`).
+macro_rules! avx2_dispatch {
+    ($(#[$doc:meta])* $vis:vis fn $name:ident = $body:ident($($arg:ident: $ty:ty),* $(,)?);) => {
+        $(#[$doc])*
+        $vis fn $name($($arg: $ty),*) {
+            #[cfg(target_arch = "x86_64")]
+            if $crate::tracking::particles::avx2() {
+                #[target_feature(enable = "avx2")]
+                fn with_avx2($($arg: $ty),*) {
+                    $body($($arg),*);
+                }
+                // SAFETY: the CPU has AVX2, checked by `avx2()` just above.
+                #[allow(unsafe_code)]
+                unsafe {
+                    with_avx2($($arg),*);
+                }
+                return;
+            }
+            $body($($arg),*);
+        }
+    };
 }
 
-/// [`propagate64_body`] compiled with AVX2.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-fn propagate64_avx2(
-    b: &mut Block,
-    refs: &[[f64; 2]],
-    sums: &mut [Sums],
-    coefs: &mut [StepCoef],
-    weight: F,
-    dt: f64,
-) {
-    propagate64_body(b, refs, sums, coefs, weight, dt);
+avx2_dispatch! {
+    /// Propagates the block `b` over the K steps of `refs` (the nominal displacements) and
+    /// adds the shifted sums into `sums`; `weight` is 1 for real lanes, 0 for padding. In
+    /// the AVX2 build when the CPU has it ([`avx2`]), else in the baseline build.
+    fn propagate64 = propagate64_body(
+        b: &mut Block,
+        refs: &[[f64; 2]],
+        sums: &mut [Sums],
+        coefs: &mut [StepCoef],
+        weight: F,
+        dt: f64,
+    );
 }
 
 #[inline(always)]

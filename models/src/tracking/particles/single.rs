@@ -157,43 +157,19 @@ pub(super) fn atanh_over_s32(s2: f32) -> f32 {
     (((s2 * (1.0 / 9.0) + 1.0 / 7.0) * s2 + 1.0 / 5.0) * s2 + 1.0 / 3.0) * s2 + 1.0
 }
 
-/// Propagates the f64-initialized block `b` over the K steps of `refs` (the nominal
-/// displacements, rounded to f32) and adds the shifted sums into `sums`. `weight` is 1
-/// for real lanes, 0 for padding.
-/// In the AVX2 build when the CPU has it (`super::avx2`, same bits), else in the baseline
-/// build.
-pub(super) fn propagate(
-    b: &mut Block,
-    refs: &[[f32; 2]],
-    sums: &mut [Sums32],
-    coefs: &mut [StepCoef32],
-    weight: G,
-    dt: f64,
-) {
-    #[cfg(target_arch = "x86_64")]
-    if super::avx2() {
-        // SAFETY: the CPU has AVX2, checked by `avx2()` just above.
-        #[allow(unsafe_code)]
-        unsafe {
-            propagate_avx2(b, refs, sums, coefs, weight, dt)
-        };
-        return;
-    }
-    propagate_body(b, refs, sums, coefs, weight, dt);
-}
-
-/// [`propagate_body`] compiled with AVX2.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-fn propagate_avx2(
-    b: &mut Block,
-    refs: &[[f32; 2]],
-    sums: &mut [Sums32],
-    coefs: &mut [StepCoef32],
-    weight: G,
-    dt: f64,
-) {
-    propagate_body(b, refs, sums, coefs, weight, dt);
+avx2_dispatch! {
+    /// Propagates the f64-initialized block `b` over the K steps of `refs` (the nominal
+    /// displacements, rounded to f32) and adds the shifted sums into `sums`. `weight` is 1
+    /// for real lanes, 0 for padding. In the AVX2 build when the CPU has it
+    /// (`super::avx2`, same bits), else in the baseline build.
+    pub(super) fn propagate = propagate_body(
+        b: &mut Block,
+        refs: &[[f32; 2]],
+        sums: &mut [Sums32],
+        coefs: &mut [StepCoef32],
+        weight: G,
+        dt: f64,
+    );
 }
 
 #[inline(always)]
