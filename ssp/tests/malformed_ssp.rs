@@ -5,13 +5,16 @@
 //! `open` never panics; a refusal names the file (and, for the .ssd, the element or line);
 //! a mutation the format tolerates opens as a system. Needs `cargo xtask fmu --test-hooks`.
 
-use std::io::{Read as _, Write as _};
 use std::path::PathBuf;
 use std::sync::OnceLock;
 
 use proptest::prelude::*;
 use uavtrack_master::SimOptions;
 use uavtrack_ssp::{ReadOptions, SSD_NAME, export, open};
+
+mod common;
+// Stored: re-deflating the FMUs for every case would dominate the test's time.
+use common::{CompressionMethod::Stored, entries, zip_of};
 
 fn exported() -> &'static Vec<u8> {
     static GOOD: OnceLock<Vec<u8>> = OnceLock::new();
@@ -23,30 +26,6 @@ fn exported() -> &'static Vec<u8> {
         s.apply_sets(&["duration_s=1"]).unwrap();
         export(&s, &opts, "test").unwrap()
     })
-}
-
-fn entries(bytes: &[u8]) -> Vec<(String, Vec<u8>)> {
-    let mut z = zip::ZipArchive::new(std::io::Cursor::new(bytes)).unwrap();
-    (0..z.len())
-        .map(|i| {
-            let mut e = z.by_index(i).unwrap();
-            let mut b = Vec::new();
-            e.read_to_end(&mut b).unwrap();
-            (e.name().to_owned(), b)
-        })
-        .collect()
-}
-
-fn zip_of(entries: &[(String, Vec<u8>)]) -> Vec<u8> {
-    let mut z = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
-    for (n, b) in entries {
-        // Stored: re-deflating the FMUs for every case would dominate the test's time.
-        let o = zip::write::SimpleFileOptions::default()
-            .compression_method(zip::CompressionMethod::Stored);
-        z.start_file(n.as_str(), o).unwrap();
-        z.write_all(b).unwrap();
-    }
-    z.finish().unwrap().into_inner()
 }
 
 /// The .ssd text with one mutation `what` at position `at`.
@@ -102,7 +81,7 @@ proptest! {
                 prop_assert_eq!(&e[0].0, SSD_NAME);
                 let text = String::from_utf8(e[0].1.clone()).unwrap();
                 e[0].1 = mutate_ssd(&text, what, at, &junk).into_bytes();
-                (zip_of(&e), true)
+                (zip_of(&e, Stored), true)
             }
             8 => (good[..at % good.len()].to_vec(), false),
             _ => {

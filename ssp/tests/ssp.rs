@@ -4,12 +4,15 @@
 //! orders, both FMI versions), and every malformed or unsupported archive is refused with a
 //! message naming the element.
 
-use std::io::{Read as _, Write as _};
+use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
 use uavtrack_master::csv::CollectSink;
 use uavtrack_master::{RunInfo, Scenario, SimOptions, Simulation, Snapshot, Stepping};
 use uavtrack_ssp::{ReadOptions, SSD_NAME, SspError, export, open};
+
+mod common;
+use common::{CompressionMethod::Deflated, entries, zip_of};
 
 fn fmu_dir() -> PathBuf {
     let d = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../target/fmu"));
@@ -48,28 +51,6 @@ fn write_tmp(dir: &Path, name: &str, bytes: &[u8]) -> PathBuf {
     p
 }
 
-/// The entries of an archive, in order.
-fn entries(bytes: &[u8]) -> Vec<(String, Vec<u8>)> {
-    let mut z = zip::ZipArchive::new(std::io::Cursor::new(bytes)).unwrap();
-    (0..z.len())
-        .map(|i| {
-            let mut e = z.by_index(i).unwrap();
-            let mut b = Vec::new();
-            e.read_to_end(&mut b).unwrap();
-            (e.name().to_owned(), b)
-        })
-        .collect()
-}
-
-fn zip_of(entries: &[(String, Vec<u8>)]) -> Vec<u8> {
-    let mut z = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
-    for (n, b) in entries {
-        z.start_file(n.as_str(), zip::write::SimpleFileOptions::default()).unwrap();
-        z.write_all(b).unwrap();
-    }
-    z.finish().unwrap().into_inner()
-}
-
 /// The exported archive with its `.ssd` text changed by `f`.
 fn with_ssd(bytes: &[u8], f: impl Fn(&str) -> String) -> Vec<u8> {
     let mut e = entries(bytes);
@@ -78,7 +59,7 @@ fn with_ssd(bytes: &[u8], f: impl Fn(&str) -> String) -> Vec<u8> {
     let changed = f(&text);
     assert_ne!(changed, text, "the mutation must change the .ssd");
     e[0].1 = changed.into_bytes();
-    zip_of(&e)
+    zip_of(&e, Deflated)
 }
 
 fn open_err(dir: &Path, name: &str, bytes: &[u8]) -> String {
@@ -231,7 +212,7 @@ fn malformed_and_unsupported_archives_name_the_element() {
                     .into_iter()
                     .filter(|(n, _)| n != "resources/targets.fmu")
                     .collect();
-                zip_of(&e)
+                zip_of(&e, Deflated)
             },
             &[
                 "<Component name=\"targets\">",
@@ -293,13 +274,17 @@ fn malformed_and_unsupported_archives_name_the_element() {
             &["SSP version 2.0 (this reader reads 1.0) is not supported"],
         ),
         ("not-a-zip", b"SystemStructure".to_vec(), &["not a zip archive"]),
-        ("no-ssd", zip_of(&entries(&good)[1..]), &["no SystemStructure.ssd in the archive"]),
+        (
+            "no-ssd",
+            zip_of(&entries(&good)[1..], Deflated),
+            &["no SystemStructure.ssd in the archive"],
+        ),
         (
             "traversal",
             {
                 let mut e = entries(&good);
                 e.push(("../escape.txt".to_owned(), b"x".to_vec()));
-                zip_of(&e)
+                zip_of(&e, Deflated)
             },
             &["entry \"../escape.txt\" has a path outside the archive"],
         ),
