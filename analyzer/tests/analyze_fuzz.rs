@@ -2,7 +2,7 @@
 //! every message the analyzer returns is readable (non-empty, printable).
 
 use std::f64::consts::PI;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use uavtrack_analyzer::analyze::{AnalyzeOptions, analyze_file};
 use uavtrack_analyzer::info::file_info;
@@ -93,8 +93,13 @@ fn check(path: &Path, case: &str) {
 
 #[test]
 fn a_thousand_truncations_and_byte_flips_never_panic() {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("analyze_fuzz");
-    std::fs::create_dir_all(&dir).unwrap();
+    // A directory of this run's own: two runs of the suite in one target directory
+    // must not overwrite each other's cases.
+    let tmp = tempfile::Builder::new()
+        .prefix("analyze_fuzz")
+        .tempdir_in(env!("CARGO_TARGET_TMPDIR"))
+        .unwrap();
+    let dir = tmp.path();
     let path = dir.join("case.mcap");
     let logs = sample_logs();
     let mut rng = Rng(0x9E37_79B9_7F4A_7C15);

@@ -4,7 +4,7 @@
 //! readable. The cases come from a fixed seed (the same on every run).
 
 use std::io::Cursor;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use uavtrack_analyzer::analyze::{AnalyzeOptions, analyze_file};
 use uavtrack_analyzer::mapping::CameraMount;
@@ -79,8 +79,13 @@ fn check(path: &Path, opts: &AnalyzeOptions, case: &str) -> usize {
 
 #[test]
 fn truncations_and_byte_flips_of_a_ulog_never_panic() {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("ulog_fuzz");
-    std::fs::create_dir_all(&dir).unwrap();
+    // A directory of this run's own: two runs of the suite in one target directory
+    // must not overwrite each other's cases.
+    let tmp = tempfile::Builder::new()
+        .prefix("ulog_fuzz")
+        .tempdir_in(env!("CARGO_TARGET_TMPDIR"))
+        .unwrap();
+    let dir = tmp.path();
     let csv = dir.join("targets.csv");
     let mut text = String::from("t_s,target_id,x_m,y_m,kind\n");
     for k in 0..300 {
