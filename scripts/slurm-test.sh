@@ -3,8 +3,9 @@
 # munge, installed here if missing; needs root) configured in a temporary directory, runs
 # the job-array script of README.md ("With a Slurm job array") through `sbatch`, merges the
 # shard tables and checks the merge is byte-identical to the same sweep on one machine,
-# then cancels one shard of a second array mid-way (`scancel`), shows that `uavtrack merge`
-# names the missing runs, reruns that shard and shows the table complete.
+# then cancels one shard of a second array while it runs (`scancel`; the shard is held
+# running by a wrapper, see below), shows that `uavtrack merge` names the missing runs,
+# reruns that shard and shows the table complete.
 #
 #   scripts/slurm-test.sh        DURATION_S (default 30: simulated seconds per run)
 #
@@ -108,7 +109,19 @@ open(sys.argv[2], "w").write(s2)
 PY
 echo "== as run"
 cat "$T/job.sh"
-ln -sf "$BIN" "$T/bin/uavtrack"
+# `uavtrack` on PATH is a wrapper that runs the binary, except that the array task named in
+# $T/stall-task (if that file exists) first waits, up to 120 s, in a running job: a run of
+# this grid takes a second or less, so without the stall a shard can finish between two
+# polls of squeue and the cancellation below would be a race with the machine's load.
+cat >"$T/bin/uavtrack" <<WRAPPER
+#!/bin/bash
+if [ -f "$T/stall-task" ] && [ "\${SLURM_ARRAY_TASK_ID:-}" = "\$(cat "$T/stall-task")" ]; then
+  touch "$T/stalled"
+  sleep 120
+fi
+exec "$BIN" "\$@"
+WRAPPER
+chmod +x "$T/bin/uavtrack"
 export PATH=$T/bin:$PATH
 
 wait_jobs() { # until no job of the array $1 is left in the queue
@@ -137,14 +150,18 @@ else
   exit 1
 fi
 
-echo "== a second array; shard 5 cancelled mid-way"
+echo "== a second array; shard 5 cancelled while it runs"
 rm -rf sweeps/big
+echo 5 >"$T/stall-task"
 JOB=$(sbatch --parsable -o "$T/work/slurm-%A_%a.out" "$T/job.sh")
-for _ in $(seq 300); do
-  squeue -h -j "${JOB}_5" -t R 2>/dev/null | grep -q . && break
-  sleep 0.05
+for _ in $(seq 1800); do
+  [ -f "$T/stalled" ] && break
+  sleep 0.1
 done
+[ -f "$T/stalled" ] || { echo "FAIL: shard 5 did not start within 180 s" >&2; exit 1; }
+squeue -h -j "${JOB}_5" -t R | grep -q . || { echo "FAIL: shard 5 is not running" >&2; exit 1; }
 scancel "${JOB}_5"
+rm -f "$T/stall-task"
 wait_jobs "$JOB"
 ls sweeps/big/
 set +e

@@ -407,7 +407,10 @@ pub fn targets_table(reports: &[Report]) -> Result<Table, TableError> {
     ])
 }
 
-/// Writes a table.
+/// Writes a table: all or nothing. The bytes go to a hidden `.<name>.partial` beside `path`
+/// that is then renamed over it, so a process killed while writing (a cancelled Slurm
+/// shard, a full disk) leaves either the previous file or the complete new one, never a
+/// truncated table that a later `uavtrack merge` would have to recognise.
 ///
 /// # Errors
 /// The file cannot be created or written (or is too large for one Parquet page).
@@ -417,7 +420,16 @@ pub fn write_table(table: &Table, path: &Path, format: TableFormat) -> Result<()
         TableFormat::Csv => csv::to_csv(table).into_bytes(),
         TableFormat::Parquet => parquet::to_parquet(table).map_err(|e| err(e.to_string()))?,
     };
-    std::fs::write(path, bytes).map_err(|e| err(e.to_string()))
+    let name = path.file_name().ok_or_else(|| err("the path names no file".into()))?;
+    let mut partial_name = std::ffi::OsString::from(".");
+    partial_name.push(name);
+    partial_name.push(".partial");
+    let partial = path.with_file_name(partial_name);
+    let written = std::fs::write(&partial, bytes).and_then(|()| std::fs::rename(&partial, path));
+    written.map_err(|e| {
+        let _ = std::fs::remove_file(&partial);
+        err(e.to_string())
+    })
 }
 
 /// Writes the per-run table to `path` and the per-target table beside it
@@ -488,6 +500,28 @@ mod tests {
         assert!(
             t.column("c").is_some() && t.rename("c", "a").is_err() && t.rename("x", "y").is_err()
         );
+    }
+
+    #[test]
+    fn a_table_is_written_whole_or_not_at_all() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("runs.csv");
+        let t = |v: Vec<u64>| Table::new(vec![Column::required("a", v)]).unwrap();
+        write_table(&t(vec![1, 2]), &path, TableFormat::Csv).unwrap();
+        write_table(&t(vec![3]), &path, TableFormat::Csv).unwrap();
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), csv::to_csv(&t(vec![3])));
+        // Nothing but the table is left in the directory.
+        let names: Vec<_> =
+            std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
+        assert_eq!(names, ["runs.csv"]);
+        // A write that cannot finish (here: the target is a directory, so the rename fails)
+        // reports the path and leaves no partial file behind.
+        let blocked = dir.path().join("sub");
+        std::fs::create_dir_all(blocked.join("x")).unwrap();
+        let e = write_table(&t(vec![4]), &blocked, TableFormat::Csv).unwrap_err().to_string();
+        assert!(e.contains("sub"), "{e}");
+        assert!(!dir.path().join(".sub.partial").exists());
+        assert!(blocked.join("x").is_dir());
     }
 
     #[test]
