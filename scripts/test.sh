@@ -29,29 +29,31 @@ skip_summary() {
   sed 's/^/  /' "$UAVTRACK_SKIP_LOG"
 }
 trap 'rm -f "$UAVTRACK_SKIP_LOG"' EXIT
+# Each step's heading with the seconds since the start, so a slow run shows where it went.
+section() { echo "== $* (t+${SECONDS} s)"; }
 
-echo "== cargo fmt --check"
+section "cargo fmt --check"
 cargo fmt --all --check
-echo "== cargo clippy -D warnings"
+section "cargo clippy -D warnings"
 cargo clippy --workspace --all-targets --locked -- -D warnings
-echo "== build the published FMUs (cargo xtask fmu)"
+section "build the published FMUs (cargo xtask fmu)"
 cargo xtask fmu >/dev/null
-echo "== FMU compliance check of every built FMU, both versions (fmu-check; docs/fmu-check.md)"
+section "FMU compliance check of every built FMU, both versions (fmu-check; docs/fmu-check.md)"
 fmu_dir=${CARGO_TARGET_DIR:-target}/fmu
 cargo run --quiet --locked -p uavtrack-fmu-check --bin fmu-check -- \
   --junit "$fmu_dir/fmu-check.xml" --out "$fmu_dir/fmu-check-results" \
   "$fmu_dir"/fmi3/*.fmu "$fmu_dir"/fmi2/*.fmu
-echo "== build the FMUs with their test hooks (cargo xtask fmu --test-hooks)"
+section "build the FMUs with their test hooks (cargo xtask fmu --test-hooks)"
 cargo xtask fmu --test-hooks >/dev/null
-echo "== Rust tests"
+section "Rust tests"
 if cargo nextest --version >/dev/null 2>&1; then
   cargo nextest run --workspace --locked --no-fail-fast
 else
   cargo test --workspace --locked --no-fail-fast --lib --bins --tests
 fi
-echo "== doc tests"
+section "doc tests"
 cargo test --workspace --locked --doc
-echo "== FMUs through fmpy (pytest)"
+section "FMUs through fmpy (pytest)"
 rc=0
 # -n auto: pytest-xdist, one worker per core (most tests wait on a subprocess or run an FMU
 # in-process on one core; tests/conftest.py builds the FMUs once for all workers).
@@ -59,7 +61,7 @@ rc=0
 if [ "$rc" -eq 5 ]; then
   echo "error: pytest collected no tests (exit code 5)" >&2
 fi
-echo "== the README's Slurm job array on a single-node Slurm (scripts/slurm-test.sh)"
+section "the README's Slurm job array on a single-node Slurm (scripts/slurm-test.sh)"
 if [ "$(id -u)" -eq 0 ]; then
   slurm_log=$(mktemp)
   if bash scripts/slurm-test.sh >"$slurm_log" 2>&1; then
@@ -73,4 +75,5 @@ else
   echo "scripts/slurm-test.sh: needs root (it runs slurmctld, slurmd and munged)" >>"$UAVTRACK_SKIP_LOG"
 fi
 skip_summary
+echo "== total ${SECONDS} s"
 exit "$rc"
