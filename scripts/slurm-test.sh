@@ -7,7 +7,8 @@
 # running by a wrapper, see below), shows that `uavtrack merge` names the missing runs,
 # reruns that shard and shows the table complete.
 #
-#   scripts/slurm-test.sh        DURATION_S (default 30: simulated seconds per run)
+#   scripts/slurm-test.sh        DURATION_S (default 30: simulated seconds per run),
+#                                UAVTRACK_BIN (default: built here)
 #
 # The README's script is run as written except for its grid: 1,800 runs of 120 s are an
 # afternoon on two cores, so the `--grid` arguments are replaced by a 16-run grid (one run
@@ -27,9 +28,15 @@ if ! command -v sbatch >/dev/null || ! command -v munged >/dev/null; then
 fi
 t_apt=$(date +%s)
 
-cargo build -q -p uavtrack --bin uavtrack
-[ -f target/fmu/fmi3/tracker.fmu ] || cargo xtask fmu >/dev/null
-BIN=$ROOT/target/debug/uavtrack
+# UAVTRACK_BIN: a `uavtrack` already built (scripts/test.sh passes the one its Python tests
+# ran, so that this script compiles nothing); else it is built here.
+if [ -n "${UAVTRACK_BIN:-}" ]; then
+  BIN=$(realpath "$UAVTRACK_BIN")
+else
+  cargo build -q --locked -p uavtrack --bin uavtrack
+  BIN=$(realpath "${CARGO_TARGET_DIR:-target}/debug/uavtrack")
+fi
+[ -f "${CARGO_TARGET_DIR:-target}/fmu/fmi3/tracker.fmu" ] || cargo xtask fmu >/dev/null
 t_build=$(date +%s)
 
 T=$(mktemp -d /tmp/uavtrack-slurm.XXXXXX)

@@ -64,7 +64,8 @@ fi
 section "the README's Slurm job array on a single-node Slurm (scripts/slurm-test.sh)"
 if [ "$(id -u)" -eq 0 ]; then
   slurm_log=$(mktemp)
-  if bash scripts/slurm-test.sh >"$slurm_log" 2>&1; then
+  # The `uavtrack` the Python tests built (tests/conftest.py, `binaries`): nothing to compile.
+  if UAVTRACK_BIN="${CARGO_TARGET_DIR:-target}/debug/uavtrack" bash scripts/slurm-test.sh >"$slurm_log" 2>&1; then
     tail -3 "$slurm_log"
   else
     cat "$slurm_log"

@@ -4,9 +4,13 @@
   once for all workers, under a file lock): the FMUs with their test-only
   variables (`test_panic_in_do_step`); returns `target/fmu` (with `fmi3/` and `fmi2/`,
   one `<id>.fmu` each).
-- `binaries`: `cargo build --locked --bin uavtrack --bin fmu-master` (debug) once; returns
+- `binaries`: `cargo build --locked --workspace --bins --tests` (debug) once; returns
   {"uavtrack": path, "fmu-master": path} as reported by cargo (so CARGO_TARGET_DIR is
-  honoured).
+  honoured). `--tests` is there for the feature resolution, not for the test binaries: it
+  makes cargo resolve the dependencies' features as `cargo nextest run --workspace` does
+  (dev-dependencies included), so after the Rust tests of scripts/test.sh this build
+  compiles nothing, where `--bin uavtrack` alone resolved them differently and rebuilt
+  some 50 crates (132 s from a clean target on 2 cores).
 
 The folders' own conftest.py files turn these into the fixtures their tests use
 (`built_fmus`, `fmu_master`, `uavtrack`), so a full `pytest tests` run compiles each thing
@@ -101,15 +105,15 @@ def fmus_built():
 def binaries():
     """Builds `uavtrack` and `fmu-master` (debug) once; returns their paths by name."""
     names = ("uavtrack", "fmu-master")
-    cmd = ["cargo", "build", "--quiet", "--locked", "--message-format=json"]
-    for n in names:
-        cmd += ["--bin", n]
+    cmd = ["cargo", "build", "--quiet", "--locked", "--message-format=json",
+           "--workspace", "--bins", "--tests"]
     out = subprocess.run(cmd, cwd=ROOT, check=True, stdout=subprocess.PIPE, text=True).stdout
     exes = {}
     for line in out.splitlines():
         msg = json.loads(line)
         if msg.get("reason") == "compiler-artifact" and msg.get("executable"):
-            if msg["target"]["name"] in names:
+            if msg["target"]["kind"] == ["bin"] and not msg["profile"]["test"] \
+                    and msg["target"]["name"] in names:
                 exes[msg["target"]["name"]] = Path(msg["executable"])
     missing = [n for n in names if n not in exes]
     assert not missing, f"cargo did not report the executables {missing}"
