@@ -73,13 +73,18 @@ else
 fi
 profile_flag=(--profile "$PROFILE")
 
-# No `-p` in any build: the features are unified over the workspace as in the tests' and
-# the demo's builds, so --smoke reuses their artifacts and replaces none of them.
+# --smoke (run by the Python tests) builds the binaries with the feature resolution of
+# `cargo nextest run --workspace` (`--workspace --bins --tests`: dev-dependencies
+# included), so after the Rust tests it compiles nothing; `--bin uavtrack --bin fmu-master`
+# alone resolves four dependencies (zip, syn, getrandom) differently and rebuilt ~50 crates
+# in CI. The example and the benches below resolve as the tests do already.
 echo "== building ($PROFILE)"
 if [ "$MODE" != smoke ]; then
   cargo xtask fmu --release --out "$FMU_DIR" >/dev/null
+  cargo build -q --locked "${profile_flag[@]}" --bin uavtrack --bin fmu-master
+else
+  cargo build -q --locked "${profile_flag[@]}" --workspace --bins --tests
 fi
-cargo build -q --locked "${profile_flag[@]}" --bin uavtrack --bin fmu-master
 cargo build -q --locked "${profile_flag[@]}" --example export_qp
 
 echo "== criterion benchmarks (uavtrack-models)"

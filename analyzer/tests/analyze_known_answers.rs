@@ -1,7 +1,7 @@
 //! Known-answer logs written in the test (not by the recorder) and scored by the analyzer.
 
 use std::f64::consts::PI;
-use std::path::PathBuf;
+use tempfile::TempPath;
 
 use uavtrack_analyzer::analyze::{AnalyzeOptions, analyze_file};
 use uavtrack_flightlog::{Pose, Quaternion, Vector3};
@@ -10,10 +10,16 @@ use uavtrack_testlog::{
     square_calibration, write_servo_log, write_tracking_log,
 };
 
-fn tmp(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("analyze_known_answers");
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+/// A new file of its own under the target's temporary directory (`<random>-<name>`),
+/// removed when the returned path is dropped: two suite runs in one target directory
+/// never share a file.
+fn tmp(name: &str) -> TempPath {
+    tempfile::Builder::new()
+        .prefix("")
+        .suffix(&format!("-{name}"))
+        .tempfile_in(env!("CARGO_TARGET_TMPDIR"))
+        .unwrap()
+        .into_temp_path()
 }
 
 fn level() -> Quaternion {
@@ -28,7 +34,7 @@ fn fixed(id: i64, p: [f64; 3]) -> TestTarget {
     TestTarget { id, kind: "walk".into(), pos: Box::new(move |_| Some(p)) }
 }
 
-fn write(name: &str, spec: &TrackingLogSpec) -> PathBuf {
+fn write(name: &str, spec: &TrackingLogSpec) -> TempPath {
     let path = tmp(name);
     let f = std::fs::File::create(&path).unwrap();
     write_tracking_log(std::io::BufWriter::new(f), spec).unwrap();
@@ -260,7 +266,7 @@ fn servo_spec(k_v: f64, k_w: f64, noise: f64) -> ServoLogSpec {
     }
 }
 
-fn write_servo(name: &str, spec: &ServoLogSpec) -> PathBuf {
+fn write_servo(name: &str, spec: &ServoLogSpec) -> TempPath {
     let path = tmp(name);
     let f = std::fs::File::create(&path).unwrap();
     write_servo_log(std::io::BufWriter::new(f), spec).unwrap();

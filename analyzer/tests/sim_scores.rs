@@ -10,7 +10,7 @@
 //! image edge could flip: tolerance one sample per fraction (1/N). The altitudes are
 //! means of the same numbers: relative tolerance 1e-9.
 
-use std::path::PathBuf;
+use tempfile::TempPath;
 
 use uavtrack_analyzer::analyze::{AnalyzeOptions, analyze_file};
 use uavtrack_flightlog::Quaternion;
@@ -56,7 +56,7 @@ fn attitude(roll_rad: f64, pitch_rad: f64) -> Quaternion {
 /// The run as a log. testlog writes one constant vehicle→camera mount, so a gimbaled
 /// camera (which cancels roll and pitch) is written as a level vehicle: in view
 /// depends only on the camera's pose, which is then exact.
-fn write_log(r: &ClosedLoopResult, name: &str) -> PathBuf {
+fn write_log(r: &ClosedLoopResult, name: &str) -> TempPath {
     let gimbaled = r.camera.mount.is_gimbaled();
     let poses: Vec<([f64; 3], Quaternion)> = r
         .samples
@@ -97,9 +97,14 @@ fn write_log(r: &ClosedLoopResult, name: &str) -> PathBuf {
         rejected: None,
         compression: Some(mcap::Compression::Zstd),
     };
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("sim_scores");
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join(name);
+    // A file of its own (removed when dropped): suite runs in one target directory never
+    // share it.
+    let path = tempfile::Builder::new()
+        .prefix("")
+        .suffix(&format!("-{name}"))
+        .tempfile_in(env!("CARGO_TARGET_TMPDIR"))
+        .unwrap()
+        .into_temp_path();
     let f = std::fs::File::create(&path).unwrap();
     write_tracking_log(std::io::BufWriter::new(f), &spec).unwrap();
     path
