@@ -47,8 +47,9 @@ if [ ${#apt_packages[@]} -gt 0 ]; then
   [ "$(id -u)" -ne 0 ] && SUDO="sudo"
   $SUDO apt-get -o DPkg::Lock::Timeout=600 update -qq
   # (Lock::Timeout: wait for another apt or dpkg run, e.g. a second checkout's setup, instead
-  # of failing at once.)
-  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get -o DPkg::Lock::Timeout=600 install -y -qq \
+  # of failing at once. --no-install-recommends: slurm-wlm alone recommends some twenty
+  # plugin packages, none of which the single-node test uses.)
+  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get -o DPkg::Lock::Timeout=600 install -y -qq --no-install-recommends \
     "${apt_packages[@]}" >/dev/null
   if [ -n "$bindgen_users" ] && ! libclang_missing=$(scripts/find-libclang.sh 2>&1 >/dev/null); then
     echo "error: still no usable libclang after installing libclang-dev: $libclang_missing" >&2
