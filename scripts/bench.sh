@@ -76,7 +76,7 @@ profile_flag=(--profile "$PROFILE")
 # --smoke (run by the Python tests) builds the binaries with the feature resolution of
 # `cargo nextest run --workspace` (`--workspace --bins --tests`: dev-dependencies
 # included), so after the Rust tests it compiles nothing; `--bin uavtrack --bin fmu-master`
-# alone resolves four dependencies (zip, syn, getrandom) differently and rebuilt ~50 crates
+# alone resolves four dependencies (zip, getrandom, syn 2 and syn 3) differently and rebuilt ~50 crates
 # in CI. The example and the benches below resolve as the tests do already.
 echo "== building ($PROFILE)"
 if [ "$MODE" != smoke ]; then
