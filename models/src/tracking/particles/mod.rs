@@ -442,26 +442,10 @@ fn copy_lane(b: &mut Block, from: usize, to: usize) {
 struct F([f64; LANES]);
 
 impl F {
-    #[inline(always)]
-    fn splat(x: f64) -> Self {
-        Self([x; LANES])
-    }
-    #[inline(always)]
-    fn abs(self) -> Self {
-        Self(self.0.map(f64::abs))
-    }
     /// Sum of the lanes.
     #[inline(always)]
     fn sum(self) -> f64 {
         self.0.iter().sum()
-    }
-    #[inline(always)]
-    fn min(self, o: Self) -> Self {
-        let mut r = self;
-        for l in 0..LANES {
-            r.0[l] = if o.0[l] < self.0[l] { o.0[l] } else { self.0[l] };
-        }
-        r
     }
 }
 
@@ -494,11 +478,10 @@ macro_rules! f_binop {
 f_binop!(Add, add, +);
 f_binop!(Sub, sub, -);
 f_binop!(Mul, mul, *);
-f_binop!(Div, div, /);
 
 /// (sin δ, cos δ − 1) by Taylor polynomials, |δ| ≤ 0.5: truncation ≤ 3e-17 relative.
 #[inline(always)]
-fn sin_cosm1_poly_f(d: F) -> (F, F) {
+fn sin_cosm1_poly(d: f64) -> (f64, f64) {
     let d2 = d * d;
     // sin δ = δ Σ (−1)ⁿ δ²ⁿ/(2n+1)!, n = 0…6
     let s = (((((d2 * (1.0 / 6_227_020_800.0) + -1.0 / 39_916_800.0) * d2 + 1.0 / 362_880.0)
@@ -524,15 +507,9 @@ fn sin_cosm1_poly_f(d: F) -> (F, F) {
     (d * s, d2 * c)
 }
 
-/// Scalar (sin δ, cos δ − 1), |δ| ≤ 0.5.
-fn sin_cosm1_poly(d: f64) -> (f64, f64) {
-    let (s, c) = sin_cosm1_poly_f(F::splat(d));
-    (s.0[0], c.0[0])
-}
-
 /// atanh(s)/s = Σ s²ⁿ/(2n+1), n = 0…11, for |s| ≤ 0.2 (truncation ≤ 7e-19 relative).
 #[inline(always)]
-fn atanh_over_s_poly_f(s2: F) -> F {
+fn atanh_over_s_poly(s2: f64) -> f64 {
     // Estrin-like split into two halves in s⁸ to shorten the dependency chain.
     let lo = (((s2 * (1.0 / 7.0) + 1.0 / 5.0) * s2 + 1.0 / 3.0) * s2) + 1.0;
     let mid = ((s2 * (1.0 / 15.0) + 1.0 / 13.0) * s2 + 1.0 / 11.0) * s2 + 1.0 / 9.0;
@@ -558,6 +535,8 @@ struct StepCoef {
     q_im: F,
     /// The polynomial path is valid for the lane.
     ok: [bool; LANES],
+    /// Every lane of `ok` is true.
+    all_ok: bool,
 }
 
 impl StepCoef {
@@ -569,46 +548,51 @@ impl StepCoef {
         q_re: F([0.0; LANES]),
         q_im: F([0.0; LANES]),
         ok: [false; LANES],
+        all_ok: false,
     };
 }
 
-/// Fills `coefs` (one per step) for the block's current speeds.
+/// Fills `coefs` (one per step) for the block's current speeds. Written as scalar code in
+/// a loop over the lanes (no carried dependency between lanes), which the loop vectorizer
+/// turns into full-width SIMD; the operations and their order are those of the scalar
+/// closed form, so every lane's bits do not depend on the vector width.
 #[inline(always)]
 fn block_coefs(b: &Block, dt: f64, coefs: &mut [StepCoef]) {
-    let adt = F(b.adt);
-    let a_lat = F(b.a_lat);
-    let (icr, ici) = (F(b.inv_c_re), F(b.inv_c_im));
-    let mut v = F(b.v);
+    let mut v = b.v;
+    let two_dt = 2.0 * dt;
     for c in coefs {
-        let v1 = v + adt;
-        let sum = v + v1;
-        let r = F::splat(1.0) / sum;
-        let s = adt * r;
-        let tau = r * (2.0 * dt) * atanh_over_s_poly_f(s * s);
-        let delta = a_lat * tau;
-        let (sn, cm) = sin_cosm1_poly_f(delta);
-        let v1v1 = v1 * v1;
-        let m_re = adt * sum + v1v1 * cm;
-        let m_im = v1v1 * sn;
-        let vmin = v.min(v1);
-        let (sa, da) = (s.abs(), delta.abs());
-        let mut ok = [false; LANES];
+        let mut bad = [0i64; LANES];
         for l in 0..LANES {
-            ok[l] = (vmin.0[l] >= TURN_SPEED_MIN_M_S)
-                & (sa.0[l] <= S_MAX)
-                & (da.0[l] <= DELTA_MAX)
-                & !b.general[l];
+            let adt = b.adt[l];
+            let v0 = v[l];
+            let v1 = v0 + adt;
+            let sum = v0 + v1;
+            let r = 1.0 / sum;
+            let s = adt * r;
+            let tau = r * two_dt * atanh_over_s_poly(s * s);
+            let delta = b.a_lat[l] * tau;
+            let (sn, cm) = sin_cosm1_poly(delta);
+            let v1v1 = v1 * v1;
+            let m_re = adt * sum + v1v1 * cm;
+            let m_im = v1v1 * sn;
+            let vmin = if v1 < v0 { v1 } else { v0 };
+            // Lane masks as integers (0 or −1) so that the comparisons vectorize.
+            let m = |ok: bool| if ok { 0i64 } else { -1 };
+            bad[l] = m(vmin >= TURN_SPEED_MIN_M_S)
+                | m(s.abs() <= S_MAX)
+                | m(delta.abs() <= DELTA_MAX)
+                | m(!b.general[l]);
+            let (icr, ici) = (b.inv_c_re[l], b.inv_c_im[l]);
+            c.v1.0[l] = v1;
+            c.sn.0[l] = sn;
+            c.cm.0[l] = cm;
+            c.delta.0[l] = delta;
+            c.q_re.0[l] = m_re * icr - m_im * ici;
+            c.q_im.0[l] = m_re * ici + m_im * icr;
+            v[l] = v1;
         }
-        *c = StepCoef {
-            v1,
-            sn,
-            cm,
-            delta,
-            q_re: m_re * icr - m_im * ici,
-            q_im: m_re * ici + m_im * icr,
-            ok,
-        };
-        v = v1;
+        c.all_ok = bad.iter().fold(0, |a, &x| a | x) == 0;
+        c.ok = bad.map(|x| x == 0);
     }
 }
 

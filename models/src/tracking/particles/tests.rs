@@ -186,7 +186,7 @@ fn polynomials_match_libm() {
         let s = S_MAX * i as f64 / 500.0;
         let reference = if s == 0.0 { 1.0 } else { s.atanh() / s };
         assert!(
-            (atanh_over_s_poly_f(F::splat(s * s)).0[0] - reference).abs() <= 1e-15,
+            (atanh_over_s_poly(s * s) - reference).abs() <= 1e-15,
             "atanh {s}"
         );
     }
