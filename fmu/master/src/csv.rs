@@ -1,8 +1,9 @@
 //! A [`Sink`] writing every snapshot as one CSV row: column `time` (s), then
 //! `instance.variable` for every output of every instance (instances and variables in name
-//! order, as in [`Snapshot::outputs`]). Reals in Rust's shortest round-trip form
-//! (`{:?}`), integers in decimal, booleans `true`/`false`, strings quoted when they contain
-//! `,`, `"` or a line break.
+//! order, as in [`Snapshot::outputs`]). Reals in the shortest form that parses back to the
+//! same `f64` (the `zmij` algorithm; `NaN`, `inf`, `-inf` for the non-finite), integers in
+//! decimal, booleans `true`/`false`, strings quoted when they contain `,`, `"` or a line
+//! break.
 
 use std::io::Write;
 
@@ -35,7 +36,12 @@ fn push_field(line: &mut String, v: &Value) {
     use std::fmt::Write as _;
     // Writing into a String cannot fail.
     let _ = match v {
-        Value::Real(x) => write!(line, "{x:?}"),
+        // zmij: the same shortest round-trip digits as `{x:?}`, ~3× faster (the CSV of a
+        // 60 s, 10-target co-simulation is 1.6 million reals; docs/performance.md).
+        Value::Real(x) => {
+            line.push_str(zmij::Buffer::new().format(*x));
+            Ok(())
+        }
         Value::Int(x) => write!(line, "{x}"),
         Value::Bool(b) => write!(line, "{b}"),
         Value::Str(s) if s.contains([',', '"', '\n', '\r']) => {
@@ -123,5 +129,42 @@ impl Sink for CollectSink {
     fn finish(&mut self) -> Result<(), SinkError> {
         self.finished = true;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every real of a CSV cell parses back to the same bits (reals drawn over the whole
+    /// bit space, plus the special values), so the text is a lossless record.
+    #[test]
+    fn reals_round_trip_bit_for_bit() {
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = || {
+            // splitmix64
+            state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+            let mut z = state;
+            z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+            z ^ (z >> 31)
+        };
+        let specials = [0.0, -0.0, 1.0, -1.5, 1e-7, 1e16, 1e300, 5e-324, f64::MAX, f64::MIN_POSITIVE];
+        let drawn: Vec<f64> = (0..200_000).map(|_| f64::from_bits(next())).collect();
+        for &x in specials.iter().chain(&drawn) {
+            let mut line = String::new();
+            push_field(&mut line, &Value::Real(x));
+            if x.is_nan() {
+                assert_eq!(line, "NaN");
+                continue;
+            }
+            let back: f64 = line.parse().unwrap_or_else(|e| panic!("{line:?}: {e}"));
+            assert_eq!(back.to_bits(), x.to_bits(), "{x:?} written as {line}");
+        }
+        for (x, text) in [(f64::INFINITY, "inf"), (f64::NEG_INFINITY, "-inf"), (0.25, "0.25")] {
+            let mut line = String::new();
+            push_field(&mut line, &Value::Real(x));
+            assert_eq!(line, text);
+        }
     }
 }
