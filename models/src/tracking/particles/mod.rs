@@ -246,21 +246,18 @@ impl ParticlePredictor {
         let mut j0 = 0;
         while j0 < n {
             let lanes = LANES.min(n - j0);
-            let mut b = Block::default();
-            for l in 0..LANES {
-                // Padding lanes (l ≥ lanes) copy lane 0's draws; their results are unused.
-                if l < lanes {
-                    let z: [f64; 4] = [
-                        rng.sample(StandardNormal),
-                        rng.sample(StandardNormal),
-                        rng.sample(StandardNormal),
-                        rng.sample(StandardNormal),
-                    ];
-                    init_lane(&mut b, l, p, sg, z, dt, [w0_re, w0_im]);
-                } else {
-                    copy_lane(&mut b, 0, l);
-                }
+            // The draws in the documented order (particle-major), then every lane's
+            // start at once; padding lanes (l ≥ lanes) repeat lane 0's draws and their
+            // results are unused.
+            let mut z = [[0.0f64; 4]; LANES];
+            for zl in z.iter_mut().take(lanes) {
+                *zl = std::array::from_fn(|_| rng.sample(StandardNormal));
             }
+            for l in lanes..LANES {
+                z[l] = z[0];
+            }
+            let mut b = Block::default();
+            init_block(&mut b, p, sg, &z, dt, [w0_re, w0_im]);
             if f32_kernel {
                 let weight = single::G(std::array::from_fn(|l| if l < lanes { 1.0 } else { 0.0 }));
                 single::propagate(
@@ -384,56 +381,50 @@ fn propagate64_body(
     }
 }
 
-/// Sets lane `l` of `b` from the estimate and the four standard normals `z`.
-fn init_lane(
+/// Sets every lane l of `b` from the estimate and its four standard normals `z[l]`:
+/// scalar code in a loop over the lanes (vectorized), then the rare lanes whose heading
+/// draw is outside the polynomial's range.
+#[inline(always)]
+fn init_block(
     b: &mut Block,
-    l: usize,
     p: &MotionParams,
     sg: &crate::tracking::accumulator::MotionSigma,
-    z: [f64; 4],
+    z: &[[f64; 4]; LANES],
     dt: f64,
     w0: [f64; 2],
 ) {
-    let a = p.a_lon_m_s2 + sg.a_lon_m_s2 * z[0];
-    let a_lat = p.a_lat_m_s2 + sg.a_lat_m_s2 * z[1];
-    let v0 = p.v0_m_s + sg.v0_m_s * z[2];
-    let dpsi = sg.psi0_rad * z[3];
-    b.a[l] = a;
-    b.a_lat[l] = a_lat;
-    b.adt[l] = a * dt;
-    let c2 = 4.0 * a * a + a_lat * a_lat;
-    b.general[l] = !(a.abs() + a_lat.abs() >= STRAIGHT_ACCEL_TINY_M_S2 && c2.is_finite());
-    let inv = 1.0 / c2;
-    b.inv_c_re[l] = 2.0 * a * inv;
-    b.inv_c_im[l] = -a_lat * inv;
-    b.v[l] = if v0 < 0.0 { 0.0 } else { v0 };
-    b.psi[l] = p.psi0_rad + dpsi;
-    // e^{iψ̃₀} = e^{iψ₀} e^{i dψ}; polynomial rotation when the draw is small.
-    let (sn, cm) = if dpsi.abs() <= DELTA_MAX {
-        sin_cosm1_poly(dpsi)
-    } else {
-        let (s, c) = dpsi.sin_cos();
-        (s, c - 1.0)
-    };
-    b.w_re[l] = w0[0] + (w0[0] * cm - w0[1] * sn);
-    b.w_im[l] = w0[1] + (w0[1] * cm + w0[0] * sn);
-    b.x[l] = 0.0;
-    b.y[l] = 0.0;
-}
-
-fn copy_lane(b: &mut Block, from: usize, to: usize) {
-    b.a[to] = b.a[from];
-    b.a_lat[to] = b.a_lat[from];
-    b.adt[to] = b.adt[from];
-    b.inv_c_re[to] = b.inv_c_re[from];
-    b.inv_c_im[to] = b.inv_c_im[from];
-    b.general[to] = b.general[from];
-    b.v[to] = b.v[from];
-    b.psi[to] = b.psi[from];
-    b.w_re[to] = b.w_re[from];
-    b.w_im[to] = b.w_im[from];
-    b.x[to] = b.x[from];
-    b.y[to] = b.y[from];
+    let mut dpsi = [0.0; LANES];
+    for l in 0..LANES {
+        let a = p.a_lon_m_s2 + sg.a_lon_m_s2 * z[l][0];
+        let a_lat = p.a_lat_m_s2 + sg.a_lat_m_s2 * z[l][1];
+        let v0 = p.v0_m_s + sg.v0_m_s * z[l][2];
+        let d = sg.psi0_rad * z[l][3];
+        dpsi[l] = d;
+        b.a[l] = a;
+        b.a_lat[l] = a_lat;
+        b.adt[l] = a * dt;
+        let c2 = 4.0 * a * a + a_lat * a_lat;
+        b.general[l] = !(a.abs() + a_lat.abs() >= STRAIGHT_ACCEL_TINY_M_S2 && c2.is_finite());
+        let inv = 1.0 / c2;
+        b.inv_c_re[l] = 2.0 * a * inv;
+        b.inv_c_im[l] = -a_lat * inv;
+        b.v[l] = if v0 < 0.0 { 0.0 } else { v0 };
+        b.psi[l] = p.psi0_rad + d;
+        // e^{iψ̃₀} = e^{iψ₀} e^{i dψ}; polynomial rotation when the draw is small.
+        let (sn, cm) = sin_cosm1_poly(d);
+        b.w_re[l] = w0[0] + (w0[0] * cm - w0[1] * sn);
+        b.w_im[l] = w0[1] + (w0[1] * cm + w0[0] * sn);
+        b.x[l] = 0.0;
+        b.y[l] = 0.0;
+    }
+    for (l, &d) in dpsi.iter().enumerate() {
+        if !(d.abs() <= DELTA_MAX) {
+            let (s, c) = d.sin_cos();
+            let (sn, cm) = (s, c - 1.0);
+            b.w_re[l] = w0[0] + (w0[0] * cm - w0[1] * sn);
+            b.w_im[l] = w0[1] + (w0[1] * cm + w0[0] * sn);
+        }
+    }
 }
 
 /// A block of `LANES` values with element-wise arithmetic, written so that the compiler

@@ -201,9 +201,8 @@ fn block_step_fast_path_equals_general_step() {
     let p = MotionParams { v0_m_s: 1.4, psi0_rad: 0.3, a_lon_m_s2: 0.1, a_lat_m_s2: 0.2 };
     let (wi, wr) = p.psi0_rad.sin_cos();
     let zs = [[0.3, -1.0, 0.5, 1.2], [-0.7, 2.0, -0.4, 0.1], [1.5, 0.2, 0.0, -2.0], [0.0; 4]];
-    for l in 0..LANES {
-        init_lane(&mut b, l, &p, &sg, zs[l % zs.len()], 0.2, [wr, wi]);
-    }
+    let z: [[f64; 4]; LANES] = std::array::from_fn(|l| zs[l % zs.len()]);
+    init_block(&mut b, &p, &sg, &z, 0.2, [wr, wi]);
     let mut reference = b;
     let mut coefs = [StepCoef::ZERO; 3];
     block_coefs(&b, 0.2, &mut coefs);
