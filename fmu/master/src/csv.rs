@@ -30,25 +30,45 @@ impl<W: Write> CsvSink<W> {
     }
 }
 
-/// Appends one cell: the value's [`Value::to_text`] form (written in place, no
-/// allocation per value), a string quoted when it needs it.
+/// Appends one cell (written in place, no allocation per value): reals as the shortest
+/// text that parses back to them, integers in decimal, booleans `true`/`false`, a string
+/// quoted when it needs it.
 fn push_field(line: &mut String, v: &Value) {
-    use std::fmt::Write as _;
-    // Writing into a String cannot fail.
-    let _ = match v {
+    match v {
         // zmij: the same shortest round-trip digits as `{x:?}`, ~3× faster (the CSV of a
         // 60 s, 10-target co-simulation is 1.6 million reals; docs/performance.md).
-        Value::Real(x) => {
-            line.push_str(zmij::Buffer::new().format(*x));
-            Ok(())
-        }
-        Value::Int(x) => write!(line, "{x}"),
-        Value::Bool(b) => write!(line, "{b}"),
+        Value::Real(x) => line.push_str(zmij::Buffer::new().format(*x)),
+        Value::Int(x) => push_int(line, *x),
+        Value::Bool(b) => line.push_str(if *b { "true" } else { "false" }),
         Value::Str(s) if s.contains([',', '"', '\n', '\r']) => {
-            write!(line, "\"{}\"", s.replace('"', "\"\""))
+            line.push('"');
+            line.push_str(&s.replace('"', "\"\""));
+            line.push('"');
         }
-        Value::Str(s) => write!(line, "{s}"),
-    };
+        Value::Str(s) => line.push_str(s),
+    }
+}
+
+/// Appends `x` in decimal (what `{x}` writes, without the formatting machinery, which
+/// took a tenth of a co-simulation's time for the integer columns).
+fn push_int(line: &mut String, x: i64) {
+    let mut digits = [0u8; 20];
+    let mut n = x.unsigned_abs();
+    let mut at = digits.len();
+    loop {
+        at -= 1;
+        digits[at] = b'0' + (n % 10) as u8;
+        n /= 10;
+        if n == 0 {
+            break;
+        }
+    }
+    if x < 0 {
+        line.push('-');
+    }
+    for &d in &digits[at..] {
+        line.push(char::from(d));
+    }
 }
 
 fn io(e: std::io::Error) -> SinkError {
@@ -138,6 +158,31 @@ mod tests {
 
     /// Every real of a CSV cell parses back to the same bits (reals drawn over the whole
     /// bit space, plus the special values), so the text is a lossless record.
+    #[test]
+    fn cells_of_integers_booleans_and_strings_are_their_text() {
+        let ints = [0, 1, -1, 9, 10, -10, 99, 100, 12_345, i64::from(i32::MAX), i64::from(i32::MIN)];
+        for x in ints.into_iter().chain([i64::MAX, i64::MIN, i64::MAX - 1, i64::MIN + 1]) {
+            let mut line = String::new();
+            push_field(&mut line, &Value::Int(x));
+            assert_eq!(line, x.to_string());
+        }
+        for x in (-100_000..100_000).step_by(7) {
+            let mut line = String::new();
+            push_field(&mut line, &Value::Int(x));
+            assert_eq!(line, x.to_string());
+        }
+        let cell = |v: Value| {
+            let mut line = String::new();
+            push_field(&mut line, &v);
+            line
+        };
+        assert_eq!(cell(Value::Bool(true)), "true");
+        assert_eq!(cell(Value::Bool(false)), "false");
+        assert_eq!(cell(Value::Str("plain".into())), "plain");
+        assert_eq!(cell(Value::Str("a,b".into())), "\"a,b\"");
+        assert_eq!(cell(Value::Str("say \"hi\"".into())), "\"say \"\"hi\"\"\"");
+    }
+
     #[test]
     fn reals_round_trip_bit_for_bit() {
         let mut state = 0x9e37_79b9_7f4a_7c15_u64;

@@ -17,11 +17,11 @@ impl<M: FmuModel> Instance<M> {
         self.require(fname, StateSet::ANY)?;
         Self::check_lengths(vrs.len(), out.len())?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            let v = self.typed_var(*vr, VarType::Float64)?;
+            let (pos, v) = self.typed_pos(*vr, VarType::Float64)?;
             *o = if v.causality == Causality::Independent {
                 self.layer.time_s
             } else {
-                self.read_f64(*vr)
+                self.read_f64_at(pos, *vr)
                     .ok_or_else(|| format!("model has no value for \"{}\" (vr {vr})", v.name))?
             };
         }
@@ -41,9 +41,9 @@ impl<M: FmuModel> Instance<M> {
         self.require(fname, StateSet::ANY)?;
         Self::check_lengths(vrs.len(), out.len())?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            let v = self.typed_var(*vr, VarType::Int32)?;
+            let (pos, v) = self.typed_pos(*vr, VarType::Int32)?;
             *o = self
-                .read_i32(*vr)
+                .read_i32_at(pos, *vr)
                 .ok_or_else(|| format!("model has no value for \"{}\" (vr {vr})", v.name))?;
         }
         Ok(self.done())
@@ -62,9 +62,9 @@ impl<M: FmuModel> Instance<M> {
         self.require(fname, StateSet::ANY)?;
         Self::check_lengths(vrs.len(), out.len())?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            let v = self.typed_var(*vr, VarType::Boolean)?;
+            let (pos, v) = self.typed_pos(*vr, VarType::Boolean)?;
             *o = self
-                .read_bool(*vr)
+                .read_bool_at(pos, *vr)
                 .ok_or_else(|| format!("model has no value for \"{}\" (vr {vr})", v.name))?;
         }
         Ok(self.done())

@@ -386,25 +386,26 @@ impl<M: FmuModel> Instance<M> {
         }
     }
 
-    /// Reads a Float64 variable: through its FIELDS entry when bound, else the model.
-    fn read_f64(&self, vr: ValueRef) -> Option<f64> {
-        match self.bound_at(vr) {
+    /// Reads the Float64 variable at table position `pos` (value reference `vr`):
+    /// through its FIELDS entry when bound, else the model.
+    fn read_f64_at(&self, pos: usize, vr: ValueRef) -> Option<f64> {
+        match self.bound_pos(pos) {
             Some((k, i)) => crate::fields::get_f64_at(M::FIELDS, k, &self.model, i),
             None => self.model.get_f64(vr),
         }
     }
 
-    /// Reads an Int32 variable (see [`Self::read_f64`]).
-    fn read_i32(&self, vr: ValueRef) -> Option<i32> {
-        match self.bound_at(vr) {
+    /// Reads an Int32 variable (see [`Self::read_f64_at`]).
+    fn read_i32_at(&self, pos: usize, vr: ValueRef) -> Option<i32> {
+        match self.bound_pos(pos) {
             Some((k, i)) => crate::fields::get_i32_at(M::FIELDS, k, &self.model, i),
             None => self.model.get_i32(vr),
         }
     }
 
-    /// Reads a Boolean variable (see [`Self::read_f64`]).
-    fn read_bool(&self, vr: ValueRef) -> Option<bool> {
-        match self.bound_at(vr) {
+    /// Reads a Boolean variable (see [`Self::read_f64_at`]).
+    fn read_bool_at(&self, pos: usize, vr: ValueRef) -> Option<bool> {
+        match self.bound_pos(pos) {
             Some((k, i)) => crate::fields::get_bool_at(M::FIELDS, k, &self.model, i),
             None => self.model.get_bool(vr),
         }
@@ -436,7 +437,12 @@ impl<M: FmuModel> Instance<M> {
 
     /// Where `vr` is bound in [`FmuModel::FIELDS`] (entry, element), if it is.
     fn bound_at(&self, vr: ValueRef) -> Option<(usize, usize)> {
-        let (k, i) = (*self.bound.get(self.var_pos(vr).ok()?)?)?;
+        self.bound_pos(self.var_pos(vr).ok()?)
+    }
+
+    /// Where the variable at table position `pos` is bound (see [`Self::bound_at`]).
+    fn bound_pos(&self, pos: usize) -> Option<(usize, usize)> {
+        let (k, i) = (*self.bound.get(pos)?)?;
         Some((k as usize, i as usize))
     }
 
@@ -447,9 +453,16 @@ impl<M: FmuModel> Instance<M> {
     }
 
     fn typed_var(&self, vr: ValueRef, ty: VarType) -> Result<&Variable, String> {
-        let v = self.var(vr)?;
+        self.typed_pos(vr, ty).map(|(_, v)| v)
+    }
+
+    /// The table position and the variable of `vr`, checked to be of type `ty` (one
+    /// lookup for the check and the read).
+    fn typed_pos(&self, vr: ValueRef, ty: VarType) -> Result<(usize, &Variable), String> {
+        let pos = self.var_pos(vr)?;
+        let v = &self.vars[pos];
         if v.ty == ty {
-            Ok(v)
+            Ok((pos, v))
         } else {
             Err(format!(
                 "value reference {vr} is variable \"{}\" of type {}, not {}",

@@ -53,7 +53,11 @@ impl<M: FmuModel> Instance<M> {
 
     fn read_vrs(&self, vrs: &[ValueRef], out: &mut [f64]) -> Result<(), String> {
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            *o = self.read_f64(*vr).ok_or_else(|| format!("model has no value for vr {vr}"))?;
+            let value = match self.var_pos(*vr) {
+                Ok(pos) => self.read_f64_at(pos, *vr),
+                Err(_) => self.model.get_f64(*vr),
+            };
+            *o = value.ok_or_else(|| format!("model has no value for vr {vr}"))?;
         }
         Ok(())
     }
