@@ -156,11 +156,12 @@ impl Sink for CollectSink {
 mod tests {
     use super::*;
 
-    /// Every real of a CSV cell parses back to the same bits (reals drawn over the whole
-    /// bit space, plus the special values), so the text is a lossless record.
+    /// Integers, booleans and strings are written as their Rust text (`{x}`), strings
+    /// quoted and their quotes doubled when they hold a separator.
     #[test]
     fn cells_of_integers_booleans_and_strings_are_their_text() {
-        let ints = [0, 1, -1, 9, 10, -10, 99, 100, 12_345, i64::from(i32::MAX), i64::from(i32::MIN)];
+        let ints =
+            [0, 1, -1, 9, 10, -10, 99, 100, 12_345, i64::from(i32::MAX), i64::from(i32::MIN)];
         for x in ints.into_iter().chain([i64::MAX, i64::MIN, i64::MAX - 1, i64::MIN + 1]) {
             let mut line = String::new();
             push_field(&mut line, &Value::Int(x));
@@ -183,6 +184,8 @@ mod tests {
         assert_eq!(cell(Value::Str("say \"hi\"".into())), "\"say \"\"hi\"\"\"");
     }
 
+    /// Every real of a CSV cell parses back to the same bits (reals drawn over the whole
+    /// bit space, plus the special values), so the text is a lossless record.
     #[test]
     fn reals_round_trip_bit_for_bit() {
         let mut state = 0x9e37_79b9_7f4a_7c15_u64;
@@ -194,7 +197,8 @@ mod tests {
             z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
             z ^ (z >> 31)
         };
-        let specials = [0.0, -0.0, 1.0, -1.5, 1e-7, 1e16, 1e300, 5e-324, f64::MAX, f64::MIN_POSITIVE];
+        let specials =
+            [0.0, -0.0, 1.0, -1.5, 1e-7, 1e16, 1e300, 5e-324, f64::MAX, f64::MIN_POSITIVE];
         let drawn: Vec<f64> = (0..200_000).map(|_| f64::from_bits(next())).collect();
         for &x in specials.iter().chain(&drawn) {
             let mut line = String::new();

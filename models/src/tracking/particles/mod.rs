@@ -418,7 +418,8 @@ fn init_block(
         b.y[l] = 0.0;
     }
     for (l, &d) in dpsi.iter().enumerate() {
-        if !(d.abs() <= DELTA_MAX) {
+        // Also a NaN draw (as the polynomial test above it would route it).
+        if d.abs() > DELTA_MAX || d.is_nan() {
             let (s, c) = d.sin_cos();
             let (sn, cm) = (s, c - 1.0);
             b.w_re[l] = w0[0] + (w0[0] * cm - w0[1] * sn);

@@ -185,10 +185,7 @@ fn polynomials_match_libm() {
         assert!((cm - cm_ref).abs() <= 1e-15 * cm_ref.abs(), "cosm1 {d}");
         let s = S_MAX * i as f64 / 500.0;
         let reference = if s == 0.0 { 1.0 } else { s.atanh() / s };
-        assert!(
-            (atanh_over_s_poly(s * s) - reference).abs() <= 1e-15,
-            "atanh {s}"
-        );
+        assert!((atanh_over_s_poly(s * s) - reference).abs() <= 1e-15, "atanh {s}");
     }
 }
 
