@@ -1,9 +1,9 @@
 //! A [`Sink`] writing every snapshot as one CSV row: column `time` (s), then
 //! `instance.variable` for every output of every instance (instances and variables in name
 //! order, as in [`Snapshot::outputs`]). Reals in the shortest form that parses back to the
-//! same `f64` (the `zmij` algorithm; `NaN`, `inf`, `-inf` for the non-finite), integers in
-//! decimal, booleans `true`/`false`, strings quoted when they contain `,`, `"` or a line
-//! break.
+//! same `f64` (the `zmij` algorithm: positional from 10⁻⁵ to below 10¹⁶, else an exponent,
+//! `1e-6`, `1e+16`; `NaN`, `inf`, `-inf` for the non-finite), integers in decimal, booleans
+//! `true`/`false`, strings quoted when they contain `,`, `"` or a line break.
 
 use std::io::Write;
 
