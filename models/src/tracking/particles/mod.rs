@@ -527,8 +527,6 @@ struct StepCoef {
     q_im: F,
     /// The polynomial path is valid for the lane.
     ok: [bool; LANES],
-    /// Every lane of `ok` is true.
-    all_ok: bool,
 }
 
 impl StepCoef {
@@ -540,7 +538,6 @@ impl StepCoef {
         q_re: F([0.0; LANES]),
         q_im: F([0.0; LANES]),
         ok: [false; LANES],
-        all_ok: false,
     };
 }
 
@@ -583,7 +580,6 @@ fn block_coefs(b: &Block, dt: f64, coefs: &mut [StepCoef]) {
             c.q_im.0[l] = m_re * ici + m_im * icr;
             v[l] = v1;
         }
-        c.all_ok = bad.iter().fold(0, |a, &x| a | x) == 0;
         c.ok = bad.map(|x| x == 0);
     }
 }
